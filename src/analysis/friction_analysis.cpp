@@ -1,0 +1,204 @@
+#include "analysis/friction_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <span>
+
+#include "analysis/signal_stats.hpp"
+#include "analysis/stick_slip.hpp"
+
+namespace tribosph::analysis {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Relative deviation from the regular spacing above which the last row counts as irregular.
+constexpr double kIrregularLastRow = 1e-6;
+
+/// Rows [begin, end) of the series.
+struct RowRange {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    std::size_t size() const { return end - begin; }
+};
+
+/// The rows of `column` in `rows`; empty when the column is missing (length != n_rows).
+std::span<const double> rows_of(const std::vector<double>& column, std::size_t n_rows,
+                                RowRange rows) {
+    if (column.size() != n_rows) return {};
+    return std::span<const double>(column).subspan(rows.begin, rows.size());
+}
+
+/// First row at or after sliding distance `start` (up to `tol`), or sliding.size().
+std::size_t first_row_at(std::span<const double> sliding, double start, double tol) {
+    const auto it =
+        std::find_if(sliding.begin(), sliding.end(), [&](double s) { return s >= start - tol; });
+    return static_cast<std::size_t>(it - sliding.begin());
+}
+
+/// a / b, NaN when b is zero or either is not finite.
+double ratio(double a, double b) {
+    if (b == 0.0 || !std::isfinite(a) || !std::isfinite(b)) return kNaN;
+    return a / b;
+}
+
+/// Half the peak-to-peak range of x; NaN when empty.
+double amplitude(std::span<const double> x) {
+    const ValueRange r = value_range(x);
+    return 0.5 * (r.max - r.min);
+}
+
+/// Change of a cumulative column from the first to the last row; NaN when empty.
+double change(const std::vector<double>& column) {
+    return column.empty() ? kNaN : column.back() - column.front();
+}
+
+/// Number of leading rows of `sliding` that are uniformly spaced: all of them, or all but the
+/// last when the last step is shorter or longer than the others (SPEC §9 output rows).
+std::size_t uniform_rows(std::span<const double> sliding) {
+    const std::size_t n = sliding.size();
+    if (n < 3) return n;
+    const double regular = sliding[n - 2] - sliding[n - 3];
+    const double last = sliding[n - 1] - sliding[n - 2];
+    return std::abs(last - regular) > kIrregularLastRow * std::abs(regular) ? n - 1 : n;
+}
+
+/// Sample spacing of uniformly spaced rows; NaN with fewer than two.
+double spacing(std::span<const double> sliding) {
+    if (sliding.size() < 2) return kNaN;
+    return (sliding.back() - sliding.front()) / static_cast<double>(sliding.size() - 1);
+}
+
+/// Fills the energy-budget fields from first to last row (SPEC §6).
+void energy_budget(const EnergySeries& e, FrictionSummary& s) {
+    s.delta_kinetic_J = change(e.kinetic_J);
+    s.delta_internal_J = change(e.internal_J);
+    s.delta_spring_J = change(e.spring_J);
+    s.work_drive_J = change(e.work_drive_J);
+    s.work_dissipation_J = change(e.work_dissipation_J);
+    s.work_load_J = change(e.work_load_J);
+    s.work_interface_J = change(e.work_interface_J);
+    s.heat_viscosity_J = change(e.heat_viscosity_J);
+
+    const double terms[] = {s.delta_kinetic_J, s.delta_internal_J,   s.delta_spring_J,
+                            s.work_drive_J,    s.work_dissipation_J, s.work_load_J,
+                            s.work_interface_J};
+    double scale = 0.0;
+    for (const double t : terms) {
+        if (!std::isfinite(t)) return;  // energy_balance_error stays NaN
+        scale = std::max(scale, std::abs(t));
+    }
+    const double stored = s.delta_kinetic_J + s.delta_internal_J + s.delta_spring_J;
+    const double work = s.work_drive_J + s.work_dissipation_J + s.work_load_J + s.work_interface_J;
+    s.energy_balance_error =
+        std::abs(stored - work) / std::max(scale, std::numeric_limits<double>::min());
+}
+
+/// JSON number, or null for NaN and ±inf.
+nlohmann::json number(double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+FrictionSummary analyze_friction(const FrictionSeries& series, const EnergySeries& energy,
+                                 const AnalysisParams& params, double drive_velocity_m_s) {
+    FrictionSummary s;
+    energy_budget(energy, s);
+
+    const std::span<const double> sliding(series.sliding_m);
+    const std::size_t n = sliding.size();
+    const double start = params.steady_start_m >= 0.0 ? params.steady_start_m : params.a_cg_m;
+    s.window_start_m = start;
+    if (n == 0 || !std::isfinite(start)) return s;
+
+    // Steady window before the cut: peaks and period (SPEC §6).
+    const double tol = 1e-9 * std::abs(sliding.back() - sliding.front());
+    RowRange window{first_row_at(sliding, start, tol), n};
+    if (window.size() == 0) return s;
+    s.window_start_m = sliding[window.begin];
+    s.window_end_m = sliding.back();
+
+    const std::span<const double> fri = rows_of(series.F_fri_N, n, window);
+    if (!fri.empty()) {
+        const ValueRange r = value_range(fri);
+        const PeakPeriod peaks = peak_period(sliding.subspan(window.begin), fri,
+                                             params.min_prominence * (r.max - r.min));
+        s.n_peaks = peaks.n_peaks;
+        s.stick_slip_period_m = peaks.period;
+        s.stick_slip_period_spread_m = peaks.spread;
+        s.period_over_a_cg = params.a_cg_m > 0.0 ? peaks.period / params.a_cg_m : kNaN;
+    }
+
+    // Cut to a whole number of periods from the window's first row.
+    const double period = s.stick_slip_period_m;
+    if (period > 0.0) {
+        const double whole = std::floor((sliding.back() - s.window_start_m) / period);
+        if (whole >= 1.0) {
+            s.window_end_m = s.window_start_m + whole * period;
+            window.end = std::max(window.begin + 1, first_row_at(sliding, s.window_end_m, tol));
+        }
+    }
+    s.window_samples = window.size();
+
+    const auto cut = [&](const std::vector<double>& column) { return rows_of(column, n, window); };
+    s.mean_F_fri_N = mean(cut(series.F_fri_N));
+    s.mean_F_nor_N = mean(cut(series.F_nor_N));
+    s.ratio_of_means_cof = ratio(s.mean_F_fri_N, s.mean_F_nor_N);
+    s.F_fri_amplitude_N = amplitude(cut(series.F_fri_N));
+
+    const std::span<const double> cof = cut(series.cof);
+    s.mean_cof = mean(cof);
+    std::vector<double> abs_cof(cof.size());
+    std::transform(cof.begin(), cof.end(), abs_cof.begin(), [](double c) { return std::abs(c); });
+    s.mean_abs_cof = mean(abs_cof);
+    s.cof_amplitude = amplitude(cof);
+
+    const ValueRange vx = value_range(cut(series.bottom_vx_m_s));
+    s.bottom_vx_min_m_s = vx.min;
+    s.bottom_vx_max_m_s = vx.max;
+    s.stick_slip = vx.min < 0.5 * drive_velocity_m_s && s.n_peaks >= 2;
+
+    // Autocorrelation needs uniform samples: leave out an irregular last row.
+    const RowRange uniform{window.begin, std::min(window.end, uniform_rows(sliding))};
+    const std::span<const double> fri_uniform = rows_of(series.F_fri_N, n, uniform);
+    s.autocorr_period_m = autocorrelation_period(
+        fri_uniform, spacing(sliding.subspan(uniform.begin, uniform.size())));
+    return s;
+}
+
+nlohmann::json to_json(const FrictionSummary& s) {
+    return {
+        {"window_start_m", number(s.window_start_m)},
+        {"window_end_m", number(s.window_end_m)},
+        {"window_samples", s.window_samples},
+        {"mean_cof", number(s.mean_cof)},
+        {"ratio_of_means_cof", number(s.ratio_of_means_cof)},
+        {"mean_abs_cof", number(s.mean_abs_cof)},
+        {"mean_F_fri_N", number(s.mean_F_fri_N)},
+        {"mean_F_nor_N", number(s.mean_F_nor_N)},
+        {"cof_amplitude", number(s.cof_amplitude)},
+        {"F_fri_amplitude_N", number(s.F_fri_amplitude_N)},
+        {"stick_slip_period_m", number(s.stick_slip_period_m)},
+        {"stick_slip_period_spread_m", number(s.stick_slip_period_spread_m)},
+        {"n_peaks", s.n_peaks},
+        {"autocorr_period_m", number(s.autocorr_period_m)},
+        {"period_over_a_cg", number(s.period_over_a_cg)},
+        {"bottom_vx_min_m_s", number(s.bottom_vx_min_m_s)},
+        {"bottom_vx_max_m_s", number(s.bottom_vx_max_m_s)},
+        {"stick_slip", s.stick_slip},
+        {"delta_kinetic_J", number(s.delta_kinetic_J)},
+        {"delta_internal_J", number(s.delta_internal_J)},
+        {"delta_spring_J", number(s.delta_spring_J)},
+        {"work_drive_J", number(s.work_drive_J)},
+        {"work_dissipation_J", number(s.work_dissipation_J)},
+        {"work_load_J", number(s.work_load_J)},
+        {"work_interface_J", number(s.work_interface_J)},
+        {"heat_viscosity_J", number(s.heat_viscosity_J)},
+        {"energy_balance_error", number(s.energy_balance_error)},
+    };
+}
+
+}  // namespace tribosph::analysis

@@ -1,0 +1,91 @@
+#pragma once
+
+// Analysis of a friction time series (SPEC §6): means over a steady window, stick-slip period
+// and regime, and the energy budget. The results are the friction fields of summary.json
+// (SPEC §9). This is an observer: it only reads the series.
+
+#include <cstddef>
+#include <limits>
+#include <nlohmann/json_fwd.hpp>
+#include <vector>
+
+namespace tribosph::analysis {
+
+/// Input: one row per output step (uniform spacing in sliding distance, except possibly the last
+/// row). Columns whose length differs from sliding_m are treated as missing (their results NaN).
+struct FrictionSeries {
+    std::vector<double> sliding_m;      ///< V t
+    std::vector<double> F_fri_N;        ///< eq. (13): Σ_i (F_spr,i^x + Σ_j F_int,ij^x)
+    std::vector<double> F_nor_N;        ///< eq. (14): Σ_i (F_spr,i^z + Σ_j F_int,ij^z)
+    std::vector<double> cof;            ///< eq. (15): F_fri / F_nor
+    std::vector<double> bottom_vx_m_s;  ///< mean x-velocity of the slider's lowest layer
+};
+
+/// Cumulative energies, one row per output step, all in J.
+struct EnergySeries {
+    std::vector<double> kinetic_J, internal_J, spring_J;  ///< states
+    /// Cumulative work done ON the particles by each external force (drive = work of the
+    /// Prandtl–Tomlinson springs' moving anchors, eq. (11); dissipation eq. (10); normal load;
+    /// interface springs eq. (12)).
+    std::vector<double> work_drive_J, work_dissipation_J, work_load_J, work_interface_J;
+    /// Cumulative artificial-viscosity heating (part of internal_J; reported, not in the balance).
+    std::vector<double> heat_viscosity_J;
+};
+
+struct AnalysisParams {
+    double a_cg_m = std::numeric_limits<double>::quiet_NaN();  ///< CG lattice constant
+    double steady_start_m = -1.0;  ///< start of the steady window; < 0 means one a_CG (SPEC §6)
+    double min_prominence = 0.25;  ///< a peak must stand out by this fraction of the window's
+                                   ///< peak-to-peak range of F_fri
+};
+
+struct FrictionSummary {
+    static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+    /// Steady window: sliding distance of its first row (the requested start if it is empty),
+    /// its end (exclusive when cut to whole periods, else the last row; NaN if empty), rows.
+    double window_start_m = kNaN, window_end_m = kNaN;
+    std::size_t window_samples = 0;
+    /// Means over the window; ratio_of_means_cof = ⟨F_fri⟩/⟨F_nor⟩; amplitudes are half the
+    /// peak-to-peak range in the window.
+    double mean_cof = kNaN, ratio_of_means_cof = kNaN, mean_abs_cof = kNaN, mean_F_fri_N = kNaN,
+           mean_F_nor_N = kNaN, cof_amplitude = kNaN;
+    double F_fri_amplitude_N = kNaN;
+    /// Median spacing (sliding distance) of successive F_fri maxima in the uncut window and the
+    /// standard deviation of the spacings; NaN if < 2 peaks.
+    double stick_slip_period_m = kNaN, stick_slip_period_spread_m = kNaN;
+    std::size_t n_peaks = 0;  ///< F_fri maxima found in the uncut window
+    /// From the autocorrelation of F_fri (first maximum after the first zero crossing), NaN if
+    /// none.
+    double autocorr_period_m = kNaN;
+    double period_over_a_cg = kNaN;                             ///< stick_slip_period_m / a_cg_m
+    double bottom_vx_min_m_s = kNaN, bottom_vx_max_m_s = kNaN;  ///< over the window
+    /// True if bottom_vx_min < 0.5 V_drive and there are >= 2 peaks (the slider bottom stops and
+    /// jumps); false for a smooth modulation at nearly constant velocity.
+    bool stick_slip = false;
+    /// Energy budget over the whole series (first row to last row).
+    double delta_kinetic_J = kNaN, delta_internal_J = kNaN, delta_spring_J = kNaN,
+           work_drive_J = kNaN, work_dissipation_J = kNaN, work_load_J = kNaN,
+           work_interface_J = kNaN, heat_viscosity_J = kNaN;
+    /// |ΔE_kin + ΔE_int + ΔE_spr − (W_drive + W_dis + W_load + W_int)| / max(scale, tiny),
+    /// scale = the largest absolute value of these seven terms.
+    double energy_balance_error = kNaN;
+};
+
+/// Analyses a friction series as SPEC §6 prescribes (see FrictionSummary for each field).
+///
+/// Steady window: the rows from params.steady_start_m (default one a_CG of sliding) to the end.
+/// Stick-slip maxima of F_fri are found in that window with prominence >= min_prominence × its
+/// peak-to-peak range of F_fri. When a period T was found, the window is cut at its end to the
+/// whole number floor(len/T) of periods from its first row (kept whole if less than one period
+/// fits), so the means are not biased by a partial period. Means, amplitudes, the bottom-layer
+/// velocity extremes and the autocorrelation period use the cut window; the energy budget uses
+/// the whole series. Empty, short or constant series give NaN fields, never an error.
+FrictionSummary analyze_friction(const FrictionSeries& series, const EnergySeries& energy,
+                                 const AnalysisParams& params, double drive_velocity_m_s);
+
+/// JSON object with exactly the field names of FrictionSummary (NaN and ±inf written as null),
+/// for summary.json.
+nlohmann::json to_json(const FrictionSummary& summary);
+
+}  // namespace tribosph::analysis

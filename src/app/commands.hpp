@@ -1,0 +1,40 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tribosph::app {
+
+/// Exit statuses (SPEC §9).
+enum ExitStatus : int {
+    exit_completed = 0,
+    exit_failure = 1,
+    exit_bad_input = 2,
+    exit_unstable = 3,
+    exit_sigint = 130,
+    exit_sigterm = 143,
+};
+
+struct ModelOptions {
+    std::filesystem::path config;
+    std::vector<std::string> overrides;
+    bool json = false;
+};
+
+struct RunOptions {
+    std::filesystem::path config;
+    std::filesystem::path out;
+    std::vector<std::string> overrides;
+    bool force = false;
+    bool quiet = false;
+};
+
+/// `tribosph model`: builds the CG model and prints its table (SPEC §1), no simulation.
+int model_command(const ModelOptions& options);
+/// `tribosph run`: runs a simulation into a directory (SPEC §9 outputs).
+int run_command(const RunOptions& options);
+/// `tribosph analyze DIR`: recomputes DIR/summary.json from DIR/timeseries.csv.
+int analyze_command(const std::filesystem::path& dir);
+
+}  // namespace tribosph::app

@@ -1,0 +1,62 @@
+// tribosph: coarse-grained SPH sliding friction of micron-scale iron.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <exception>
+
+#include "app/commands.hpp"
+#include "config/config_error.hpp"
+#include "config/config_writer.hpp"
+
+int main(int argc, char** argv) {
+    using namespace tribosph::app;
+    CLI::App app{"tribosph: coarse-grained SPH sliding friction of micron-scale iron"};
+    app.set_version_flag("--version", TRIBOSPH_VERSION);
+    app.require_subcommand(1);
+
+    ModelOptions model;
+    auto* model_cmd = app.add_subcommand("model", "build the CG model and print its numbers");
+    model_cmd->add_option("CONFIG", model.config, "configuration file (TOML)")->required();
+    model_cmd->add_option("--set", model.overrides, "override a key: section.key=value (TOML value)");
+    model_cmd->add_flag("--json", model.json, "print JSON");
+
+    RunOptions run;
+    auto* run_cmd = app.add_subcommand("run", "run a simulation");
+    run_cmd->add_option("CONFIG", run.config, "configuration file (TOML)")->required();
+    run_cmd->add_option("--out", run.out, "run directory (must be absent or empty)")->required();
+    run_cmd->add_option("--set", run.overrides, "override a key: section.key=value (TOML value)");
+    run_cmd->add_flag("--force", run.force, "write into a non-empty run directory");
+    run_cmd->add_flag("--quiet", run.quiet, "no progress or messages on stderr");
+
+    std::filesystem::path analyze_dir;
+    auto* analyze_cmd = app.add_subcommand("analyze", "recompute DIR/summary.json from DIR/timeseries.csv");
+    analyze_cmd->add_option("DIR", analyze_dir, "run directory")->required();
+
+    auto* config_cmd = app.add_subcommand("config", "print the default configuration (every key)");
+    bool markdown = false;
+    config_cmd->add_flag("--markdown", markdown, "print the key reference as a Markdown table");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : exit_bad_input;
+    }
+    try {
+        if (*model_cmd) return model_command(model);
+        if (*run_cmd) return run_command(run);
+        if (*analyze_cmd) return analyze_command(analyze_dir);
+        if (*config_cmd) {
+            fmt::print("{}", markdown ? tribosph::config::reference_markdown()
+                                      : tribosph::config::to_toml(tribosph::config::Config{}));
+            return exit_completed;
+        }
+    } catch (const tribosph::config::ConfigError& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return exit_bad_input;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return exit_failure;
+    }
+    return exit_failure;
+}

@@ -1,0 +1,20 @@
+#include <fmt/format.h>
+
+#include "app/commands.hpp"
+#include "app/model_report.hpp"
+#include "config/config_loader.hpp"
+
+namespace tribosph::app {
+
+int model_command(const ModelOptions& options) {
+    const auto config = config::load_config(options.config, options.overrides);
+    const auto cg = model::build_cg_model(config.material, config.model, config.sph);
+    const auto ts = integrate::choose_time_step(config, cg);
+    if (options.json)
+        fmt::print("{}\n", model_json(cg, ts).dump(2));
+    else
+        fmt::print("{}", model_table(cg, ts));
+    return exit_completed;
+}
+
+}  // namespace tribosph::app

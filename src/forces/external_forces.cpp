@@ -1,0 +1,41 @@
+#include "forces/external_forces.hpp"
+
+#include <algorithm>
+
+namespace tribosph::forces {
+
+std::size_t loaded_particle_count(const ForceModel& m, const particles::ParticleTags& tags) {
+    return m.load_on_top_layer ? tags.slider_top.size()
+                               : static_cast<std::size_t>(std::count(
+                                     tags.body.begin(), tags.body.end(), particles::Body::slider));
+}
+
+void add_external_accelerations(const ForceModel& m, const particles::ParticleState& s,
+                                const particles::ParticleTags& tags, particles::Rates& r) {
+    const std::size_t n = s.size();
+    const std::size_t n_loaded = loaded_particle_count(m, tags);
+    const double load_each = n_loaded > 0 ? m.load / static_cast<double>(n_loaded) : 0.0;
+    const double drive_offset = m.velocity * s.time;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (tags.fixed[i]) {
+            r.ax[i] = r.ay[i] = r.az[i] = 0.0;
+            continue;
+        }
+        const bool slider = tags.is_slider(i);
+        Vec3 f = dissipation_force(tags.mass[i], m.gamma_dis, slider ? m.velocity : 0.0, s.vx[i],
+                                   s.vy[i], s.vz[i]);
+        if (slider) {
+            const Vec3 spring = pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i],
+                                                tags.z0[i], s.x[i], s.y[i], s.z[i]);
+            for (int k = 0; k < 3; ++k) f[k] += spring[k];
+            if (carries_load(m, tags, i)) f[2] -= load_each;
+        }
+        const double inv_m = 1.0 / tags.mass[i];
+        r.ax[i] += (f[0] + r.fx_int[i]) * inv_m;
+        r.ay[i] += (f[1] + r.fy_int[i]) * inv_m;
+        r.az[i] += (f[2] + r.fz_int[i]) * inv_m;
+    }
+}
+
+}  // namespace tribosph::forces

@@ -1,0 +1,20 @@
+#include "forces/force_model.hpp"
+
+namespace tribosph::forces {
+
+ForceModel ForceModel::from(const DriveParams& d, const InterfaceParams& i, const LoadParams& l,
+                            double a_cg_m) {
+    ForceModel m{};
+    m.velocity = d.velocity_m_s;
+    m.K = d.K_N_m;
+    m.gamma_dis = d.gamma_dis_per_s;
+    const double kx = i.kx_over_K * d.K_N_m;
+    m.k_interface = {kx, i.ky_over_kx * kx, i.kz_over_kx * kx};
+    m.range = i.cutoff == "a_cg" ? InterfaceRange::a_cg : InterfaceRange::pair_h;
+    m.a_cg = a_cg_m;
+    m.load = l.normal_load_uN * 1e-6;
+    m.load_on_top_layer = l.apply_to == "slider_top_layer";
+    return m;
+}
+
+}  // namespace tribosph::forces

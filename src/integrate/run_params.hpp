@@ -1,0 +1,42 @@
+#pragma once
+
+#include "config/auto_or_number.hpp"
+#include "config/key_constraint.hpp"
+
+namespace tribosph::integrate {
+
+/// [run]: time stepping, run length, output cadence and instability bounds (SPEC §5).
+struct RunParams {
+    config::AutoOrNumber dt_ps;  ///< empty = "auto" (Courant-limited)
+    double courant = 0.1;
+    double courant_warn = 0.3;
+    double sliding_um = 8.55;
+    long steps = 0;
+    long output_every = 1;
+    long threads = 0;
+    double max_speed_m_s = 1.0e4;
+    double max_displacement_a_cg = 5.0;
+    double max_density_ratio = 2.0;
+
+    template <class Visitor>
+    void visit(Visitor& v) {
+        using config::Range;
+        v.auto_or_number("dt_ps", dt_ps, "ps",
+                         "time step: \"auto\" (courant * min h / c_max) or a fixed value, e.g. 285.0");
+        v.number("courant", courant, Range::positive, "1", "Courant number used by dt_ps = \"auto\" [choice]");
+        v.number("courant_warn", courant_warn, Range::positive, "1",
+                 "warn at start when a numeric dt exceeds this Courant number");
+        v.number("sliding_um", sliding_um, Range::positive, "um", "drive travel V t: the run length");
+        v.integer("steps", steps, 0, "1", "if > 0, the number of steps (overrides sliding_um)");
+        v.integer("output_every", output_every, 1, "steps", "time-series row every this many steps");
+        v.integer("threads", threads, 0, "1", "OpenMP threads; 0 = OMP_NUM_THREADS or all cores");
+        v.number("max_speed_m_s", max_speed_m_s, Range::positive, "m/s",
+                 "instability bound: particle speed relative to its drive velocity");
+        v.number("max_displacement_a_cg", max_displacement_a_cg, Range::positive, "a_CG",
+                 "instability bound: distance of a particle from its anchor (x0 + V_dis t)");
+        v.number("max_density_ratio", max_density_ratio, Range::positive, "1",
+                 "instability bound: rho/rho0 outside [1/r, r]");
+    }
+};
+
+}  // namespace tribosph::integrate

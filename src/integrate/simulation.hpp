@@ -1,0 +1,79 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "analysis/energy_ledger.hpp"
+#include "analysis/observables.hpp"
+#include "config/config.hpp"
+#include "forces/force_model.hpp"
+#include "forces/interface_springs.hpp"
+#include "model/cg_model.hpp"
+#include "neighbors/verlet_list.hpp"
+#include "particles/particle_state.hpp"
+#include "sph/sph_model.hpp"
+
+namespace tribosph::integrate {
+
+/// Owns the particle state and advances it with the kick–drift–kick leapfrog (SPEC §5):
+/// half-kick v, ρ, u, S with the current rates; drift x; predict the full-step v, ρ, u, S;
+/// evaluate the rates there; second half-kick from the half-step values.
+class Simulation {
+public:
+    /// Builds the CG model and lattice, sets the initial state (SPEC §2, §4) and evaluates the
+    /// rates at t = 0. Throws config::ConfigError for a geometry that does not fit.
+    explicit Simulation(const config::Config& config);
+
+    /// One time step. The state before it is kept as the last good state.
+    void step();
+
+    /// Replaces the evolved state (same particles) and re-evaluates the rates there, e.g. to
+    /// impose an initial condition or to continue from a saved state after `steps_done` steps.
+    void restore(const particles::ParticleState& state, long steps_done);
+
+    /// Empty if the state is sound; otherwise what went wrong (SPEC §5 instability bounds).
+    std::optional<std::string> check_stability() const;
+
+    /// Current observables (eqs. 13–15, energies, powers).
+    analysis::Observables observe() const;
+
+    const model::CgModel& cg() const { return cg_; }
+    const particles::ParticleState& state() const { return state_; }
+    const particles::ParticleState& last_good_state() const { return last_good_; }
+    const particles::ParticleTags& tags() const { return tags_; }
+    const particles::DerivedFields& derived() const { return derived_; }
+    const particles::Rates& rates() const { return rates_; }
+    const sph::SphModel& sph_model() const { return sph_; }
+    const forces::ForceModel& force_model() const { return forces_; }
+
+    double dt() const { return dt_; }
+    /// dt that run.dt_ps = "auto" gives: courant · min h / c_max.
+    double auto_dt() const { return auto_dt_; }
+    /// Courant number of dt: c_max dt / min h, c_max = max(c_shear, max c_i).
+    double courant() const;
+    long steps_done() const { return steps_done_; }
+    std::size_t contacts() const { return contacts_; }
+    std::size_t neighbour_rebuilds() const { return list_.builds(); }
+    std::size_t neighbour_entries() const { return list_.total_entries(); }
+
+private:
+    void evaluate_rates();
+    double max_signal_speed() const;
+    double min_smoothing_length() const;
+
+    config::Config config_;
+    model::CgModel cg_;
+    sph::SphModel sph_;
+    forces::ForceModel forces_;
+    particles::ParticleState state_, half_, last_good_;
+    particles::ParticleTags tags_;
+    particles::DerivedFields derived_;
+    particles::Rates rates_;
+    neighbors::VerletList list_;
+    forces::InterfaceSprings interface_;
+    double dt_ = 0, auto_dt_ = 0, skin_ = 0;
+    long steps_done_ = 0;
+    std::size_t contacts_ = 0;
+};
+
+}  // namespace tribosph::integrate

@@ -1,0 +1,35 @@
+#include "io/file_output.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <stdexcept>
+
+#include "config/config_error.hpp"
+
+namespace tribosph::io {
+
+void write_file_atomically(const std::filesystem::path& file, const std::string& content) {
+    const std::filesystem::path tmp = file.string() + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        out << content;
+        out.flush();
+        if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    }
+    std::filesystem::rename(tmp, file);
+}
+
+void check_output_directory(const std::filesystem::path& dir, bool force) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::exists(dir, ec)) return;
+    if (!fs::is_directory(dir, ec))
+        throw config::ConfigError(fmt::format("--out {}: exists and is not a directory", dir.string()));
+    if (!fs::is_empty(dir, ec) && !force)
+        throw config::ConfigError(fmt::format(
+            "--out {}: directory is not empty; choose another or pass --force to overwrite its run "
+            "files", dir.string()));
+}
+
+}  // namespace tribosph::io

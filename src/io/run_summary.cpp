@@ -1,0 +1,63 @@
+#include "io/run_summary.hpp"
+
+#include "analysis/friction_analysis.hpp"
+#include "io/csv_table.hpp"
+#include "io/file_output.hpp"
+
+namespace tribosph::io {
+
+nlohmann::json RunInfo::to_json() const {
+    return {{"n_particles", n_particles},
+            {"steps", steps},
+            {"steps_planned", steps_planned},
+            {"dt_s", dt_s},
+            {"auto_dt_s", auto_dt_s},
+            {"courant", courant},
+            {"a_cg_m", a_cg_m},
+            {"velocity_m_s", velocity_m_s},
+            {"wall_s", wall_s},
+            {"particle_steps_per_s", particle_steps_per_s},
+            {"neighbour_rebuilds", neighbour_rebuilds},
+            {"threads", threads},
+            {"state", state},
+            {"message", message}};
+}
+
+RunInfo RunInfo::from_json(const nlohmann::json& j) {
+    RunInfo r;
+    r.n_particles = j.value("n_particles", 0L);
+    r.steps = j.value("steps", 0L);
+    r.steps_planned = j.value("steps_planned", 0L);
+    r.dt_s = j.value("dt_s", 0.0);
+    r.auto_dt_s = j.value("auto_dt_s", 0.0);
+    r.courant = j.value("courant", 0.0);
+    r.a_cg_m = j.value("a_cg_m", 0.0);
+    r.velocity_m_s = j.value("velocity_m_s", 0.0);
+    r.wall_s = j.value("wall_s", 0.0);
+    r.particle_steps_per_s = j.value("particle_steps_per_s", 0.0);
+    r.neighbour_rebuilds = j.value("neighbour_rebuilds", 0L);
+    r.threads = j.value("threads", 1L);
+    r.state = j.value("state", std::string("completed"));
+    r.message = j.value("message", std::string());
+    return r;
+}
+
+nlohmann::json write_summary(const std::filesystem::path& dir, const RunInfo& info) {
+    const CsvTable table = read_csv_table(dir / "timeseries.csv");
+    analysis::FrictionSeries f{table.column("sliding_m"), table.column("F_fri_N"),
+                               table.column("F_nor_N"), table.column("CoF"),
+                               table.column("bottom_vx_m_s")};
+    analysis::EnergySeries e{table.column("E_kin_J"),         table.column("E_int_J"),
+                             table.column("E_spring_J"),      table.column("W_drive_J"),
+                             table.column("W_dissipation_J"), table.column("W_load_J"),
+                             table.column("W_interface_J"),   table.column("Q_viscosity_J")};
+    analysis::AnalysisParams params;
+    params.a_cg_m = info.a_cg_m;
+    const auto result = analysis::analyze_friction(f, e, params, info.velocity_m_s);
+    nlohmann::json summary = info.to_json();
+    summary.update(analysis::to_json(result));
+    write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
+    return summary;
+}
+
+}  // namespace tribosph::io

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace tribosph::io {
+
+/// Facts about a run that the time series does not hold (SPEC §9 summary.json).
+struct RunInfo {
+    long n_particles = 0;
+    long steps = 0;            ///< steps completed
+    long steps_planned = 0;
+    double dt_s = 0, auto_dt_s = 0, courant = 0;
+    double a_cg_m = 0;
+    double velocity_m_s = 0;
+    double wall_s = 0;
+    double particle_steps_per_s = 0;
+    long neighbour_rebuilds = 0;
+    long threads = 1;
+    std::string state = "completed";  ///< "completed", "unstable", "interrupted"
+    std::string message;              ///< why a run stopped early
+
+    nlohmann::json to_json() const;
+    static RunInfo from_json(const nlohmann::json& j);
+};
+
+/// Analyses DIR/timeseries.csv (SPEC §6), merges the result with `info` and writes
+/// DIR/summary.json whole (temporary file + rename). Returns what it wrote.
+nlohmann::json write_summary(const std::filesystem::path& dir, const RunInfo& info);
+
+}  // namespace tribosph::io

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+
+#include "analysis/energy_ledger.hpp"
+#include "analysis/observables.hpp"
+
+namespace tribosph::io {
+
+/// Writes timeseries.csv: a header of column names that carry their units, then one row per
+/// output step, flushed at once so a crash loses at most the row being written.
+class TimeseriesWriter {
+public:
+    explicit TimeseriesWriter(const std::filesystem::path& file);
+    ~TimeseriesWriter();
+    TimeseriesWriter(const TimeseriesWriter&) = delete;
+    TimeseriesWriter& operator=(const TimeseriesWriter&) = delete;
+
+    void write(long step, double time, double velocity, const analysis::Observables& o,
+               const analysis::EnergyLedger& ledger, std::size_t contacts);
+
+    /// The column names, in order (shared with the reader of `tribosph analyze`).
+    static const char* header();
+
+private:
+    std::FILE* file_;
+};
+
+}  // namespace tribosph::io

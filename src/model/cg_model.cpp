@@ -1,0 +1,113 @@
+#include "model/cg_model.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "config/config_error.hpp"
+
+namespace tribosph::model {
+namespace {
+
+constexpr double avogadro = 6.02214076e23;
+constexpr double whole_tolerance = 1e-9;
+
+struct Dimension {
+    const char* body;
+    const char* axis;
+    double length_m;
+};
+
+std::array<Dimension, 6> dimensions(const ModelParams& m) {
+    const char* axes[3] = {"x", "y", "z"};
+    std::array<Dimension, 6> d{};
+    for (int k = 0; k < 3; ++k) {
+        d[k] = {"slider", axes[k], m.slider_um[k] * 1e-6};
+        d[3 + k] = {"substrate", axes[k], m.substrate_um[k] * 1e-6};
+    }
+    return d;
+}
+
+/// Number of cells of size `a` in `length`, or -1 if it is not whole.
+long whole_cells(double length, double a) {
+    const double n = length / a;
+    const double rounded = std::round(n);
+    if (rounded < 1 || std::abs(n - rounded) > whole_tolerance * n) return -1;
+    return static_cast<long>(rounded);
+}
+
+bool fits(const MaterialParams& mat, const ModelParams& m, long n_l) {
+    const double a = n_l * mat.a_bcc_angstrom * 1e-10;
+    for (const auto& d : dimensions(m))
+        if (whole_cells(d.length_m, a) < 0) return false;
+    return true;
+}
+
+long nearest_valid_n_l(const MaterialParams& mat, const ModelParams& m) {
+    for (long d = 1; d < m.n_l + 1000000; ++d) {
+        if (m.n_l - d >= 1 && fits(mat, m, m.n_l - d)) return m.n_l - d;
+        if (fits(mat, m, m.n_l + d)) return m.n_l + d;
+    }
+    return -1;
+}
+
+}  // namespace
+
+std::optional<std::string> geometry_error(const MaterialParams& mat, const ModelParams& m) {
+    const double a_bcc = mat.a_bcc_angstrom * 1e-10;
+    for (const auto& d : dimensions(m)) {
+        if (whole_cells(d.length_m, a_bcc) < 0)
+            return fmt::format("the {} {} size {} um is {} bcc cells, not a whole number", d.body,
+                               d.axis, d.length_m * 1e6, d.length_m / a_bcc);
+    }
+    const double a = m.n_l * a_bcc;
+    for (const auto& d : dimensions(m)) {
+        if (whole_cells(d.length_m, a) < 0) {
+            const long best = nearest_valid_n_l(mat, m);
+            return fmt::format(
+                "the {} {} size {} um is {:.6g} CG cells of a_CG = {:.6g} um, not a whole number; "
+                "nearest valid n_l = {}",
+                d.body, d.axis, d.length_m * 1e6, d.length_m / a, a * 1e6, best);
+        }
+    }
+    return std::nullopt;
+}
+
+CgModel build_cg_model(const MaterialParams& mat, const ModelParams& m, const sph::SphParams& sph) {
+    if (auto err = geometry_error(mat, m)) throw config::ConfigError("model.n_l: " + *err);
+    CgModel cg;
+    cg.n_l = m.n_l;
+    cg.a_bcc_m = mat.a_bcc_angstrom * 1e-10;
+    cg.atom_mass_kg = mat.atomic_mass_g_mol * 1e-3 / avogadro;
+    cg.a_cg_m = static_cast<double>(m.n_l) * cg.a_bcc_m;
+    const double nl3 = std::pow(static_cast<double>(m.n_l), 3);
+    cg.m_cg_kg = 2.0 * nl3 * cg.atom_mass_kg;
+    double volume = 0;
+    for (int k = 0; k < 3; ++k) {
+        cg.slider.cells[k] = whole_cells(m.slider_um[k] * 1e-6, cg.a_cg_m);
+        cg.substrate.cells[k] = whole_cells(m.substrate_um[k] * 1e-6, cg.a_cg_m);
+    }
+    volume = m.slider_um[0] * m.slider_um[1] * m.slider_um[2] +
+             m.substrate_um[0] * m.substrate_um[1] * m.substrate_um[2];
+    cg.n_atom = 2.0 * volume * 1e-18 / std::pow(cg.a_bcc_m, 3);
+    cg.n_cg = cg.slider.count() + cg.substrate.count();
+    if (std::abs(cg.n_cg * 2.0 * nl3 - cg.n_atom) > 1e-9 * cg.n_atom)
+        throw std::logic_error("CG particle count inconsistent with N_atom");
+    cg.n_f = cg.slider.cells[0] * cg.slider.cells[1];
+    cg.n_substrate_top = cg.substrate.cells[0] * cg.substrate.cells[1];
+    const long layers = std::min(m.fixed_substrate_layers, cg.substrate.cells[2]);
+    cg.n_fixed = cg.substrate.cells[0] * cg.substrate.cells[1] * layers;
+    cg.rho0 = mat.density_g_cm3 * 1e3;
+    cg.h0_m = sph.eta * std::cbrt(cg.m_cg_kg / cg.rho0);
+    const double reach = sph.cutoff_h * cg.h0_m / cg.a_cg_m;
+    const long n = static_cast<long>(std::ceil(reach));
+    for (long i = -n; i <= n; ++i)
+        for (long j = -n; j <= n; ++j)
+            for (long k = -n; k <= n; ++k) {
+                const double r2 = static_cast<double>(i * i + j * j + k * k);
+                if (r2 > 0 && r2 < reach * reach) ++cg.neighbours_in_cutoff;
+            }
+    return cg;
+}
+
+}  // namespace tribosph::model

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <array>
+
+#include "config/key_constraint.hpp"
+
+namespace tribosph::model {
+
+/// [material]: bcc Fe constants (SPEC §1, §7).
+struct MaterialParams {
+    double shear_modulus_GPa = 52.5;  ///< μ of eq. (7)
+    double density_g_cm3 = 7.86;      ///< ρ0, initial density [choice: 7.86 vs 2m/a_bcc³]
+    double a_bcc_angstrom = 2.85;     ///< bcc lattice constant
+    double atomic_mass_g_mol = 55.845;
+
+    template <class Visitor>
+    void visit(Visitor& v) {
+        using config::Range;
+        v.number("shear_modulus_GPa", shear_modulus_GPa, Range::positive, "GPa",
+                 "shear modulus mu of eq. (7)");
+        v.number("density_g_cm3", density_g_cm3, Range::positive, "g/cm^3",
+                 "initial density rho0 [choice: the paper's 7.86, not 2m/a_bcc^3 = 8.012]");
+        v.number("a_bcc_angstrom", a_bcc_angstrom, Range::positive, "angstrom",
+                 "bcc lattice constant a_BCC");
+        v.number("atomic_mass_g_mol", atomic_mass_g_mol, Range::positive, "g/mol",
+                 "atomic mass m of Fe");
+    }
+};
+
+/// [model]: CG level and geometry (SPEC §1, §2).
+struct ModelParams {
+    long n_l = 3000;  ///< bcc cells per CG particle edge
+    std::array<double, 3> slider_um{17.10, 17.10, 8.55};
+    std::array<double, 3> substrate_um{51.30, 17.10, 8.55};
+    double slider_x_offset_um = 0.0;
+    double gap_a_cg = 1.0;  ///< slider bottom layer height above substrate top layer, in a_CG
+    long fixed_substrate_layers = 2;
+    bool fixed_layers_evolve_state = true;
+
+    template <class Visitor>
+    void visit(Visitor& v) {
+        using config::Range;
+        v.integer("n_l", n_l, 1, "1", "CG level N_l: bcc cells per CG particle edge");
+        v.vector3("slider_um", slider_um, Range::positive, "um", "slider size x, y, z");
+        v.vector3("substrate_um", substrate_um, Range::positive, "um", "substrate size x, y, z");
+        v.number("slider_x_offset_um", slider_x_offset_um, Range::non_negative, "um",
+                 "slider start in x from the substrate's low-x end [choice]");
+        v.number("gap_a_cg", gap_a_cg, Range::positive, "a_CG",
+                 "distance of the slider's lowest layer above the substrate's highest layer");
+        v.integer("fixed_substrate_layers", fixed_substrate_layers, 0, "1",
+                  "lowest substrate layers whose position and velocity are held");
+        v.boolean("fixed_layers_evolve_state", fixed_layers_evolve_state,
+                  "fixed particles still evolve density, energy and stress [choice]");
+    }
+};
+
+}  // namespace tribosph::model

@@ -1,0 +1,80 @@
+#include "neighbors/verlet_list.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+namespace tribosph::neighbors {
+
+void VerletList::build(const particles::ParticleState& s, const particles::ParticleTags& tags,
+                       double kappa_h_max, double skin, bool cross_body) {
+    const std::size_t n = s.size();
+    const double radius = kappa_h_max + skin;
+    const double r2_list = radius * radius;
+    std::vector<std::uint32_t> all(n);
+    std::iota(all.begin(), all.end(), 0u);
+    grid_.build(s.x, s.y, s.z, all, radius);
+
+    auto visit = [&](std::size_t i, auto&& take) {
+        grid_.for_each_candidate(s.x[i], s.y[i], s.z[i], [&](std::uint32_t j) {
+            if (j == i || (!cross_body && tags.body[j] != tags.body[i])) return;
+            const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], dz = s.z[i] - s.z[j];
+            if (dx * dx + dy * dy + dz * dz < r2_list) take(j);
+        });
+    };
+    offsets_.assign(n + 1, 0);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+        std::size_t count = 0;
+        visit(i, [&](std::uint32_t) { ++count; });
+        offsets_[i + 1] = count;
+    }
+    for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+    indices_.resize(offsets_[n]);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+        std::size_t k = offsets_[i];
+        visit(i, [&](std::uint32_t j) { indices_[k++] = j; });
+        std::sort(indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
+                  indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]));
+    }
+    x_build_ = s.x;
+    y_build_ = s.y;
+    z_build_ = s.z;
+    kappa_h_max_build_ = kappa_h_max;
+    skin_ = skin;
+    cross_body_ = cross_body;
+    ++builds_;
+}
+
+bool VerletList::needs_rebuild(const particles::ParticleState& s, const particles::ParticleTags& tags,
+                               double kappa_h_max) const {
+    const std::size_t n = s.size();
+    if (x_build_.size() != n) return true;
+    // Mean displacement of each body since the build (zero shift if pairs cross bodies).
+    std::array<double, 3> shift[2] = {{0, 0, 0}, {0, 0, 0}};
+    if (!cross_body_) {
+        std::size_t count[2] = {0, 0};
+        for (std::size_t i = 0; i < n; ++i) {
+            const int b = static_cast<int>(tags.body[i]);
+            shift[b][0] += s.x[i] - x_build_[i];
+            shift[b][1] += s.y[i] - y_build_[i];
+            shift[b][2] += s.z[i] - z_build_[i];
+            ++count[b];
+        }
+        for (int b = 0; b < 2; ++b)
+            for (int k = 0; k < 3; ++k) shift[b][k] /= static_cast<double>(std::max<std::size_t>(count[b], 1));
+    }
+    double d2_max = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto& d = shift[static_cast<int>(tags.body[i])];
+        const double dx = s.x[i] - x_build_[i] - d[0];
+        const double dy = s.y[i] - y_build_[i] - d[1];
+        const double dz = s.z[i] - z_build_[i] - d[2];
+        d2_max = std::max(d2_max, dx * dx + dy * dy + dz * dz);
+    }
+    return 2.0 * std::sqrt(d2_max) + (kappa_h_max - kappa_h_max_build_) >= skin_;
+}
+
+}  // namespace tribosph::neighbors

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace tribosph::particles {
+
+/// Which solid a particle belongs to (SPEC §2: SPH sums stay within one body).
+enum class Body : std::uint8_t { substrate = 0, slider = 1 };
+
+/// The evolved fields, stored per field (structure of arrays). These are what the neighbour
+/// loops read and what a halo exchange or checkpoint must carry. Owner: integrate::Simulation.
+struct ParticleState {
+    std::vector<double> x, y, z;        ///< position [m]
+    std::vector<double> vx, vy, vz;     ///< velocity [m/s]
+    std::vector<double> rho;            ///< density [kg/m³], eq. (1)
+    std::vector<double> u;              ///< specific internal energy [J/kg], eq. (3)
+    std::vector<double> sxx, syy, szz;  ///< deviatoric stress S [Pa], eq. (7), symmetric
+    std::vector<double> sxy, sxz, syz;  ///< and traceless
+    double time = 0;                    ///< simulated time [s]
+
+    std::size_t size() const { return x.size(); }
+    void resize(std::size_t n);
+};
+
+/// Per-particle bookkeeping that does not change during a run (set by the model builder).
+struct ParticleTags {
+    std::vector<double> mass;       ///< [kg]
+    std::vector<double> x0, y0, z0; ///< initial position = spring anchor of eq. (11) at t = 0
+    std::vector<Body> body;
+    std::vector<std::int32_t> layer;  ///< lattice layer index k within its body
+    std::vector<std::uint8_t> fixed;  ///< 1: position and velocity held (substrate bottom)
+    std::vector<std::uint32_t> slider_bottom;  ///< indices of the slider's lowest layer (N_f)
+    std::vector<std::uint32_t> substrate_top;  ///< indices of the substrate's highest layer
+    std::vector<std::uint32_t> slider_top;     ///< indices of the slider's highest layer
+
+    bool is_slider(std::size_t i) const { return body[i] == Body::slider; }
+};
+
+/// Quantities derived from the state at each rate evaluation (never integrated).
+struct DerivedFields {
+    std::vector<double> h;  ///< smoothing length η (m/ρ)^{1/3}
+    std::vector<double> p;  ///< pressure (EOS)
+    std::vector<double> c;  ///< sound speed (EOS)
+    /// σ/ρ² = (−p δ + S)/ρ², the per-particle factor of eqs. (2)–(3)
+    std::vector<double> txx, tyy, tzz, txy, txz, tyz;
+
+    void resize(std::size_t n);
+};
+
+/// Time derivatives of the evolved fields and the per-particle external forces.
+struct Rates {
+    std::vector<double> drho, du;
+    std::vector<double> du_visc;       ///< artificial-viscosity part of du (energy budget)
+    std::vector<double> ax, ay, az;    ///< total acceleration (SPH + external / m)
+    std::vector<double> dsxx, dsyy, dszz, dsxy, dsxz, dsyz;
+    std::vector<double> fx_int, fy_int, fz_int;  ///< interface force of eq. (12) per particle
+
+    void resize(std::size_t n);
+};
+
+}  // namespace tribosph::particles
