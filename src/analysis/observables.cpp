@@ -24,7 +24,9 @@ Observables observe(const forces::ForceModel& m, const particles::ParticleState&
         if (!slider) continue;
         const auto f = forces::pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i],
                                                tags.z0[i], s.x[i], s.y[i], s.z[i]);
-        o.spring += 0.5 * (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]) / m.K;
+        const double dx = tags.x0[i] + drive_offset - s.x[i], dy = tags.y0[i] - s.y[i],
+                     dz = tags.z0[i] - s.z[i];
+        o.spring += 0.5 * m.K * (dx * dx + dy * dy + dz * dz);
         o.power_drive += m.velocity * f[0];
         if (forces::carries_load(m, tags, i)) o.power_load -= load_each * s.vz[i];
     }

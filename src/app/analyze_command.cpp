@@ -14,6 +14,9 @@ int analyze_command(const std::filesystem::path& dir) {
     if (!in)
         throw config::ConfigError(fmt::format("{}: cannot read (is {} a run directory?)",
                                               summary_file.string(), dir.string()));
+    if (!std::filesystem::is_regular_file(dir / "timeseries.csv"))
+        throw config::ConfigError(fmt::format("{}: missing (is {} a run directory?)",
+                                              (dir / "timeseries.csv").string(), dir.string()));
     nlohmann::json old;
     try {
         old = nlohmann::json::parse(in);

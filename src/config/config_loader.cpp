@@ -131,8 +131,8 @@ public:
         for (const auto& [k, node] : *table_) {
             const std::string name(k.str());
             if (std::find(known_.begin(), known_.end(), name) == known_.end())
-                throw ConfigError(fmt::format("{}: unknown key '{}.{}'; did you mean '{}.{}'?",
-                                              where(node), section_, name, section_,
+                throw ConfigError(fmt::format("{}: unknown key '{}.{}' = {}; did you mean '{}.{}'?",
+                                              where(node), section_, name, show(node), section_,
                                               nearest(name, known_)));
         }
     }
@@ -169,7 +169,8 @@ toml::table parse_toml(std::string_view text, const std::string& source) {
     }
 }
 
-void apply_override(toml::table& root, const std::string& assignment) {
+void apply_override(toml::table& root, const std::string& assignment,
+                    const std::vector<std::string>& sections) {
     const std::string source = "--set " + assignment;
     const auto eq = assignment.find('=');
     const std::string path = assignment.substr(0, eq);
@@ -178,6 +179,9 @@ void apply_override(toml::table& root, const std::string& assignment) {
         throw ConfigError(fmt::format("{}: expected section.key=value", source));
     const std::string section = path.substr(0, dot);
     const std::string key = path.substr(dot + 1);
+    if (std::find(sections.begin(), sections.end(), section) == sections.end())
+        throw ConfigError(fmt::format("{}: unknown section '{}'; did you mean '{}'?", source, section,
+                                      nearest(section, sections)));
     toml::table snippet = parse_toml("value = " + assignment.substr(eq + 1), source);
     if (!root.contains(section)) root.insert(section, toml::table{});
     toml::table* target = root.get(section)->as_table();
@@ -190,12 +194,12 @@ void apply_override(toml::table& root, const std::string& assignment) {
 Config parse_config(std::string_view toml_text, const std::string& source_name,
                     const std::vector<std::string>& overrides) {
     toml::table root = parse_toml(toml_text, source_name);
-    for (const auto& o : overrides) apply_override(root, o);
-
     Config config;
     std::vector<std::string> sections;
+    config.visit_sections([&](const char* name, auto&) { sections.emplace_back(name); });
+    for (const auto& o : overrides) apply_override(root, o, sections);
+
     config.visit_sections([&](const char* name, auto& params) {
-        sections.emplace_back(name);
         const toml::node* node = root.get(name);
         if (node && !node->is_table())
             throw ConfigError(fmt::format("{}: '{}' must be a table [{}]", where(*node), name, name));
@@ -210,9 +214,12 @@ Config parse_config(std::string_view toml_text, const std::string& source_name,
                                           name, nearest(name, sections)));
     }
     if (auto err = model::geometry_error(config.material, config.model)) {
-        const toml::node* n_l = root.at_path("model.n_l").node();
-        const std::string at = n_l ? where(*n_l) : source_name;
-        throw ConfigError(fmt::format("{}: model.n_l = {}: {}", at, config.model.n_l, *err));
+        // Point at the key named by the error, else at whichever geometry key the user set.
+        const toml::node* at = root.at_path(err->key).node();
+        for (const char* key : {"model.n_l", "model.slider_um", "model.substrate_um"})
+            if (!at) at = root.at_path(key).node();
+        const std::string location = at ? where(*at) : source_name;
+        throw ConfigError(fmt::format("{}: {}: {}", location, err->key, err->message));
     }
     return config;
 }

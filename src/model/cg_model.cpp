@@ -53,28 +53,32 @@ long nearest_valid_n_l(const MaterialParams& mat, const ModelParams& m) {
 
 }  // namespace
 
-std::optional<std::string> geometry_error(const MaterialParams& mat, const ModelParams& m) {
+std::optional<GeometryError> geometry_error(const MaterialParams& mat, const ModelParams& m) {
     const double a_bcc = mat.a_bcc_angstrom * 1e-10;
     for (const auto& d : dimensions(m)) {
         if (whole_cells(d.length_m, a_bcc) < 0)
-            return fmt::format("the {} {} size {} um is {} bcc cells, not a whole number", d.body,
-                               d.axis, d.length_m * 1e6, d.length_m / a_bcc);
+            return GeometryError{
+                fmt::format("model.{}_um", d.body),
+                fmt::format("the {} {} size {} um is {} bcc cells of {} angstrom, not a whole number",
+                            d.body, d.axis, d.length_m * 1e6, d.length_m / a_bcc,
+                            mat.a_bcc_angstrom)};
     }
     const double a = m.n_l * a_bcc;
     for (const auto& d : dimensions(m)) {
         if (whole_cells(d.length_m, a) < 0) {
             const long best = nearest_valid_n_l(mat, m);
-            return fmt::format(
-                "the {} {} size {} um is {:.6g} CG cells of a_CG = {:.6g} um, not a whole number; "
-                "nearest valid n_l = {}",
-                d.body, d.axis, d.length_m * 1e6, d.length_m / a, a * 1e6, best);
+            return GeometryError{
+                "model.n_l",
+                fmt::format("n_l = {} does not fit: the {} {} size {} um is {:.6g} CG cells of "
+                            "a_CG = {:.6g} um, not a whole number; nearest valid n_l = {}",
+                            m.n_l, d.body, d.axis, d.length_m * 1e6, d.length_m / a, a * 1e6, best)};
         }
     }
     return std::nullopt;
 }
 
 CgModel build_cg_model(const MaterialParams& mat, const ModelParams& m, const sph::SphParams& sph) {
-    if (auto err = geometry_error(mat, m)) throw config::ConfigError("model.n_l: " + *err);
+    if (auto err = geometry_error(mat, m)) throw config::ConfigError(err->key + ": " + err->message);
     CgModel cg;
     cg.n_l = m.n_l;
     cg.a_bcc_m = mat.a_bcc_angstrom * 1e-10;

@@ -38,7 +38,13 @@ struct CgModel {
 CgModel build_cg_model(const MaterialParams& material, const ModelParams& model,
                        const sph::SphParams& sph);
 
-/// Nullopt if the geometry is a whole number of CG cells at model.n_l, else the reason.
-std::optional<std::string> geometry_error(const MaterialParams& material, const ModelParams& model);
+/// Why a geometry does not fit: the configuration key at fault and the explanation.
+struct GeometryError {
+    std::string key;
+    std::string message;
+};
+
+/// Nullopt if every body dimension is a whole number of bcc cells and of CG cells at model.n_l.
+std::optional<GeometryError> geometry_error(const MaterialParams& material, const ModelParams& model);
 
 }  // namespace tribosph::model

@@ -1,0 +1,268 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "analysis/friction_analysis.hpp"
+
+namespace tribosph::analysis {
+namespace {
+
+constexpr double kACg = 1e-6;            // a_CG [m]
+constexpr double kDx = kACg / 100.0;     // sliding per output row [m]
+constexpr double kFNor = 1e-6;           // normal force [N]
+constexpr double kV = 100.0;             // drive velocity [m/s]
+constexpr std::size_t kPerPeriod = 100;  // rows per a_CG
+
+/// Stick-slip tooth at row phase j/100: a slow rise from 1e-7 N to 3e-7 N over 90 rows and a
+/// sudden drop over 10; the maximum is at j = 90.
+double tooth_N(std::size_t j) {
+    const double p = static_cast<double>(j % kPerPeriod) / kPerPeriod;
+    return 1e-7 * (p < 0.9 ? 1.0 + 2.0 * p / 0.9 : 3.0 - 2.0 * (p - 0.9) / 0.1);
+}
+
+/// `rows` rows of a stick-slip series with period a_CG: F_fri a saw tooth, F_nor constant, the
+/// bottom layer nearly at rest while sticking (10 m/s) and fast while slipping (900 m/s).
+FrictionSeries stick_slip_series(std::size_t rows) {
+    FrictionSeries s;
+    for (std::size_t i = 0; i < rows; ++i) {
+        s.sliding_m.push_back(static_cast<double>(i) * kDx);
+        s.F_fri_N.push_back(tooth_N(i));
+        s.F_nor_N.push_back(kFNor);
+        s.cof.push_back(s.F_fri_N.back() / kFNor);
+        s.bottom_vx_m_s.push_back(i % kPerPeriod < 90 ? 10.0 : 900.0);
+    }
+    return s;
+}
+
+AnalysisParams params() {
+    return AnalysisParams{.a_cg_m = kACg};
+}
+
+double mean_of(const std::vector<double>& x, std::size_t begin, std::size_t end) {
+    double sum = 0.0;
+    for (std::size_t i = begin; i < end; ++i) sum += x[i];
+    return sum / static_cast<double>(end - begin);
+}
+
+TEST(FrictionAnalysis, StickSlipSawToothOfPeriodACg) {
+    // 10.5 a_CG of sliding: window from row 100, 9 whole periods fit in its 9.5 a_CG.
+    const FrictionSeries s = stick_slip_series(1051);
+    const FrictionSummary r = analyze_friction(s, {}, params(), kV);
+
+    EXPECT_EQ(r.n_peaks, 9u);  // rows 190, 290, …, 990
+    EXPECT_NEAR(r.stick_slip_period_m, kACg, 1e-9 * kACg);
+    EXPECT_NEAR(r.stick_slip_period_spread_m, 0.0, 1e-9 * kACg);
+    EXPECT_NEAR(r.period_over_a_cg, 1.0, 1e-9);
+    EXPECT_NEAR(r.autocorr_period_m, kACg, 1e-3 * kACg);
+
+    EXPECT_NEAR(r.window_start_m, kACg, 1e-12 * kACg);
+    EXPECT_NEAR(r.window_end_m, 10.0 * kACg, 1e-9 * kACg);
+    EXPECT_EQ(r.window_samples, 900u);  // rows [100, 1000)
+
+    const double tooth_mean = mean_of(s.F_fri_N, 0, kPerPeriod);
+    EXPECT_NEAR(r.mean_F_fri_N, tooth_mean, 1e-12 * tooth_mean);
+    EXPECT_NEAR(r.mean_F_nor_N, kFNor, 1e-12 * kFNor);
+    EXPECT_NEAR(r.mean_cof, tooth_mean / kFNor, 1e-12);
+    EXPECT_NEAR(r.ratio_of_means_cof, tooth_mean / kFNor, 1e-12);
+    EXPECT_NEAR(r.mean_abs_cof, tooth_mean / kFNor, 1e-12);
+    EXPECT_NEAR(r.cof_amplitude, 0.1, 1e-12);
+    EXPECT_NEAR(r.F_fri_amplitude_N, 1e-7, 1e-19);
+
+    EXPECT_DOUBLE_EQ(r.bottom_vx_min_m_s, 10.0);
+    EXPECT_DOUBLE_EQ(r.bottom_vx_max_m_s, 900.0);
+    EXPECT_TRUE(r.stick_slip);
+}
+
+TEST(FrictionAnalysis, NoisyStickSlip) {
+    FrictionSeries s = stick_slip_series(1051);
+    std::mt19937 rng(2024);
+    std::normal_distribution<double> noise(0.0, 1e-8);  // 5 % of the 2e-7 N peak-to-peak range
+    for (double& f : s.F_fri_N) f += noise(rng);
+    const FrictionSummary r = analyze_friction(s, {}, params(), kV);
+    EXPECT_EQ(r.n_peaks, 9u);
+    EXPECT_NEAR(r.period_over_a_cg, 1.0, 0.03);
+    EXPECT_NEAR(r.autocorr_period_m / kACg, 1.0, 0.02);
+    EXPECT_NEAR(r.window_end_m - r.window_start_m, 9.0 * r.stick_slip_period_m, 1e-9 * kACg);
+    EXPECT_TRUE(r.stick_slip);
+}
+
+TEST(FrictionAnalysis, WindowCutToWholePeriodsRemovesPartialPeriodBias) {
+    const FrictionSeries s = stick_slip_series(1051);
+    const FrictionSummary r = analyze_friction(s, {}, params(), kV);
+    // The uncut window (rows 100…1050) ends on half a rising tooth and has a lower mean.
+    const double uncut = mean_of(s.F_fri_N, 100, 1051);
+    const double whole = mean_of(s.F_fri_N, 0, kPerPeriod);
+    ASSERT_GT(std::abs(uncut - whole), 1e-2 * whole);
+    EXPECT_NEAR(r.mean_F_fri_N, whole, 1e-12 * whole);
+}
+
+TEST(FrictionAnalysis, SmoothModulationIsNotStickSlip) {
+    FrictionSeries s;
+    for (std::size_t i = 0; i < 1001; ++i) {
+        const double phase = 2.0 * std::numbers::pi * static_cast<double>(i) / kPerPeriod;
+        s.sliding_m.push_back(static_cast<double>(i) * kDx);
+        s.F_fri_N.push_back(3e-7 + 1e-8 * std::sin(phase));
+        s.F_nor_N.push_back(kFNor);
+        s.cof.push_back(s.F_fri_N.back() / kFNor);
+        s.bottom_vx_m_s.push_back(kV * (1.0 + 0.01 * std::sin(phase)));
+    }
+    const FrictionSummary r = analyze_friction(s, {}, params(), kV);
+    EXPECT_EQ(r.n_peaks, 9u);
+    EXPECT_NEAR(r.stick_slip_period_m, kACg, 1e-3 * kACg);
+    EXPECT_NEAR(r.bottom_vx_min_m_s, 0.99 * kV, 1e-3 * kV);
+    EXPECT_FALSE(r.stick_slip);
+    EXPECT_NEAR(r.mean_cof, 0.3, 1e-4);
+    EXPECT_NEAR(r.cof_amplitude, 0.01, 1e-4);
+}
+
+TEST(FrictionAnalysis, IrregularLastRowIsHarmless) {
+    FrictionSeries s = stick_slip_series(1051);
+    const FrictionSummary regular = analyze_friction(s, {}, params(), kV);
+    // A final short step (the run ended between output steps).
+    s.sliding_m.push_back(s.sliding_m.back() + 0.3 * kDx);
+    for (auto* c : {&s.F_fri_N, &s.F_nor_N, &s.cof, &s.bottom_vx_m_s}) c->push_back(c->back());
+    const FrictionSummary r = analyze_friction(s, {}, params(), kV);
+    EXPECT_NEAR(r.autocorr_period_m, regular.autocorr_period_m, 1e-6 * kACg);
+    EXPECT_NEAR(r.stick_slip_period_m, kACg, 1e-9 * kACg);
+    EXPECT_EQ(r.window_samples, 900u);
+}
+
+TEST(FrictionAnalysis, ConstantSignalHasNoPeriod) {
+    FrictionSeries s = stick_slip_series(1001);
+    std::fill(s.F_fri_N.begin(), s.F_fri_N.end(), 3e-7);
+    std::fill(s.cof.begin(), s.cof.end(), 0.3);
+    const FrictionSummary r = analyze_friction(s, {}, params(), kV);
+    EXPECT_EQ(r.n_peaks, 0u);
+    EXPECT_TRUE(std::isnan(r.stick_slip_period_m));
+    EXPECT_TRUE(std::isnan(r.stick_slip_period_spread_m));
+    EXPECT_TRUE(std::isnan(r.period_over_a_cg));
+    EXPECT_TRUE(std::isnan(r.autocorr_period_m));
+    EXPECT_FALSE(r.stick_slip);         // the velocity drops, but there is no periodic friction
+    EXPECT_EQ(r.window_samples, 901u);  // uncut: rows 100 … 1000
+    EXPECT_NEAR(r.window_end_m, 10.0 * kACg, 1e-12 * kACg);
+    EXPECT_NEAR(r.mean_cof, 0.3, 1e-12);
+    EXPECT_DOUBLE_EQ(r.cof_amplitude, 0.0);
+}
+
+TEST(FrictionAnalysis, EmptyAndShortSeriesGiveNaN) {
+    const FrictionSummary empty = analyze_friction({}, {}, params(), kV);
+    EXPECT_EQ(empty.window_samples, 0u);
+    EXPECT_EQ(empty.n_peaks, 0u);
+    EXPECT_TRUE(std::isnan(empty.mean_cof));
+    EXPECT_TRUE(std::isnan(empty.window_end_m));
+    EXPECT_TRUE(std::isnan(empty.stick_slip_period_m));
+    EXPECT_TRUE(std::isnan(empty.energy_balance_error));
+    EXPECT_FALSE(empty.stick_slip);
+
+    // Half an a_CG of sliding ends before the default window starts.
+    const FrictionSummary short_run = analyze_friction(stick_slip_series(50), {}, params(), kV);
+    EXPECT_EQ(short_run.window_samples, 0u);
+    EXPECT_DOUBLE_EQ(short_run.window_start_m, kACg);
+    EXPECT_TRUE(std::isnan(short_run.mean_F_fri_N));
+    EXPECT_TRUE(std::isnan(short_run.bottom_vx_min_m_s));
+}
+
+TEST(FrictionAnalysis, ExplicitStartAndMissingOrZeroColumns) {
+    FrictionSeries s = stick_slip_series(1051);
+    s.F_nor_N.clear();  // missing column
+    const FrictionSummary r =
+        analyze_friction(s, {}, AnalysisParams{.a_cg_m = kACg, .steady_start_m = 2.5 * kACg}, kV);
+    EXPECT_NEAR(r.window_start_m, 2.5 * kACg, 1e-12 * kACg);
+    EXPECT_EQ(r.window_samples, 800u);  // 8 whole periods from row 250
+    EXPECT_TRUE(std::isnan(r.mean_F_nor_N));
+    EXPECT_TRUE(std::isnan(r.ratio_of_means_cof));
+    EXPECT_FALSE(std::isnan(r.mean_cof));
+
+    s.F_nor_N.assign(s.sliding_m.size(), 0.0);  // zero normal force: no ratio, no crash
+    EXPECT_TRUE(std::isnan(analyze_friction(s, {}, params(), kV).ratio_of_means_cof));
+}
+
+/// Cumulative energies over `rows` rows that balance exactly between first and last row
+/// (with wiggles in between that must not matter).
+EnergySeries balanced_energy(std::size_t rows) {
+    EnergySeries e;
+    for (std::size_t i = 0; i < rows; ++i) {
+        const double t = static_cast<double>(i) / static_cast<double>(rows - 1);
+        const double wiggle = 0.1 * std::sin(10.0 * std::numbers::pi * t);  // 0 at both ends
+        e.kinetic_J.push_back(1.0 + 0.5 * t + wiggle);
+        e.internal_J.push_back(0.3 * t);
+        e.spring_J.push_back(2.0 + 0.6 * t - wiggle);
+        e.work_drive_J.push_back(0.25 + 2.0 * t);
+        e.work_dissipation_J.push_back(-0.5 * t);
+        e.work_load_J.push_back(0.1 * t);
+        e.work_interface_J.push_back(-0.2 * t);
+        e.heat_viscosity_J.push_back(0.05 * t);
+    }
+    return e;  // ΔE = 0.5 + 0.3 + 0.6 = 1.4 = 2.0 − 0.5 + 0.1 − 0.2 = W
+}
+
+TEST(FrictionAnalysis, EnergyBalanceOnSyntheticColumns) {
+    const FrictionSeries s = stick_slip_series(200);
+    EnergySeries e = balanced_energy(200);
+    FrictionSummary r = analyze_friction(s, e, params(), kV);
+    EXPECT_NEAR(r.delta_kinetic_J, 0.5, 1e-12);
+    EXPECT_NEAR(r.delta_internal_J, 0.3, 1e-12);
+    EXPECT_NEAR(r.delta_spring_J, 0.6, 1e-12);
+    EXPECT_NEAR(r.work_drive_J, 2.0, 1e-12);
+    EXPECT_NEAR(r.work_dissipation_J, -0.5, 1e-12);
+    EXPECT_NEAR(r.work_load_J, 0.1, 1e-12);
+    EXPECT_NEAR(r.work_interface_J, -0.2, 1e-12);
+    EXPECT_NEAR(r.heat_viscosity_J, 0.05, 1e-12);
+    EXPECT_LT(r.energy_balance_error, 1e-12);
+
+    // 0.02 J unaccounted for, relative to the largest term (W_drive = 2 J): error 0.01.
+    e.internal_J.back() += 0.02;
+    r = analyze_friction(s, e, params(), kV);
+    EXPECT_NEAR(r.energy_balance_error, 0.01, 1e-12);
+
+    // Heating is reported but not in the balance.
+    e.internal_J.back() -= 0.02;
+    e.heat_viscosity_J.back() += 1.0;
+    EXPECT_LT(analyze_friction(s, e, params(), kV).energy_balance_error, 1e-12);
+
+    // A missing term leaves the balance undefined; all-zero terms balance with error 0.
+    e.work_load_J.clear();
+    EXPECT_TRUE(std::isnan(analyze_friction(s, e, params(), kV).energy_balance_error));
+    EnergySeries zero;
+    for (auto* c : {&zero.kinetic_J, &zero.internal_J, &zero.spring_J, &zero.work_drive_J,
+                    &zero.work_dissipation_J, &zero.work_load_J, &zero.work_interface_J}) {
+        c->assign(3, 0.0);
+    }
+    EXPECT_DOUBLE_EQ(analyze_friction(s, zero, params(), kV).energy_balance_error, 0.0);
+}
+
+TEST(FrictionAnalysis, JsonHasExactlyTheSummaryFieldsWithNullForNaN) {
+    const FrictionSummary r = analyze_friction(stick_slip_series(1051), {}, params(), kV);
+    const nlohmann::json j = to_json(r);
+    const std::set<std::string> expected{
+        "window_start_m",    "window_end_m",        "window_samples",
+        "mean_cof",          "ratio_of_means_cof",  "mean_abs_cof",
+        "mean_F_fri_N",      "mean_F_nor_N",        "cof_amplitude",
+        "F_fri_amplitude_N", "stick_slip_period_m", "stick_slip_period_spread_m",
+        "n_peaks",           "autocorr_period_m",   "period_over_a_cg",
+        "bottom_vx_min_m_s", "bottom_vx_max_m_s",   "stick_slip",
+        "delta_kinetic_J",   "delta_internal_J",    "delta_spring_J",
+        "work_drive_J",      "work_dissipation_J",  "work_load_J",
+        "work_interface_J",  "heat_viscosity_J",    "energy_balance_error"};
+    ASSERT_TRUE(j.is_object());
+    std::set<std::string> keys;
+    for (const auto& [key, value] : j.items()) keys.insert(key);
+    EXPECT_EQ(keys, expected);
+
+    EXPECT_EQ(j["window_samples"].get<std::size_t>(), 900u);
+    EXPECT_EQ(j["n_peaks"].get<std::size_t>(), 9u);
+    EXPECT_TRUE(j["stick_slip"].get<bool>());
+    EXPECT_DOUBLE_EQ(j["mean_cof"].get<double>(), r.mean_cof);
+    EXPECT_TRUE(j["energy_balance_error"].is_null());  // no energy series given: NaN
+    EXPECT_TRUE(j["delta_kinetic_J"].is_null());
+    EXPECT_EQ(nlohmann::json::parse(j.dump()), j);  // valid JSON text
+}
+
+}  // namespace
+}  // namespace tribosph::analysis

@@ -1,0 +1,149 @@
+// Total energy and momentum conservation of the SPH solid under the kick–drift–kick leapfrog
+// (SPEC §3 eq. 3, §5) with every external and interface force switched off.
+#include <gtest/gtest.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "config/config.hpp"
+#include "integrate/simulation.hpp"
+
+namespace config = tribosph::config;
+namespace integrate = tribosph::integrate;
+namespace particles = tribosph::particles;
+
+/// These systems have 192 particles: run them on one OpenMP thread (restored afterwards).
+/// With 2 threads on a machine whose 2 cores are busy, the many tiny parallel regions per step
+/// made a 600-step run take 35 s instead of 0.2 s.
+struct SingleThread {
+#ifdef _OPENMP
+    int saved = omp_get_max_threads();
+    SingleThread() { omp_set_num_threads(1); }
+    ~SingleThread() { omp_set_num_threads(saved); }
+#endif
+};
+
+/// N_l = 3000 (a_CG = 0.855 µm): a 4×4×4 slider on an 8×4×4 substrate, no drive, no
+/// dissipation, no interface springs, no load, nothing fixed, slider at rest, u0 = 2e4 J/kg so
+/// that the ideal-gas pressure p = 0.4 ρ0 u0 = 6.3e7 Pa is non-zero (with 1e5 J/kg the free
+/// blocks expand past the density bound ρ0/2 of check_stability within 200 steps).
+static config::Config isolated_config(double courant) {
+    config::Config c;
+    c.model.n_l = 3000;
+    c.model.slider_um = {3.42, 3.42, 3.42};
+    c.model.substrate_um = {6.84, 3.42, 3.42};
+    c.model.fixed_substrate_layers = 0;
+    c.drive.K_N_m = 0.0;
+    c.drive.gamma_dis_per_s = 0.0;
+    c.drive.slider_initial_velocity = "rest";
+    c.interface.kx_over_K = 0.0;
+    c.load.normal_load_uN = 0.0;
+    c.sph.u0_J_kg = 2e4;
+    c.run.courant = courant;  // dt_ps = "auto": dt = C min h / c_max
+    return c;
+}
+
+struct Totals {
+    double kinetic = 0, internal = 0;
+    std::array<double, 3> momentum{};
+    double momentum_scale = 0;  ///< Σ m |v|
+    double total() const { return kinetic + internal; }
+};
+
+static Totals totals(const integrate::Simulation& sim) {
+    const auto& s = sim.state();
+    const auto& m = sim.tags().mass;
+    Totals t;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
+        t.kinetic += 0.5 * m[i] * v2;
+        t.internal += m[i] * s.u[i];
+        t.momentum[0] += m[i] * s.vx[i];
+        t.momentum[1] += m[i] * s.vy[i];
+        t.momentum[2] += m[i] * s.vz[i];
+        t.momentum_scale += m[i] * std::sqrt(v2);
+    }
+    return t;
+}
+
+TEST(EnergyConservation, IsolatedBodiesConserveTotalEnergyAndMomentum) {
+    const SingleThread one_thread;
+    // Courant number 0.025 on c_max = c_shear: the leapfrog's energy error over this run is
+    // 2e-5 KE_max here; at C = 0.05 it is 1.5e-4 to 2.2e-4 (second order, see below).
+    integrate::Simulation sim(isolated_config(0.025));
+    ASSERT_EQ(sim.state().size(), 64u + 128u);
+    EXPECT_NEAR(sim.courant(), 0.025, 1e-9);
+
+    // Random velocity perturbations of ±20 m/s per component.
+    particles::ParticleState start = sim.state();
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> U(-20.0, 20.0);
+    for (std::size_t i = 0; i < start.size(); ++i) {
+        start.vx[i] = U(rng);
+        start.vy[i] = U(rng);
+        start.vz[i] = U(rng);
+    }
+    sim.restore(start, 0);
+
+    const Totals t0 = totals(sim);
+    const int steps = 600;
+    double ke_max = t0.kinetic, worst_energy = 0, worst_momentum = 0, visc_heat = 0;
+    for (int n = 0; n < steps; ++n) {
+        sim.step();
+        ASSERT_FALSE(sim.check_stability().has_value()) << *sim.check_stability();
+        const Totals t = totals(sim);
+        ke_max = std::max(ke_max, t.kinetic);
+        worst_energy = std::max(worst_energy, std::abs(t.total() - t0.total()));
+        for (int k = 0; k < 3; ++k)
+            worst_momentum = std::max(worst_momentum, std::abs(t.momentum[k] - t0.momentum[k]));
+        visc_heat += sim.observe().power_viscosity * sim.dt();
+    }
+    const Totals t1 = totals(sim);
+    std::printf("[ energy ] %d steps, dt = %.4g s (C = %.3f): KE %.4e -> %.4e J (max %.4e), "
+                "U %.6e -> %.6e J, AV heat %.3e J\n",
+                steps, sim.dt(), sim.courant(), t0.kinetic, t1.kinetic, ke_max, t0.internal,
+                t1.internal, visc_heat);
+    std::printf("[ energy ] max |E - E0| / KE_max = %.3e, max |P - P0| / sum m|v| = %.3e, "
+                "neighbour rebuilds %zu\n",
+                worst_energy / ke_max, worst_momentum / t0.momentum_scale, sim.neighbour_rebuilds());
+    // The solid does something: internal energy is exchanged with kinetic energy.
+    EXPECT_GT(std::abs(t1.kinetic - t0.kinetic), 0.05 * t0.kinetic);
+    EXPECT_LT(worst_energy, 1e-4 * ke_max);
+    EXPECT_LT(worst_momentum, 1e-12 * t0.momentum_scale);
+}
+
+TEST(EnergyConservation, EnergyErrorShrinksWithTheTimeStep) {
+    const SingleThread one_thread;
+    // Leapfrog is second order: halving dt cuts the energy error over the same time ~4×
+    // (measured ratios 9.4, 7.2, 6.3, 4.7 for C = 0.2 → 0.1 → 0.05 → 0.025 → 0.0125; a
+    // first-order slip somewhere in the step would give 2).
+    auto run = [](double courant, int steps) {
+        integrate::Simulation sim(isolated_config(courant));
+        particles::ParticleState start = sim.state();
+        std::mt19937_64 rng(9);
+        std::uniform_real_distribution<double> U(-20.0, 20.0);
+        for (std::size_t i = 0; i < start.size(); ++i) start.vx[i] = U(rng), start.vz[i] = U(rng);
+        sim.restore(start, 0);
+        const double e0 = totals(sim).total();
+        double ke_max = totals(sim).kinetic, worst = 0;
+        for (int n = 0; n < steps; ++n) {
+            sim.step();
+            const Totals t = totals(sim);
+            ke_max = std::max(ke_max, t.kinetic);
+            worst = std::max(worst, std::abs(t.total() - e0));
+        }
+        return worst / ke_max;
+    };
+    const double coarse = run(0.05, 300), fine = run(0.025, 600);
+    std::printf("[ energy ] relative energy error: C = 0.05: %.3e, C = 0.025: %.3e (ratio %.2f)\n",
+                coarse, fine, coarse / fine);
+    EXPECT_GT(coarse / fine, 3.0);
+    EXPECT_LT(fine, 1e-4);
+}
