@@ -1,4 +1,5 @@
 #include "forces/external_forces.hpp"
+#include "particles/parallel_threshold.hpp"
 
 #include <algorithm>
 
@@ -16,7 +17,7 @@ void add_external_accelerations(const ForceModel& m, const particles::ParticleSt
     const std::size_t n_loaded = loaded_particle_count(m, tags);
     const double load_each = n_loaded > 0 ? m.load / static_cast<double>(n_loaded) : 0.0;
     const double drive_offset = m.velocity * s.time;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         if (tags.fixed[i]) {
             r.ax[i] = r.ay[i] = r.az[i] = 0.0;

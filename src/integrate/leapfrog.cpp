@@ -1,11 +1,12 @@
 #include "integrate/leapfrog.hpp"
+#include "particles/parallel_threshold.hpp"
 
 namespace tribosph::integrate {
 
 void kick(particles::ParticleState& s, const particles::Rates& r, const particles::ParticleTags& tags,
           double tau, bool evolve_fixed) {
     const std::size_t n = s.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         const bool fixed = tags.fixed[i] != 0;
         if (!fixed) {
@@ -27,7 +28,7 @@ void kick(particles::ParticleState& s, const particles::Rates& r, const particle
 
 void drift(particles::ParticleState& s, const particles::ParticleTags& tags, double tau) {
     const std::size_t n = s.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         if (tags.fixed[i]) continue;
         s.x[i] += tau * s.vx[i];
@@ -45,7 +46,7 @@ void copy_kicked_fields(const particles::ParticleState& from, particles::Particl
 
 void project_traceless(particles::ParticleState& s) {
     const std::size_t n = s.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         const double third = (s.sxx[i] + s.syy[i] + s.szz[i]) / 3.0;
         s.sxx[i] -= third;

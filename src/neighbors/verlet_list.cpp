@@ -1,4 +1,5 @@
 #include "neighbors/verlet_list.hpp"
+#include "particles/parallel_threshold.hpp"
 
 #include <algorithm>
 #include <array>
@@ -24,7 +25,7 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
         });
     };
     offsets_.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         std::size_t count = 0;
         visit(i, [&](std::uint32_t) { ++count; });
@@ -32,7 +33,7 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
     }
     for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
     indices_.resize(offsets_[n]);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         std::size_t k = offsets_[i];
         visit(i, [&](std::uint32_t j) { indices_[k++] = j; });

@@ -8,7 +8,7 @@ void ParticleState::resize(std::size_t n) {
 }
 
 void DerivedFields::resize(std::size_t n) {
-    for (auto* f : {&h, &p, &c, &txx, &tyy, &tzz, &txy, &txz, &tyz}) f->assign(n, 0.0);
+    for (auto* f : {&h, &p, &c, &vol, &txx, &tyy, &tzz, &txy, &txz, &tyz}) f->assign(n, 0.0);
 }
 
 void Rates::resize(std::size_t n) {

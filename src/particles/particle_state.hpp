@@ -43,6 +43,7 @@ struct DerivedFields {
     std::vector<double> h;  ///< smoothing length η (m/ρ)^{1/3}
     std::vector<double> p;  ///< pressure (EOS)
     std::vector<double> c;  ///< sound speed (EOS)
+    std::vector<double> vol;  ///< particle volume m/ρ (eqs. 8–9)
     /// σ/ρ² = (−p δ + S)/ρ², the per-particle factor of eqs. (2)–(3)
     std::vector<double> txx, tyy, tzz, txy, txz, tyz;
 

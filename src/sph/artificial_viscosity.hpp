@@ -5,15 +5,16 @@ namespace tribosph::sph {
 /// Monaghan artificial viscosity, paper eq. (5):
 ///   Π_ij = (−A c̄_ij μ_ij + B μ_ij²) / ρ̄_ij  for v_ij·r_ij ≤ 0, else 0,
 ///   μ_ij = h_ij v_ij·r_ij / (r² + ε h_ij²),  c̄ = (c_i + c_j)/2,  ρ̄ = (ρ_i + ρ_j)/2.
-/// `vr` = v_ij·r_ij, `r2` = r², `h` = h_ij. Symmetric in i, j; Π ≥ 0.
+/// `vr` = v_ij·r_ij, `r2` = r², `h` = h_ij. Symmetric in i, j; Π ≥ 0. Branch-free, so that it
+/// vectorises inside the pair loop.
 struct ArtificialViscosity {
     double A, B, eps;
 
     double operator()(double vr, double r2, double h, double c_i, double c_j, double rho_i,
                       double rho_j) const {
-        if (vr >= 0.0) return 0.0;
         const double mu = h * vr / (r2 + eps * h * h);
-        return (-A * 0.5 * (c_i + c_j) * mu + B * mu * mu) / (0.5 * (rho_i + rho_j));
+        const double pi = (-A * 0.5 * (c_i + c_j) * mu + B * mu * mu) / (0.5 * (rho_i + rho_j));
+        return vr < 0.0 ? pi : 0.0;
     }
 };
 

@@ -3,18 +3,21 @@
 #include <cmath>
 #include <numbers>
 
+#include "sph/fast_exp.hpp"
+
 namespace tribosph::sph {
 
 /// Super-Gaussian kernel, paper eq. (4) with q = r/h (SPEC §3):
 ///   W(r, h) = (5/2 − q²) exp(−q²) / (π^{3/2} h³),
-/// whose integral over all space is exactly 1. Truncated by the caller at r = κ h.
+/// whose integral over all space is exactly 1. Truncated by the caller at r = κ h. The
+/// exponential is `fast_exp_nonpositive` (within 4e-16 of std::exp, and vectorisable).
 struct SuperGaussianKernel {
     static constexpr double norm =  // π^{-3/2}
         std::numbers::inv_sqrtpi * std::numbers::inv_sqrtpi * std::numbers::inv_sqrtpi;
 
     static double value(double r, double h) {
         const double q2 = (r * r) / (h * h);
-        return norm * (2.5 - q2) * std::exp(-q2) / (h * h * h);
+        return norm * (2.5 - q2) * fast_exp_nonpositive(-q2) / (h * h * h);
     }
 
     /// dW/dr = −q (7 − 2q²) exp(−q²) / (π^{3/2} h⁴); ∇_i W_ij = (dW/dr) r_ij / r.
@@ -22,7 +25,7 @@ struct SuperGaussianKernel {
         const double inv_h = 1.0 / h;
         const double q = r * inv_h;
         const double q2 = q * q;
-        return -norm * q * (7.0 - 2.0 * q2) * std::exp(-q2) * inv_h * inv_h * inv_h * inv_h;
+        return -norm * q * (7.0 - 2.0 * q2) * fast_exp_nonpositive(-q2) * inv_h * inv_h * inv_h * inv_h;
     }
 
     /// dW/dr / r, the factor that multiplies r_ij in ∇_i W_ij (finite at r → 0).
@@ -30,7 +33,7 @@ struct SuperGaussianKernel {
         const double inv_h = 1.0 / h;
         const double inv_h2 = inv_h * inv_h;
         const double q2 = r2 * inv_h2;
-        return -norm * (7.0 - 2.0 * q2) * std::exp(-q2) * inv_h2 * inv_h2 * inv_h;
+        return -norm * (7.0 - 2.0 * q2) * fast_exp_nonpositive(-q2) * inv_h2 * inv_h2 * inv_h;
     }
 };
 

@@ -25,8 +25,12 @@ namespace particles = tribosph::particles;
 struct SingleThread {
 #ifdef _OPENMP
     int saved = omp_get_max_threads();
-    SingleThread() { omp_set_num_threads(1); }
-    ~SingleThread() { omp_set_num_threads(saved); }
+    SingleThread() {
+        omp_set_num_threads(1);
+    }
+    ~SingleThread() {
+        omp_set_num_threads(saved);
+    }
 #endif
 };
 
@@ -106,13 +110,15 @@ TEST(EnergyConservation, IsolatedBodiesConserveTotalEnergyAndMomentum) {
         visc_heat += sim.observe().power_viscosity * sim.dt();
     }
     const Totals t1 = totals(sim);
-    std::printf("[ energy ] %d steps, dt = %.4g s (C = %.3f): KE %.4e -> %.4e J (max %.4e), "
-                "U %.6e -> %.6e J, AV heat %.3e J\n",
-                steps, sim.dt(), sim.courant(), t0.kinetic, t1.kinetic, ke_max, t0.internal,
-                t1.internal, visc_heat);
-    std::printf("[ energy ] max |E - E0| / KE_max = %.3e, max |P - P0| / sum m|v| = %.3e, "
-                "neighbour rebuilds %zu\n",
-                worst_energy / ke_max, worst_momentum / t0.momentum_scale, sim.neighbour_rebuilds());
+    std::printf(
+        "[ energy ] %d steps, dt = %.4g s (C = %.3f): KE %.4e -> %.4e J (max %.4e), "
+        "U %.6e -> %.6e J, AV heat %.3e J\n",
+        steps, sim.dt(), sim.courant(), t0.kinetic, t1.kinetic, ke_max, t0.internal, t1.internal,
+        visc_heat);
+    std::printf(
+        "[ energy ] max |E - E0| / KE_max = %.3e, max |P - P0| / sum m|v| = %.3e, "
+        "neighbour rebuilds %zu\n",
+        worst_energy / ke_max, worst_momentum / t0.momentum_scale, sim.neighbour_rebuilds());
     // The solid does something: internal energy is exchanged with kinetic energy.
     EXPECT_GT(std::abs(t1.kinetic - t0.kinetic), 0.05 * t0.kinetic);
     EXPECT_LT(worst_energy, 1e-4 * ke_max);

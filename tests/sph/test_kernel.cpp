@@ -34,15 +34,17 @@ static double gauss_legendre(const std::function<double(double)>& f, double a, d
 /// ∫_{|r|<κh} W d³r in closed form: 4/√π ∫_0^κ q²(5/2 − q²) e^{−q²} dq
 /// = erf(κ) + (2/√π) κ (κ² − 1) e^{−κ²}  (integration by parts, independent of any quadrature).
 static double truncated_integral_closed_form(double kappa) {
-    return std::erf(kappa) +
-           2.0 * std::numbers::inv_sqrtpi * kappa * (kappa * kappa - 1.0) * std::exp(-kappa * kappa);
+    return std::erf(kappa) + 2.0 * std::numbers::inv_sqrtpi * kappa * (kappa * kappa - 1.0) *
+                                 std::exp(-kappa * kappa);
 }
 
 /// The same integral by quadrature of the dimensionless integrand.
 static double truncated_integral_quadrature(double kappa) {
     const double pi32 = std::pow(std::numbers::pi, 1.5);
     return gauss_legendre(
-        [&](double q) { return 4.0 * std::numbers::pi * q * q * (2.5 - q * q) * std::exp(-q * q) / pi32; },
+        [&](double q) {
+            return 4.0 * std::numbers::pi * q * q * (2.5 - q * q) * std::exp(-q * q) / pi32;
+        },
         0.0, kappa);
 }
 
@@ -51,7 +53,9 @@ TEST(SuperGaussianKernel, SphereIntegralEqualsAnalyticTruncatedValue) {
         for (const double kappa : {1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0}) {
             // 3D integral of the code's W over the sphere r < κh: 4π ∫ r² W(r, h) dr.
             const double integral_3d = gauss_legendre(
-                [&](double r) { return 4.0 * std::numbers::pi * r * r * SuperGaussianKernel::value(r, h); },
+                [&](double r) {
+                    return 4.0 * std::numbers::pi * r * r * SuperGaussianKernel::value(r, h);
+                },
                 0.0, kappa * h);
             const double quad = truncated_integral_quadrature(kappa);
             const double closed = truncated_integral_closed_form(kappa);
@@ -130,10 +134,10 @@ TEST(SuperGaussianKernel, DerivativesMatchCentralFiniteDifferences) {
 /// Sums over an interior particle of a simple-cubic lattice of spacing a, h = 1.2 a, κ = 3,
 /// with volume m/ρ = a³.
 struct LatticeSums {
-    double w = 0;                 ///< Σ_j a³ W_ij (self term included)
+    double w = 0;                  ///< Σ_j a³ W_ij (self term included)
     std::array<double, 3> grad{};  ///< Σ_j a³ ∇_i W_ij
-    double grad_abs = 0;          ///< Σ_j a³ |∇_i W_ij|
-    double moment[3][3]{};        ///< Σ_j a³ r_ij^α ∇_i^β W_ij (continuum: −δ^αβ)
+    double grad_abs = 0;           ///< Σ_j a³ |∇_i W_ij|
+    double moment[3][3]{};         ///< Σ_j a³ r_ij^α ∇_i^β W_ij (continuum: −δ^αβ)
     int neighbours = 0;
 };
 
@@ -164,7 +168,8 @@ static LatticeSums lattice_sums(double a, double h, double kappa) {
 TEST(SuperGaussianKernel, LatticeSumOfWIsOneAtAnInteriorParticle) {
     for (const double a : {1.0, 0.855e-6}) {
         const LatticeSums s = lattice_sums(a, 1.2 * a, 3.0);
-        std::printf("[ kernel ] a = %g: sum a^3 W = %.6f over %d neighbours\n", a, s.w, s.neighbours);
+        std::printf("[ kernel ] a = %g: sum a^3 W = %.6f over %d neighbours\n", a, s.w,
+                    s.neighbours);
         EXPECT_NEAR(s.w, 1.0, 0.01);
         EXPECT_EQ(s.neighbours, 178);  // sc lattice sites with 0 < r < 3.6 a
     }
@@ -173,7 +178,8 @@ TEST(SuperGaussianKernel, LatticeSumOfWIsOneAtAnInteriorParticle) {
 TEST(SuperGaussianKernel, LatticeSumOfGradientVanishesAtAnInteriorParticle) {
     for (const double a : {1.0, 0.855e-6}) {
         const LatticeSums s = lattice_sums(a, 1.2 * a, 3.0);
-        for (int b = 0; b < 3; ++b) EXPECT_LT(std::abs(s.grad[b]), 1e-14 * s.grad_abs) << "axis " << b;
+        for (int b = 0; b < 3; ++b)
+            EXPECT_LT(std::abs(s.grad[b]), 1e-14 * s.grad_abs) << "axis " << b;
         // The first moment behind the velocity-gradient estimate of eqs. (1), (8), (9):
         // Σ a³ r^α ∇^β W = −c δ^αβ with c → 1 in the continuum. The κ = 3 cut (W(3h) < 0) and the
         // lattice give c = 1.0265 at h = 1.2 a (continuum with the cut: 1.0196), so SPH

@@ -125,8 +125,8 @@ static Peak find_peak(const std::vector<double>& prof, int i_min, int i_max) {
 
 /// What a pulse run measured.
 struct PulseRun {
-    double speed = 0;           ///< least-squares slope of the right-going peak position x(t)
-    double rms_residual = 0;    ///< of that fit [m]
+    double speed = 0;                ///< least-squares slope of the right-going peak position x(t)
+    double rms_residual = 0;         ///< of that fit [m]
     double v_first = 0, v_last = 0;  ///< peak height at the first and last fitted sample
     double x_first = 0, x_last = 0;  ///< peak position at the first and last fitted sample
     int steps = 0;
@@ -183,10 +183,11 @@ TEST(ShearWave, TransversePulseTravelsAtTheShearSpeed) {
     // the two halves have separated and before the left half reaches the x = 0 end or the
     // disturbance from the y faces (at <= 1.15 c_s) reaches the centre columns 13.5 a away.
     const PulseRun r = run_pulse(2.5, 4.0, 10.0);
-    std::printf("[ shear ] %d steps of %.4g s; peak %.3f a (v %.3f) -> %.3f a (v %.3f); speed %.1f m/s "
-                "vs sqrt(mu/rho0) = %.1f m/s (%+.2f %%), fit residual %.3f a\n",
-                r.steps, r.dt, r.x_first / kA, r.v_first, r.x_last / kA, r.v_last, r.speed, c_s,
-                100 * (r.speed / c_s - 1), r.rms_residual / kA);
+    std::printf(
+        "[ shear ] %d steps of %.4g s; peak %.3f a (v %.3f) -> %.3f a (v %.3f); speed %.1f m/s "
+        "vs sqrt(mu/rho0) = %.1f m/s (%+.2f %%), fit residual %.3f a\n",
+        r.steps, r.dt, r.x_first / kA, r.v_first, r.x_last / kA, r.v_last, r.speed, c_s,
+        100 * (r.speed / c_s - 1), r.rms_residual / kA);
     EXPECT_NEAR(r.speed / c_s, 1.0, 0.05);
     EXPECT_LT(r.rms_residual, 0.1 * kA);  // the peak moves at a steady speed
     // Half the initial amplitude travels each way (less some dispersion of the short pulse).

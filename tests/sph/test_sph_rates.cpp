@@ -28,7 +28,7 @@ namespace sph = tribosph::sph;
 namespace neighbors = tribosph::neighbors;
 
 // Physical scales of the paper's N_l = 3000 model (SPEC §1): a_CG, M_CG, ρ0, μ.
-static constexpr double kA = 3000 * 2.85e-10;                                    // 0.855 µm
+static constexpr double kA = 3000 * 2.85e-10;  // 0.855 µm
 static constexpr double kMass = 2.0 * 3000.0 * 3000.0 * 3000.0 * 55.845e-3 / 6.02214076e23;  // kg
 static constexpr double kRho0 = 7860.0;
 static constexpr double kMu = 52.5e9;
@@ -109,13 +109,15 @@ static void randomise_fields(System& sys, double v0, double s0, double u0, std::
 struct BruteRates {
     std::vector<double> drho, du, du_visc, ax, ay, az;
     std::vector<std::array<double, 6>> dS;  // xx yy zz xy xz yz
-    std::vector<std::array<double, 9>> G;   // velocity gradient estimate G^αβ = Σ V_j (v_j−v_i)^α ∇^β W
+    std::vector<std::array<double, 9>>
+        G;  // velocity gradient estimate G^αβ = Σ V_j (v_j−v_i)^α ∇^β W
 };
 
 /// dW/dr of eq. (4), W = (5/2 − q²) e^{−q²} / (π^{3/2} h³).
 static double kernel_dwdr(double r, double h) {
     const double q = r / h;
-    return -(7.0 - 2.0 * q * q) * q * std::exp(-q * q) / (std::pow(std::numbers::pi, 1.5) * std::pow(h, 4));
+    return -(7.0 - 2.0 * q * q) * q * std::exp(-q * q) /
+           (std::pow(std::numbers::pi, 1.5) * std::pow(h, 4));
 }
 
 static BruteRates brute_force_rates(const System& sys) {
@@ -130,8 +132,10 @@ static BruteRates brute_force_rates(const System& sys) {
                                          : (m.h_cr - 1.0) * s.rho[i] * s.u[i];
         c[i] = m.eos == sph::Eos::linear ? std::sqrt(m.bulk_modulus / s.rho[i])
                                          : std::sqrt(std::max(m.h_cr * p[i] / s.rho[i], 0.0));
-        S[i] = {s.sxx[i], s.sxy[i], s.sxz[i], s.sxy[i], s.syy[i], s.syz[i], s.sxz[i], s.syz[i], s.szz[i]};
-        for (int ab = 0; ab < 9; ++ab) sigma[i][ab] = S[i][ab] - (ab % 4 == 0 ? p[i] : 0.0);  // eq. (6)
+        S[i] = {s.sxx[i], s.sxy[i], s.sxz[i], s.sxy[i], s.syy[i],
+                s.syz[i], s.sxz[i], s.syz[i], s.szz[i]};
+        for (int ab = 0; ab < 9; ++ab)
+            sigma[i][ab] = S[i][ab] - (ab % 4 == 0 ? p[i] : 0.0);  // eq. (6)
     }
     BruteRates out;
     out.drho.assign(n, 0), out.du.assign(n, 0), out.du_visc.assign(n, 0);
@@ -163,7 +167,8 @@ static BruteRates brute_force_rates(const System& sys) {
             double Pi = 0;
             if (vr < 0) {
                 const double mu = hij * vr / (r * r + m.av_eps * hij * hij);
-                Pi = (-m.av_A * 0.5 * (c[i] + c[j]) * mu + m.av_B * mu * mu) / (0.5 * (s.rho[i] + s.rho[j]));
+                Pi = (-m.av_A * 0.5 * (c[i] + c[j]) * mu + m.av_B * mu * mu) /
+                     (0.5 * (s.rho[i] + s.rho[j]));
             }
             Pi *= m.viscosity_sign;  // −Π in the bracket (standard) or +Π (as printed)
             // (1) continuity: dρ_i/dt = Σ m_j (v_i − v_j)·∇_i W_ij  (sign −1: as printed)
@@ -173,7 +178,7 @@ static BruteRates brute_force_rates(const System& sys) {
                     const double bracket = sigma[i][3 * al + be] / (s.rho[i] * s.rho[i]) +
                                            sigma[j][3 * al + be] / (s.rho[j] * s.rho[j]) -
                                            (al == be ? Pi : 0.0);
-                    a[al] += mj * bracket * gradW[be];                        // (2)
+                    a[al] += mj * bracket * gradW[be];                         // (2)
                     out.du[i] += 0.5 * mj * bracket * (-vij[al]) * gradW[be];  // (3)
                     // (8)-(9): G^αβ = Σ (m_j/ρ_j)(v_j^α − v_i^α) ∇_i^β W_ij
                     G[3 * al + be] += mj / s.rho[j] * (-vij[al]) * gradW[be];
@@ -233,7 +238,8 @@ static double compare_with_brute_force(const System& sys, const BruteRates& b) {
     };
     EXPECT_LT(rel(r.drho, b.drho, max_abs(b.drho)), 1e-12) << "drho";
     EXPECT_LT(rel(r.du, b.du, max_abs(b.du)), 1e-12) << "du";
-    EXPECT_LE(max_abs_diff(r.du_visc, b.du_visc), 1e-12 * std::max(max_abs(b.du_visc), 1e-9 * max_abs(b.du)))
+    EXPECT_LE(max_abs_diff(r.du_visc, b.du_visc),
+              1e-12 * std::max(max_abs(b.du_visc), 1e-9 * max_abs(b.du)))
         << "du_visc";
     const double a_scale = std::max({max_abs(b.ax), max_abs(b.ay), max_abs(b.az)});
     EXPECT_LT(rel(r.ax, b.ax, a_scale), 1e-12) << "ax";
@@ -264,7 +270,8 @@ static Budget budget(const System& sys) {
     for (std::size_t i = 0; i < sys.size(); ++i) {
         const double m = sys.t.mass[i];
         b.momentum[0] += m * r.ax[i], b.momentum[1] += m * r.ay[i], b.momentum[2] += m * r.az[i];
-        b.momentum_scale += m * std::sqrt(r.ax[i] * r.ax[i] + r.ay[i] * r.ay[i] + r.az[i] * r.az[i]);
+        b.momentum_scale +=
+            m * std::sqrt(r.ax[i] * r.ax[i] + r.ay[i] * r.ay[i] + r.az[i] * r.az[i]);
         const double va = s.vx[i] * r.ax[i] + s.vy[i] * r.ay[i] + s.vz[i] * r.az[i];
         b.energy += m * (va + r.du[i]);
         b.energy_scale += m * (std::abs(va) + std::abs(r.du[i]));
@@ -294,7 +301,8 @@ TEST(SphRates, MomentumIsConservedToRoundOff) {
         sys.evaluate();
         const Budget b = budget(sys);
         const double p = std::hypot(b.momentum[0], b.momentum[1], b.momentum[2]);
-        std::printf("[ rates ] viscosity %d: |sum m a| / sum m|a| = %.3e\n", viscosity, p / b.momentum_scale);
+        std::printf("[ rates ] viscosity %d: |sum m a| / sum m|a| = %.3e\n", viscosity,
+                    p / b.momentum_scale);
         EXPECT_GT(b.momentum_scale, 0.0);
         EXPECT_LT(p, 1e-13 * b.momentum_scale) << "viscosity " << viscosity;
     }
@@ -315,13 +323,16 @@ TEST(SphRates, SphPartConservesTotalEnergyToRoundOff) {
             }
             sys.evaluate();
             const Budget b = budget(sys);
-            std::printf("[ rates ] %s viscosity %d: |sum m (v.a + du)| / scale = %.3e, "
-                        "sum m|du_visc| / scale = %.3e\n",
-                        form, viscosity, std::abs(b.energy) / b.energy_scale,
-                        b.heating_visc / b.energy_scale);
-            EXPECT_LT(std::abs(b.energy), 1e-13 * b.energy_scale) << form << " viscosity " << viscosity;
+            std::printf(
+                "[ rates ] %s viscosity %d: |sum m (v.a + du)| / scale = %.3e, "
+                "sum m|du_visc| / scale = %.3e\n",
+                form, viscosity, std::abs(b.energy) / b.energy_scale,
+                b.heating_visc / b.energy_scale);
+            EXPECT_LT(std::abs(b.energy), 1e-13 * b.energy_scale)
+                << form << " viscosity " << viscosity;
             if (viscosity)
-                EXPECT_GT(b.heating_visc, 1e-3 * b.energy_scale) << "artificial viscosity not active";
+                EXPECT_GT(b.heating_visc, 1e-3 * b.energy_scale)
+                    << "artificial viscosity not active";
             else
                 EXPECT_EQ(b.heating_visc, 0.0);
         }
@@ -350,7 +361,8 @@ TEST(SphRates, VerletListPathEqualsBruteForceOnPerturbedLattice) {
         sys.evaluate();
         const BruteRates b = brute_force_rates(sys);
         const double worst = compare_with_brute_force(sys, b);
-        std::printf("[ rates ] %s: list vs brute force, worst relative difference %.3e\n", v.name, worst);
+        std::printf("[ rates ] %s: list vs brute force, worst relative difference %.3e\n", v.name,
+                    worst);
         EXPECT_GT(max_abs(b.du_visc), 0.0) << v.name;
     }
 }
@@ -364,12 +376,14 @@ TEST(SphRates, VerletListPathEqualsBruteForceForTwoBodies) {
         // Substrate block, and a slider block whose lowest layer is one a_CG above the substrate's
         // top layer, as in the model (well inside the cutoff κ h ≈ 3.6 a).
         sys.add_block(8, 8, 4, {0, 0, 0}, particles::Body::substrate, 0.1, 0.05, rng);
-        sys.add_block(6, 6, 4, {1.0 * kA, 1.0 * kA, 4.0 * kA}, particles::Body::slider, 0.1, 0.05, rng);
+        sys.add_block(6, 6, 4, {1.0 * kA, 1.0 * kA, 4.0 * kA}, particles::Body::slider, 0.1, 0.05,
+                      rng);
         randomise_fields(sys, 20.0, 2e8, 1e5, rng);
         sys.evaluate();
         const BruteRates b = brute_force_rates(sys);
         const double worst = compare_with_brute_force(sys, b);
-        std::printf("[ rates ] two bodies, cross_body %d: worst relative difference %.3e\n", cross_body, worst);
+        std::printf("[ rates ] two bodies, cross_body %d: worst relative difference %.3e\n",
+                    cross_body, worst);
         // No list entry crosses bodies unless cross_body.
         std::size_t crossing = 0;
         for (std::size_t i = 0; i < sys.size(); ++i)
@@ -380,7 +394,8 @@ TEST(SphRates, VerletListPathEqualsBruteForceForTwoBodies) {
         else
             EXPECT_EQ(crossing, 0u);
         const Budget bud = budget(sys);
-        EXPECT_LT(std::hypot(bud.momentum[0], bud.momentum[1], bud.momentum[2]), 1e-13 * bud.momentum_scale);
+        EXPECT_LT(std::hypot(bud.momentum[0], bud.momentum[1], bud.momentum[2]),
+                  1e-13 * bud.momentum_scale);
         EXPECT_LT(std::abs(bud.energy), 1e-13 * bud.energy_scale);
     }
 }
@@ -401,18 +416,27 @@ TEST(SphRates, BodiesDoNotFeelEachOtherWithoutCrossBody) {
     alone.s = both.s;
     alone.t = both.t;
     alone.s.resize(0);
-    for (auto [dst, src] : {std::pair{&alone.s.x, &both.s.x}, {&alone.s.y, &both.s.y},
-                            {&alone.s.z, &both.s.z}, {&alone.s.vx, &both.s.vx},
-                            {&alone.s.vy, &both.s.vy}, {&alone.s.vz, &both.s.vz},
-                            {&alone.s.rho, &both.s.rho}, {&alone.s.u, &both.s.u},
-                            {&alone.s.sxx, &both.s.sxx}, {&alone.s.syy, &both.s.syy},
-                            {&alone.s.szz, &both.s.szz}, {&alone.s.sxy, &both.s.sxy},
-                            {&alone.s.sxz, &both.s.sxz}, {&alone.s.syz, &both.s.syz}})
+    for (auto [dst, src] : {std::pair{&alone.s.x, &both.s.x},
+                            {&alone.s.y, &both.s.y},
+                            {&alone.s.z, &both.s.z},
+                            {&alone.s.vx, &both.s.vx},
+                            {&alone.s.vy, &both.s.vy},
+                            {&alone.s.vz, &both.s.vz},
+                            {&alone.s.rho, &both.s.rho},
+                            {&alone.s.u, &both.s.u},
+                            {&alone.s.sxx, &both.s.sxx},
+                            {&alone.s.syy, &both.s.syy},
+                            {&alone.s.szz, &both.s.szz},
+                            {&alone.s.sxy, &both.s.sxy},
+                            {&alone.s.sxz, &both.s.sxz},
+                            {&alone.s.syz, &both.s.syz}})
         dst->assign(src->begin(), src->begin() + static_cast<std::ptrdiff_t>(n_sub));
     alone.t.mass.resize(n_sub), alone.t.body.resize(n_sub), alone.t.layer.resize(n_sub);
-    alone.t.fixed.resize(n_sub), alone.t.x0.resize(n_sub), alone.t.y0.resize(n_sub), alone.t.z0.resize(n_sub);
+    alone.t.fixed.resize(n_sub), alone.t.x0.resize(n_sub), alone.t.y0.resize(n_sub),
+        alone.t.z0.resize(n_sub);
     alone.evaluate();
-    const double a_scale = std::max({max_abs(alone.r.ax), max_abs(alone.r.ay), max_abs(alone.r.az)});
+    const double a_scale =
+        std::max({max_abs(alone.r.ax), max_abs(alone.r.ay), max_abs(alone.r.az)});
     for (std::size_t i = 0; i < n_sub; ++i) {
         EXPECT_NEAR(both.r.ax[i], alone.r.ax[i], 1e-13 * a_scale);
         EXPECT_NEAR(both.r.az[i], alone.r.az[i], 1e-13 * a_scale);
@@ -436,13 +460,20 @@ TEST(SphRates, InvariantUnderReorderingAndThreadCount) {
     auto apply = [&](std::vector<double>& dst, const std::vector<double>& src) {
         for (std::size_t k = 0; k < perm.size(); ++k) dst[k] = src[perm[k]];
     };
-    for (auto [dst, src] : {std::pair{&shuffled.s.x, &sys.s.x}, {&shuffled.s.y, &sys.s.y},
-                            {&shuffled.s.z, &sys.s.z}, {&shuffled.s.vx, &sys.s.vx},
-                            {&shuffled.s.vy, &sys.s.vy}, {&shuffled.s.vz, &sys.s.vz},
-                            {&shuffled.s.rho, &sys.s.rho}, {&shuffled.s.u, &sys.s.u},
-                            {&shuffled.s.sxx, &sys.s.sxx}, {&shuffled.s.syy, &sys.s.syy},
-                            {&shuffled.s.szz, &sys.s.szz}, {&shuffled.s.sxy, &sys.s.sxy},
-                            {&shuffled.s.sxz, &sys.s.sxz}, {&shuffled.s.syz, &sys.s.syz},
+    for (auto [dst, src] : {std::pair{&shuffled.s.x, &sys.s.x},
+                            {&shuffled.s.y, &sys.s.y},
+                            {&shuffled.s.z, &sys.s.z},
+                            {&shuffled.s.vx, &sys.s.vx},
+                            {&shuffled.s.vy, &sys.s.vy},
+                            {&shuffled.s.vz, &sys.s.vz},
+                            {&shuffled.s.rho, &sys.s.rho},
+                            {&shuffled.s.u, &sys.s.u},
+                            {&shuffled.s.sxx, &sys.s.sxx},
+                            {&shuffled.s.syy, &sys.s.syy},
+                            {&shuffled.s.szz, &sys.s.szz},
+                            {&shuffled.s.sxy, &sys.s.sxy},
+                            {&shuffled.s.sxz, &sys.s.sxz},
+                            {&shuffled.s.syz, &sys.s.syz},
                             {&shuffled.t.mass, &sys.t.mass}})
         apply(*dst, *src);
     shuffled.evaluate();
@@ -540,7 +571,8 @@ TEST(SphRates, UniformTranslationGivesNoRates) {
         for (const auto* f : dS_fields(sys.r)) EXPECT_LE(std::abs((*f)[i]), 1e-12 * ds_scale);
         if (!interior(i)) continue;
         ++n_interior;
-        a_interior = std::max({a_interior, std::abs(sys.r.ax[i]), std::abs(sys.r.ay[i]), std::abs(sys.r.az[i])});
+        a_interior = std::max(
+            {a_interior, std::abs(sys.r.ax[i]), std::abs(sys.r.ay[i]), std::abs(sys.r.az[i])});
     }
     std::printf("[ rates ] translation: interior max|a| / max|a| = %.3e over %d particles\n",
                 a_interior / a_scale, n_interior);
@@ -588,8 +620,9 @@ TEST(SphRates, RigidRotationHasNoStrainRateAndRecoversTheSpin) {
             worst_R_exact = std::max(worst_R_exact, std::abs(R[ab] - c * Om[ab]) / w);
         }
     }
-    std::printf("[ rates ] rotation: interior max|R - Omega| / |omega| = %.4e, |R - c Omega| = %.3e\n",
-                worst_R, worst_R_exact);
+    std::printf(
+        "[ rates ] rotation: interior max|R - Omega| / |omega| = %.4e, |R - c Omega| = %.3e\n",
+        worst_R, worst_R_exact);
     // R = c Ω exactly on the lattice. c = 1.0265 at h = 1.2 a: the unnormalised gradient of
     // eq. (9) with the κ = 3 cut (W(3h) < 0) overestimates by 2.65 % (see the kernel test), so
     // "within 1 %" is out of reach for this kernel; the bound is 3 %.
@@ -616,7 +649,8 @@ TEST(SphRates, RigidRotationRotatesAUniformStressByTheJaumannTerm) {
     for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) {
             double v = 0;
-            for (int g = 0; g < 3; ++g) v += Om[3 * a + g] * s3[3 * g + b] - s3[3 * a + g] * Om[3 * g + b];
+            for (int g = 0; g < 3; ++g)
+                v += Om[3 * a + g] * s3[3 * g + b] - s3[3 * a + g] * Om[3 * g + b];
             expected[3 * a + b] = v;
         }
     const int comp[6] = {0, 4, 8, 1, 2, 5};
@@ -628,11 +662,13 @@ TEST(SphRates, RigidRotationRotatesAUniformStressByTheJaumannTerm) {
         const auto f = dS_fields(sys.r);
         for (int k = 0; k < 6; ++k) {
             worst = std::max(worst, std::abs((*f[k])[i] - expected[comp[k]]) / scale);
-            worst_exact = std::max(worst_exact, std::abs((*f[k])[i] - c * expected[comp[k]]) / scale);
+            worst_exact =
+                std::max(worst_exact, std::abs((*f[k])[i] - c * expected[comp[k]]) / scale);
         }
     }
-    std::printf("[ rates ] Jaumann: interior max|dS - (OmS - SOm)| / scale = %.4e, vs c(...) %.3e\n",
-                worst, worst_exact);
+    std::printf(
+        "[ rates ] Jaumann: interior max|dS - (OmS - SOm)| / scale = %.4e, vs c(...) %.3e\n", worst,
+        worst_exact);
     EXPECT_LT(worst_exact, 1e-8);
     EXPECT_LT(worst, 0.03);  // c − 1 = 2.65 %, as for R
 }
@@ -676,21 +712,26 @@ TEST(SphRates, JaumannTermPreservesTheStressNorm) {
                     for (int g = 0; g < 3; ++g) K2[3 * a + b] += K[3 * a + g] * K[3 * g + b];
                 }
             for (int ab = 0; ab < 9; ++ab)
-                Q[ab] = (ab % 4 == 0 ? 1.0 : 0.0) + std::sin(th) * K[ab] + (1 - std::cos(th)) * K2[ab];
+                Q[ab] =
+                    (ab % 4 == 0 ? 1.0 : 0.0) + std::sin(th) * K[ab] + (1 - std::cos(th)) * K2[ab];
             const double s0[9] = {S0[0], S0[3], S0[4], S0[3], S0[1], S0[5], S0[4], S0[5], S0[2]};
             double E[9];
             for (int a = 0; a < 3; ++a)
                 for (int b = 0; b < 3; ++b) {
                     E[3 * a + b] = 0;
                     for (int g = 0; g < 3; ++g)
-                        for (int d = 0; d < 3; ++d) E[3 * a + b] += Q[3 * a + g] * s0[3 * g + d] * Q[3 * b + d];
+                        for (int d = 0; d < 3; ++d)
+                            E[3 * a + b] += Q[3 * a + g] * s0[3 * g + d] * Q[3 * b + d];
                 }
             const double e6[6] = {E[0], E[4], E[8], E[1], E[2], E[5]};
-            for (int c = 0; c < 6; ++c) worst_exact = std::max(worst_exact, std::abs(S[c] - e6[c]) / n0);
+            for (int c = 0; c < 6; ++c)
+                worst_exact = std::max(worst_exact, std::abs(S[c] - e6[c]) / n0);
         }
     }
-    std::printf("[ rates ] Jaumann RK4 over one turn: max | |S|/|S0| - 1 | = %.3e, max|S - Q S0 Q^T| = %.3e\n",
-                worst_norm, worst_exact);
+    std::printf(
+        "[ rates ] Jaumann RK4 over one turn: max | |S|/|S0| - 1 | = %.3e, max|S - Q S0 Q^T| = "
+        "%.3e\n",
+        worst_norm, worst_exact);
     EXPECT_LT(worst_norm, 1e-6);
     EXPECT_LT(worst_exact, 1e-6);
     EXPECT_LT(worst_trace, 1e-12);
@@ -701,13 +742,15 @@ TEST(SphRates, DeviatoricStressRateOfAPureStrainIsHookesLaw) {
     // G symmetric, S = 0: dS = 2μ (ε̇ − ⅓ tr ε̇ δ); hand-computed.
     const sph::Mat9 G{3.0, 1.0, 0.5, 1.0, -1.0, 2.0, 0.5, 2.0, 1.0};  // trace 3
     const auto dS = sph::deviatoric_stress_rate(G, sph::Sym6{}, 10.0);
-    const double want[6] = {20.0 * 2.0, 20.0 * -2.0, 20.0 * 0.0, 20.0 * 1.0, 20.0 * 0.5, 20.0 * 2.0};
+    const double want[6] = {20.0 * 2.0, 20.0 * -2.0, 20.0 * 0.0,
+                            20.0 * 1.0, 20.0 * 0.5,  20.0 * 2.0};
     for (int c = 0; c < 6; ++c) EXPECT_NEAR(dS[c], want[c], 1e-12) << c;
 }
 
 TEST(SphRates, LinearVelocityFieldRecoversStrainRateAndDivergence) {
     // (g) v = A (x − c) with A symmetric and trace-free: ε̇ = A, dS = 2μ A, dρ = 0 in the interior.
-    const std::array<double, 9> A{1.0e6, 0.3e6, -0.2e6, 0.3e6, -0.4e6, 0.5e6, -0.2e6, 0.5e6, -0.6e6};
+    const std::array<double, 9> A{1.0e6, 0.3e6,  -0.2e6, 0.3e6, -0.4e6,
+                                  0.5e6, -0.2e6, 0.5e6,  -0.6e6};
     double a_norm = 0;
     for (const double x : A) a_norm = std::max(a_norm, std::abs(x));
     System sys = exact_lattice(default_model());
@@ -726,7 +769,8 @@ TEST(SphRates, LinearVelocityFieldRecoversStrainRateAndDivergence) {
         }
         EXPECT_LE(std::abs(sys.r.drho[i]), 1e-9 * kRho0 * a_norm);
     }
-    std::printf("[ rates ] v = A x: interior max|eps - A| / |A| = %.4e, |eps - c A| = %.3e\n", worst, worst_exact);
+    std::printf("[ rates ] v = A x: interior max|eps - A| / |A| = %.4e, |eps - c A| = %.3e\n",
+                worst, worst_exact);
     EXPECT_LT(worst_exact, 1e-9);
     EXPECT_LT(worst, 0.03);  // c − 1 = 2.65 % at h = 1.2 a (κ = 3 cut), not within 2 %
 
@@ -752,7 +796,8 @@ TEST(SphRates, ModelDensityBelowLatticeDensityInflatesGradients) {
     // g/cm³ (SPEC §1 [choice]); the SPH volumes m/ρ0 then over-fill space by 1.9 % and, with
     // h = 1.2077 a, every velocity-gradient estimate of eqs. (1), (8), (9) comes out
     // c = 1.0378 times the true one at t = 0 (3.8 %; the elastic wave speed likewise).
-    const std::array<double, 9> A{1.0e6, 0.3e6, -0.2e6, 0.3e6, -0.4e6, 0.5e6, -0.2e6, 0.5e6, -0.6e6};
+    const std::array<double, 9> A{1.0e6, 0.3e6,  -0.2e6, 0.3e6, -0.4e6,
+                                  0.5e6, -0.2e6, 0.5e6,  -0.6e6};
     System sys = exact_lattice(default_model(), kRho0);
     set_linear_velocity(sys, A);
     sys.evaluate();
