@@ -50,3 +50,8 @@ if(TRIBOSPH_ENABLE_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+option(TRIBOSPH_ENABLE_BENCH "Build the Google Benchmark suite in bench/" ON)
+if(TRIBOSPH_ENABLE_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
