@@ -5,7 +5,7 @@ PYTHON ?= /usr/bin/python3
 REFERENCE ?= configs/paper/reference-16k.toml
 REFERENCE_OUT ?= results/reference-16k
 
-.PHONY: all deps configure build test run clean format
+.PHONY: all deps configure build test run reproduce clean format
 
 all: build
 
@@ -25,6 +25,9 @@ run: build
 	$(BUILD_DIR)/tribosph run $(REFERENCE) --out $(REFERENCE_OUT) --force
 	$(PYTHON) scripts/plot_friction.py $(REFERENCE_OUT)
 	@echo "results in $(REFERENCE_OUT)/ (summary.json, timeseries.csv, friction.png)"
+
+reproduce: build
+	scripts/reproduce.sh
 
 format:
 	@find src tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format -i

@@ -30,11 +30,21 @@ struct RunOptions {
     bool quiet = false;
 };
 
+struct SweepOptions {
+    std::filesystem::path sweep;  ///< the sweep file (TOML, app/sweep_spec.hpp)
+    std::filesystem::path out;    ///< the sweep directory: one sub-directory per case
+    long jobs = 1;                ///< cases run at once (>= 1)
+    bool quiet = false;
+};
+
 /// `tribosph model`: builds the CG model and prints its table (SPEC §1), no simulation.
 int model_command(const ModelOptions& options);
 /// `tribosph run`: runs a simulation into a directory (SPEC §9 outputs).
 int run_command(const RunOptions& options);
 /// `tribosph analyze DIR`: recomputes DIR/summary.json from DIR/timeseries.csv.
 int analyze_command(const std::filesystem::path& dir);
+/// `tribosph sweep`: runs the cases of a sweep file, each as a child `tribosph run`, and
+/// tabulates their summaries in DIR/sweep.csv.
+int sweep_command(const SweepOptions& options);
 
 }  // namespace tribosph::app

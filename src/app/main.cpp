@@ -32,6 +32,14 @@ int main(int argc, char** argv) {
     auto* analyze_cmd = app.add_subcommand("analyze", "recompute DIR/summary.json from DIR/timeseries.csv");
     analyze_cmd->add_option("DIR", analyze_dir, "run directory")->required();
 
+    SweepOptions sweep;
+    auto* sweep_cmd = app.add_subcommand("sweep", "run a grid or a list of cases (README: Sweeps)");
+    sweep_cmd->add_option("SWEEP", sweep.sweep, "sweep file (TOML)")->required();
+    sweep_cmd->add_option("--out", sweep.out, "sweep directory (created; resumed if it exists)")
+        ->required();
+    sweep_cmd->add_option("--jobs", sweep.jobs, "cases run at once (default 1)");
+    sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress on stderr");
+
     auto* config_cmd = app.add_subcommand("config", "print the default configuration (every key)");
     bool markdown = false;
     config_cmd->add_flag("--markdown", markdown, "print the key reference as a Markdown table");
@@ -46,6 +54,7 @@ int main(int argc, char** argv) {
         if (*model_cmd) return model_command(model);
         if (*run_cmd) return run_command(run);
         if (*analyze_cmd) return analyze_command(analyze_dir);
+        if (*sweep_cmd) return sweep_command(sweep);
         if (*config_cmd) {
             fmt::print("{}", markdown ? tribosph::config::reference_markdown()
                                       : tribosph::config::to_toml(tribosph::config::Config{}));

@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "config/config_error.hpp"
 #include "config/config_loader.hpp"
@@ -25,13 +25,28 @@ std::string where(const fs::path& file, const toml::source_region& src) {
     return fmt::format("{}:{}", file.string(), src.begin.line);
 }
 
-/// A value as TOML text on one line.
+/// A value as TOML text on one line; floats in their shortest exact form (0.05, not toml++'s
+/// 0.050000000000000003), so that names and tables show them as written.
 std::string toml_text(const toml::node& node) {
+    if (const auto* f = node.as_floating_point()) {
+        std::string s = fmt::format("{}", f->get());
+        if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+        return s;
+    }
+    if (const auto* array = node.as_array()) {
+        std::string s = "[";
+        for (std::size_t i = 0; i < array->size(); ++i) {
+            if (i > 0) s += ", ";
+            s += toml_text(*array->get(i));
+        }
+        return s + "]";
+    }
     std::ostringstream os;
-    node.visit([&](const auto& n) { os << toml::toml_formatter{n}; });
-    std::string s = os.str();
-    s.erase(std::remove(s.begin(), s.end(), '\n'), s.end());
-    return s;
+    // Basic "..." strings (no literal or multi-line ones), as users write them for --set.
+    node.visit([&](const auto& n) {
+        os << toml::toml_formatter{n, toml::format_flags::allow_unicode_strings};
+    });
+    return os.str();
 }
 
 SweepAssignment assignment(const fs::path& file, std::string key, const toml::node& node) {
@@ -49,7 +64,8 @@ struct Entry {
 
 void collect(const toml::table& table, const std::string& prefix, std::vector<Entry>& out) {
     for (const auto& [k, node] : table) {
-        const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+        const std::string key =
+            prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
         if (const toml::table* sub = node.as_table())
             collect(*sub, key, out);
         else
@@ -59,7 +75,8 @@ void collect(const toml::table& table, const std::string& prefix, std::vector<En
 
 /// The configuration keys of a section in file order, nested tables flattened; each checked
 /// to be "section.key" and given once.
-std::vector<Entry> entries(const fs::path& file, const toml::table& table, std::string_view section) {
+std::vector<Entry> entries(const fs::path& file, const toml::table& table,
+                           std::string_view section) {
     std::vector<Entry> out;
     collect(table, "", out);
     std::sort(out.begin(), out.end(), [](const Entry& a, const Entry& b) {
@@ -71,9 +88,10 @@ std::vector<Entry> entries(const fs::path& file, const toml::table& table, std::
         const auto dot = key.find('.');
         if (dot == std::string::npos || dot == 0 || dot + 1 == key.size() ||
             key.find('.', dot + 1) != std::string::npos)
-            throw ConfigError(fmt::format(
-                "{}: [{}] key '{}': expected a configuration key \"section.key\", e.g. "
-                "\"load.normal_load_uN\"", where(file, out[i].source), section, key));
+            throw ConfigError(
+                fmt::format("{}: [{}] key '{}': expected a configuration key \"section.key\", e.g. "
+                            "\"load.normal_load_uN\"",
+                            where(file, out[i].source), section, key));
         for (std::size_t j = 0; j < i; ++j)
             if (out[j].key == key)
                 throw ConfigError(fmt::format("{}: [{}] key '{}' is given twice (also line {})",
@@ -87,8 +105,8 @@ const toml::table* section_table(const fs::path& file, const toml::table& root, 
     const toml::node* node = root.get(name);
     if (!node) return nullptr;
     if (!node->is_table())
-        throw ConfigError(fmt::format("{}: '{}' must be a table [{}]", where(file, node->source()),
-                                      name, name));
+        throw ConfigError(
+            fmt::format("{}: '{}' must be a table [{}]", where(file, node->source()), name, name));
     return node->as_table();
 }
 
@@ -141,8 +159,8 @@ Expansion expand_list(const fs::path& file, const toml::node& list) {
 }
 
 /// Adds the [tie] values to every case (after the swept ones) and the tied keys to `keys`.
-void apply_ties(const fs::path& file, const toml::table& ties, const std::vector<SweepAssignment>& set,
-                Expansion& ex) {
+void apply_ties(const fs::path& file, const toml::table& ties,
+                const std::vector<SweepAssignment>& set, Expansion& ex) {
     const std::vector<std::string> swept = ex.keys;
     const auto contains = [](const std::vector<std::string>& keys, const std::string& key) {
         return std::find(keys.begin(), keys.end(), key) != keys.end();
@@ -151,11 +169,12 @@ void apply_ties(const fs::path& file, const toml::table& ties, const std::vector
         const std::string at = where(file, e.source);
         const auto target = e.node->value<std::string>();
         if (!target || !contains(swept, *target))
-            throw ConfigError(fmt::format("{}: [tie] {} = {}: must name a swept key ({})", at, e.key,
-                                          toml_text(*e.node), fmt::join(swept, ", ")));
+            throw ConfigError(fmt::format("{}: [tie] {} = {}: must name a swept key ({})", at,
+                                          e.key, toml_text(*e.node), fmt::join(swept, ", ")));
         if (contains(ex.keys, e.key) ||
             std::any_of(set.begin(), set.end(), [&](const auto& s) { return s.key == e.key; }))
-            throw ConfigError(fmt::format("{}: [tie] {} is also swept, tied or in [set]", at, e.key));
+            throw ConfigError(
+                fmt::format("{}: [tie] {} is also swept, tied or in [set]", at, e.key));
         for (std::size_t c = 0; c < ex.cases.size(); ++c) {
             auto& values = ex.cases[c];
             const auto it = std::find_if(values.begin(), values.end(),
@@ -188,96 +207,6 @@ std::string resolve_base(std::string_view text, const toml::table& root, const f
     return out;
 }
 
-}  // namespace
-
-std::vector<std::string> SweepSpec::overrides(const SweepCase& c) const {
-    std::vector<std::string> out;
-    for (const auto& a : set) out.push_back(a.override_arg());
-    for (const auto& a : c.values) out.push_back(a.override_arg());
-    return out;
-}
-
-std::string case_dir_name(std::size_t index, std::size_t count,
-                          const std::vector<SweepAssignment>& values) {
-    const std::size_t width = std::max<std::size_t>(3, fmt::format("{}", count).size());
-    std::string raw = fmt::format("case-{:0{}}", index, width);
-    for (const auto& v : values) raw += "_" + v.key.substr(v.key.rfind('.') + 1) + "=" + v.label;
-    std::string name;
-    for (const char c : raw) {
-        const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-                        std::string_view("._=+-").find(c) != std::string_view::npos;
-        if (ok)
-            name += c;
-        else if (name.back() != '_')
-            name += '_';
-    }
-    return name.substr(0, max_name_length);
-}
-
-SweepSpec parse_sweep(std::string_view text, const fs::path& file) {
-    toml::table root;
-    try {
-        root = toml::parse(text, file.string());
-    } catch (const toml::parse_error& e) {
-        throw ConfigError(fmt::format("{}:{}: malformed TOML: {}", file.string(),
-                                      e.source().begin.line, e.description()));
-    }
-    for (const auto& [k, node] : root) {
-        static constexpr std::string_view known[] = {"base", "set", "grid", "tie", "case"};
-        if (std::find(std::begin(known), std::end(known), k.str()) == std::end(known))
-            throw ConfigError(fmt::format("{}: unknown key '{}' in a sweep file (allowed: base, "
-                                          "[set], [grid], [tie], [[case]])",
-                                          where(file, k.source()), k.str()));
-    }
-    const toml::node* base = root.get("base");
-    if (!base || !base->is_string())
-        throw ConfigError(fmt::format("{}: needs base = \"CONFIG.toml\" (a string: the case "
-                                      "configuration, relative to the sweep file)",
-                                      base ? where(file, base->source()) : file.string()));
-
-    SweepSpec spec;
-    spec.file = file;
-    spec.base = fs::absolute(file.parent_path() / *base->value<std::string>()).lexically_normal();
-    spec.base_where = where(file, base->source());
-    spec.resolved_toml = resolve_base(text, root, spec.base);
-    if (const toml::table* set = section_table(file, root, "set"))
-        for (const Entry& e : entries(file, *set, "set")) spec.set.push_back(assignment(file, e.key, *e.node));
-
-    const toml::table* grid = section_table(file, root, "grid");
-    const toml::node* list = root.get("case");
-    if (grid && list)
-        throw ConfigError(fmt::format("{}: [[case]] and [grid] together: use one of them",
-                                      where(file, list->source())));
-    if (!grid && !list)
-        throw ConfigError(fmt::format("{}: nothing to sweep: add [grid] or [[case]]", file.string()));
-    Expansion ex = grid ? expand_grid(file, *grid) : expand_list(file, *list);
-    for (const auto& s : spec.set)
-        if (std::find(ex.keys.begin(), ex.keys.end(), s.key) != ex.keys.end())
-            throw ConfigError(fmt::format("{}: [set] {} is also swept", s.where, s.key));
-    const std::size_t named = ex.keys.size();
-    if (const toml::table* ties = section_table(file, root, "tie")) apply_ties(file, *ties, spec.set, ex);
-
-    spec.swept_keys = ex.keys;
-    for (std::size_t c = 0; c < ex.cases.size(); ++c) {
-        auto& values = ex.cases[c];
-        const std::size_t swept = values.size() - (ex.keys.size() - named);
-        const std::vector<SweepAssignment> own(values.begin(), values.begin() + static_cast<long>(swept));
-        spec.cases.push_back({c + 1, case_dir_name(c + 1, ex.cases.size(), own), std::move(values)});
-    }
-    return spec;
-}
-
-SweepSpec load_sweep(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in || !fs::is_regular_file(file))
-        throw ConfigError(fmt::format("{}: cannot read sweep file", file.string()));
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return parse_sweep(buffer.str(), file);
-}
-
-namespace {
-
 /// load_config for one case; a ConfigError raised by one of `values` is re-anchored at that
 /// value's line in the sweep file, any other names the case (`what`).
 config::Config load_case(const SweepSpec& spec, const std::vector<SweepAssignment>& values,
@@ -300,6 +229,100 @@ config::Config load_case(const SweepSpec& spec, const std::vector<SweepAssignmen
 }
 
 }  // namespace
+
+std::vector<std::string> SweepSpec::overrides(const SweepCase& c) const {
+    std::vector<std::string> out;
+    for (const auto& a : set) out.push_back(a.override_arg());
+    for (const auto& a : c.values) out.push_back(a.override_arg());
+    return out;
+}
+
+std::string case_dir_name(std::size_t index, std::size_t count,
+                          const std::vector<SweepAssignment>& values) {
+    const std::size_t width = std::max<std::size_t>(3, fmt::format("{}", count).size());
+    std::string raw = fmt::format("case-{:0{}}", index, width);
+    for (const auto& v : values)
+        raw += fmt::format("_{}={}", v.key.substr(v.key.rfind('.') + 1), v.label);
+    std::string name;
+    for (const char c : raw) {
+        const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
+                        (c >= '0' && c <= '9') ||
+                        std::string_view("._=+-").find(c) != std::string_view::npos;
+        if (ok)
+            name += c;
+        else if (name.back() != '_')
+            name += '_';
+    }
+    return name.substr(0, max_name_length);
+}
+
+SweepSpec parse_sweep(std::string_view text, const fs::path& file) {
+    toml::table root;
+    try {
+        root = toml::parse(text, file.string());
+    } catch (const toml::parse_error& e) {
+        throw ConfigError(fmt::format("{}:{}: malformed TOML: {}", file.string(),
+                                      e.source().begin.line, e.description()));
+    }
+    for (const auto& [k, node] : root) {
+        static constexpr std::string_view known[] = {"base", "set", "grid", "tie", "case"};
+        if (std::find(std::begin(known), std::end(known), k.str()) == std::end(known))
+            throw ConfigError(
+                fmt::format("{}: unknown key '{}' in a sweep file (allowed: base, "
+                            "[set], [grid], [tie], [[case]])",
+                            where(file, k.source()), k.str()));
+    }
+    const toml::node* base = root.get("base");
+    if (!base || !base->is_string())
+        throw ConfigError(
+            fmt::format("{}: needs base = \"CONFIG.toml\" (a string: the case "
+                        "configuration, relative to the sweep file)",
+                        base ? where(file, base->source()) : file.string()));
+
+    SweepSpec spec;
+    spec.file = file;
+    spec.base = fs::absolute(file.parent_path() / *base->value<std::string>()).lexically_normal();
+    spec.base_where = where(file, base->source());
+    spec.resolved_toml = resolve_base(text, root, spec.base);
+    if (const toml::table* set = section_table(file, root, "set"))
+        for (const Entry& e : entries(file, *set, "set"))
+            spec.set.push_back(assignment(file, e.key, *e.node));
+
+    const toml::table* grid = section_table(file, root, "grid");
+    const toml::node* list = root.get("case");
+    if (grid && list)
+        throw ConfigError(fmt::format("{}: [[case]] and [grid] together: use one of them",
+                                      where(file, list->source())));
+    if (!grid && !list)
+        throw ConfigError(
+            fmt::format("{}: nothing to sweep: add [grid] or [[case]]", file.string()));
+    Expansion ex = grid ? expand_grid(file, *grid) : expand_list(file, *list);
+    for (const auto& s : spec.set)
+        if (std::find(ex.keys.begin(), ex.keys.end(), s.key) != ex.keys.end())
+            throw ConfigError(fmt::format("{}: [set] {} is also swept", s.where, s.key));
+    const std::size_t swept = ex.keys.size();
+    if (const toml::table* ties = section_table(file, root, "tie"))
+        apply_ties(file, *ties, spec.set, ex);
+    const auto tied = static_cast<long>(ex.keys.size() - swept);
+
+    spec.swept_keys = ex.keys;
+    for (std::size_t c = 0; c < ex.cases.size(); ++c) {
+        auto& values = ex.cases[c];  // its swept values, then the tied ones (not in the name)
+        const std::string name =
+            case_dir_name(c + 1, ex.cases.size(), {values.begin(), values.end() - tied});
+        spec.cases.push_back({c + 1, name, std::move(values)});
+    }
+    return spec;
+}
+
+SweepSpec load_sweep(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in || !fs::is_regular_file(file))
+        throw ConfigError(fmt::format("{}: cannot read sweep file", file.string()));
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return parse_sweep(buffer.str(), file);
+}
 
 std::vector<std::string> validate_sweep(const SweepSpec& spec) {
     load_case(spec, spec.set, "base configuration with [set]");

@@ -60,12 +60,12 @@ struct SweepCase {
 
 /// A parsed and expanded sweep file.
 struct SweepSpec {
-    std::filesystem::path file;          ///< the sweep file (as given)
-    std::filesystem::path base;          ///< the case configuration, absolute
-    std::string base_where;              ///< "FILE:LINE" of `base` in the sweep file
-    std::string resolved_toml;           ///< the sweep file's text with `base` made absolute
-    std::vector<SweepAssignment> set;    ///< [set]: every case
-    std::vector<std::string> swept_keys; ///< keys that vary: swept in file order, then tied
+    std::filesystem::path file;           ///< the sweep file (as given)
+    std::filesystem::path base;           ///< the case configuration, absolute
+    std::string base_where;               ///< "FILE:LINE" of `base` in the sweep file
+    std::string resolved_toml;            ///< the sweep file's text with `base` made absolute
+    std::vector<SweepAssignment> set;     ///< [set]: every case
+    std::vector<std::string> swept_keys;  ///< keys that vary: swept in file order, then tied
     std::vector<SweepCase> cases;
 
     /// The `--set` arguments of case `c`: [set], then its values.

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Runs the paper's studies (configs/paper/sweeps/*.toml) and draws figures/*.png.
+# Resumable: finished cases are skipped on a second call.
+#   SWEEPS="fig2 fig3"   run only these sweeps (default: all, 16k first)
+#   RESULTS=dir          where the sweeps go (default results/reproduce)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BIN=${BIN:-build/tribosph}
+RESULTS=${RESULTS:-results/reproduce}
+SWEEPS=${SWEEPS:-"fig2 fig3 fig4-16k fig5-16k dt-convergence choices fig4-432k fig5-432k"}
+mkdir -p "$RESULTS"
+start=$(date +%s)
+for s in $SWEEPS; do
+  echo "== sweep $s" >&2
+  status=0
+  "$BIN" sweep "configs/paper/sweeps/$s.toml" --out "$RESULTS/$s" || status=$?
+  # 3: some case went unstable (expected for large dt); anything else is an error
+  if [ "$status" -ne 0 ] && [ "$status" -ne 3 ]; then
+    echo "reproduce: sweep $s failed with status $status" >&2
+    exit "$status"
+  fi
+done
+/usr/bin/python3 scripts/plot_figures.py "$RESULTS" --out figures
+echo "reproduce: done in $(( $(date +%s) - start )) s" >&2

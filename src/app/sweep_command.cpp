@@ -1,0 +1,60 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <csignal>
+
+#include "app/commands.hpp"
+#include "app/sweep_runner.hpp"
+#include "app/sweep_spec.hpp"
+#include "app/sweep_table.hpp"
+#include "config/config_error.hpp"
+#include "io/file_output.hpp"
+
+namespace tribosph::app {
+namespace {
+
+std::size_t count(const SweepRun& run, CaseState state) {
+    return static_cast<std::size_t>(
+        std::count_if(run.cases.begin(), run.cases.end(),
+                      [&](const CaseOutcome& o) { return o.state == state; }));
+}
+
+}  // namespace
+
+int sweep_command(const SweepOptions& options) {
+    // Every case's configuration is checked before anything is written or run.
+    if (options.jobs < 1)
+        throw config::ConfigError(fmt::format("--jobs {}: must be at least 1", options.jobs));
+    const SweepSpec spec = load_sweep(options.sweep);
+    const std::vector<std::string> configs = validate_sweep(spec);
+    std::error_code ec;
+    if (std::filesystem::exists(options.out, ec) && !std::filesystem::is_directory(options.out, ec))
+        throw config::ConfigError(
+            fmt::format("--out {}: exists and is not a directory", options.out.string()));
+
+    std::filesystem::create_directories(options.out);
+    io::write_file_atomically(options.out / "sweep.toml", spec.resolved_toml);
+    const SweepRunOptions pool{options.out, static_cast<std::size_t>(options.jobs), options.quiet};
+    const SweepRun run = run_sweep_cases(spec, configs, pool);
+
+    std::vector<nlohmann::json> summaries;
+    for (const auto& c : spec.cases) summaries.push_back(read_case_summary(options.out / c.name));
+    const auto table = options.out / "sweep.csv";
+    io::write_file_atomically(table, sweep_table_csv(spec, summaries));
+
+    const std::size_t failed = count(run, CaseState::failed);
+    const std::size_t unstable = count(run, CaseState::unstable);
+    const std::size_t interrupted = count(run, CaseState::interrupted);
+    if (!options.quiet)
+        fmt::print(stderr,
+                   "sweep: {} cases: {} completed, {} unstable, {} failed, {} interrupted or not "
+                   "started; {}\n",
+                   spec.cases.size(), count(run, CaseState::completed), unstable, failed,
+                   interrupted, table.string());
+    if (run.signal == SIGINT) return exit_sigint;
+    if (run.signal != 0) return exit_sigterm;
+    if (failed + interrupted > 0) return exit_failure;
+    return unstable > 0 ? exit_unstable : exit_completed;
+}
+
+}  // namespace tribosph::app

@@ -1,0 +1,262 @@
+#include "app/sweep_runner.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <system_error>
+#include <thread>
+
+#include "app/commands.hpp"
+
+extern char** environ;
+
+namespace tribosph::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// How often the pool looks for finished cases and signals.
+constexpr auto poll_interval = std::chrono::milliseconds(50);
+
+/// The SIGINT or SIGTERM received while cases run (0: none), set by record_signal().
+volatile std::sig_atomic_t caught_signal = 0;
+
+void record_signal(int sig) { caught_signal = sig; }
+
+/// Records SIGINT and SIGTERM in `caught_signal` while alive; restores the previous handlers.
+class SignalCatcher {
+public:
+    SignalCatcher() {
+        caught_signal = 0;
+        struct sigaction sa {};
+        sa.sa_handler = record_signal;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGINT, &sa, &old_int_);
+        sigaction(SIGTERM, &sa, &old_term_);
+    }
+    ~SignalCatcher() {
+        sigaction(SIGINT, &old_int_, nullptr);
+        sigaction(SIGTERM, &old_term_, nullptr);
+    }
+    SignalCatcher(const SignalCatcher&) = delete;
+    SignalCatcher& operator=(const SignalCatcher&) = delete;
+
+private:
+    using Action = struct sigaction;
+    Action old_int_{}, old_term_{};
+};
+
+/// posix_spawn settings of a case: stdin from /dev/null, stdout and stderr to `log`, its own
+/// process group (a terminal's Ctrl-C reaches only the sweep, which passes it on once), default
+/// SIGINT/SIGTERM handling and no blocked signals.
+class SpawnSetup {
+public:
+    explicit SpawnSetup(const std::string& log) {
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+        posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                         0644);
+        posix_spawn_file_actions_adddup2(&actions, 1, 2);
+        posix_spawnattr_init(&attr);
+        sigset_t none, defaults;
+        sigemptyset(&none);
+        sigemptyset(&defaults);
+        sigaddset(&defaults, SIGINT);
+        sigaddset(&defaults, SIGTERM);
+        posix_spawnattr_setsigmask(&attr, &none);
+        posix_spawnattr_setsigdefault(&attr, &defaults);
+        posix_spawnattr_setpgroup(&attr, 0);
+        posix_spawnattr_setflags(
+            &attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    }
+    ~SpawnSetup() {
+        posix_spawn_file_actions_destroy(&actions);
+        posix_spawnattr_destroy(&attr);
+    }
+    SpawnSetup(const SpawnSetup&) = delete;
+    SpawnSetup& operator=(const SpawnSetup&) = delete;
+
+    posix_spawn_file_actions_t actions;
+    posix_spawnattr_t attr;
+};
+
+/// Starts `tribosph run` for case `c` in `dir` (which exists); returns its process id.
+pid_t spawn_case(const SweepSpec& spec, const SweepCase& c, const fs::path& dir) {
+    std::vector<std::string> args = {"tribosph", "run", spec.base.string(), "--out", dir.string()};
+    for (const auto& o : spec.overrides(c)) {
+        args.emplace_back("--set");
+        args.push_back(o);
+    }
+    args.emplace_back("--force");  // the directory holds run.log already
+    args.emplace_back("--quiet");
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const SpawnSetup setup((dir / "run.log").string());
+    pid_t pid = 0;
+    const int err =
+        posix_spawn(&pid, "/proc/self/exe", &setup.actions, &setup.attr, argv.data(), environ);
+    if (err != 0)
+        throw std::system_error(err, std::generic_category(), "cannot start /proc/self/exe");
+    return pid;
+}
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::string summary_state(const nlohmann::json& summary) {
+    if (!summary.is_object() || !summary.contains("state") || !summary["state"].is_string())
+        return "";
+    return summary["state"].get<std::string>();
+}
+
+/// One line about a finished case: the instability message, or the mean CoF and wall time.
+std::string describe(const nlohmann::json& summary) {
+    if (summary_state(summary) == "unstable" && summary.contains("message") &&
+        summary["message"].is_string())
+        return summary["message"].get<std::string>();
+    const auto number = [&](const char* key) {
+        return summary.contains(key) && summary[key].is_number()
+                   ? fmt::format("{:.4g}", summary[key].get<double>())
+                   : std::string("n/a");
+    };
+    return fmt::format("mean CoF {}, {} s", number("mean_cof"), number("wall_s"));
+}
+
+CaseOutcome finished_outcome(const nlohmann::json& summary, bool skipped) {
+    const CaseState state =
+        summary_state(summary) == "unstable" ? CaseState::unstable : CaseState::completed;
+    return {state, skipped, describe(summary)};
+}
+
+/// The last non-empty line of `text` (npos + 1 == 0: the whole text if it has one line).
+std::string last_line(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    return text.substr(text.rfind('\n') + 1);
+}
+
+/// The outcome of a case from its wait status and directory.
+CaseOutcome exited_outcome(int status, const fs::path& dir) {
+    if (WIFEXITED(status)) {
+        const int code = WEXITSTATUS(status);
+        if (code == exit_completed || code == exit_unstable) {
+            const auto summary = read_case_summary(dir);
+            if (summary_state(summary) == (code == exit_completed ? "completed" : "unstable"))
+                return finished_outcome(summary, false);
+        }
+        if (code == exit_sigint || code == exit_sigterm)
+            return {CaseState::interrupted, false, "interrupted"};
+        return {CaseState::failed, false,
+                fmt::format("exit status {}: {}", code, last_line(read_text(dir / "run.log")))};
+    }
+    const int sig = WTERMSIG(status);
+    if (sig == SIGINT || sig == SIGTERM)
+        return {CaseState::interrupted, false,
+                fmt::format("stopped by signal {} ({})", sig, strsignal(sig))};
+    return {CaseState::failed, false,
+            fmt::format("killed by signal {} ({}); see {}", sig, strsignal(sig),
+                        (dir / "run.log").string())};
+}
+
+}  // namespace
+
+const char* to_string(CaseState state) {
+    switch (state) {
+        case CaseState::completed:
+            return "completed";
+        case CaseState::unstable:
+            return "unstable";
+        case CaseState::failed:
+            return "failed";
+        case CaseState::interrupted:
+            return "interrupted";
+    }
+    return "";
+}
+
+nlohmann::json read_case_summary(const fs::path& dir) {
+    const std::string text = read_text(dir / "summary.json");
+    nlohmann::json summary = nlohmann::json::parse(text, nullptr, false);
+    return summary.is_discarded() ? nlohmann::json() : summary;
+}
+
+SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& configs,
+                         const SweepRunOptions& options) {
+    const std::size_t n = spec.cases.size();
+    const auto dir = [&](std::size_t k) { return options.out / spec.cases[k].name; };
+    const auto report = [&](std::size_t k, const char* what, const CaseOutcome& o) {
+        if (!options.quiet)
+            fmt::print(stderr, "case {}/{} {} ({}) {}: {}\n", k + 1, n, what, to_string(o.state),
+                       spec.cases[k].name, o.detail);
+    };
+
+    SweepRun run;
+    run.cases.resize(n);
+    std::vector<std::size_t> pending;
+    for (std::size_t k = 0; k < n; ++k) {
+        const auto summary = read_case_summary(dir(k));
+        const std::string state = summary_state(summary);
+        const bool done = state == "completed" || state == "unstable";
+        if (done && read_text(dir(k) / "config.toml") == configs[k])
+            run.cases[k] = finished_outcome(summary, true);
+        else
+            pending.push_back(k);
+    }
+    if (!options.quiet)
+        fmt::print(stderr, "sweep: {} cases, {} to run ({} finished before), {} at a time\n", n,
+                   pending.size(), n - pending.size(), options.jobs);
+    for (std::size_t k = 0; k < n; ++k)
+        if (run.cases[k].skipped) report(k, "skipped", run.cases[k]);
+
+    const SignalCatcher catcher;
+    std::map<pid_t, std::size_t> running;
+    std::size_t next = 0;
+    while (true) {
+        int status = 0;
+        pid_t pid = 0;
+        while (!running.empty() && (pid = waitpid(-1, &status, WNOHANG)) > 0) {
+            const auto it = running.find(pid);
+            if (it == running.end()) continue;
+            const std::size_t k = it->second;
+            running.erase(it);
+            run.cases[k] = exited_outcome(status, dir(k));
+            report(k, "done", run.cases[k]);
+        }
+        if (caught_signal != 0 && run.signal == 0) {
+            run.signal = caught_signal;
+            for (const auto& [child, k] : running) kill(child, run.signal);
+        }
+        while (run.signal == 0 && next < pending.size() && running.size() < options.jobs) {
+            const std::size_t k = pending[next++];
+            try {
+                fs::create_directories(dir(k));
+                // A stale summary must not outlive a failed re-run.
+                fs::remove(dir(k) / "summary.json");
+                running[spawn_case(spec, spec.cases[k], dir(k))] = k;
+                if (!options.quiet)
+                    fmt::print(stderr, "case {}/{} started {}\n", k + 1, n, spec.cases[k].name);
+            } catch (const std::exception& e) {
+                run.cases[k] = {CaseState::failed, false, e.what()};
+                report(k, "done", run.cases[k]);
+            }
+        }
+        if (running.empty() && (run.signal != 0 || next == pending.size())) break;
+        std::this_thread::sleep_for(poll_interval);
+    }
+    return run;
+}
+
+}  // namespace tribosph::app

@@ -1,0 +1,475 @@
+// `tribosph sweep`: expansion of sweep files (grid order, ties, [[case]] lists, directory names,
+// errors naming the sweep file's line and key), the sweep.csv table, and end to end: a 2-case
+// sweep that runs, resumes without re-running, re-runs an unfinished case, reports an unstable
+// case with exit status 3 and rejects a bad key with exit status 2 before creating anything.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/sweep_spec.hpp"
+#include "app/sweep_table.hpp"
+#include "config/config_error.hpp"
+#include "config/config_loader.hpp"
+
+namespace tribosph::app {
+namespace {
+
+namespace fs = std::filesystem;
+using Strings = std::vector<std::string>;
+
+const fs::path kSource = TRIBOSPH_SOURCE_DIR;
+/// A sweep file that is never written: next to the presets, so `base = "reference-16k.toml"`
+/// resolves to configs/paper/reference-16k.toml.
+const fs::path kVirtualSweep = kSource / "configs/paper/sweep.toml";
+
+::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+    if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
+}
+
+std::vector<std::string> names(const SweepSpec& spec) {
+    std::vector<std::string> out;
+    for (const auto& c : spec.cases) out.push_back(c.name);
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Expansion
+
+TEST(SweepSpec, GridIsCartesianProductFirstKeyVaryingSlowest) {
+    const SweepSpec spec = parse_sweep(R"(
+base = "reference-16k.toml"
+[set]
+"run.sliding_um" = 17.1
+[grid]
+"interface.kz_over_kx" = [1.0, 0.5, 0.1]
+"load.normal_load_uN" = [0.05, 0.2]
+)", kVirtualSweep);
+    EXPECT_EQ(spec.base, kSource / "configs/paper/reference-16k.toml");
+    EXPECT_EQ(spec.swept_keys, (Strings{"interface.kz_over_kx", "load.normal_load_uN"}));
+    EXPECT_EQ(names(spec), (std::vector<std::string>{
+                               "case-001_kz_over_kx=1.0_normal_load_uN=0.05",
+                               "case-002_kz_over_kx=1.0_normal_load_uN=0.2",
+                               "case-003_kz_over_kx=0.5_normal_load_uN=0.05",
+                               "case-004_kz_over_kx=0.5_normal_load_uN=0.2",
+                               "case-005_kz_over_kx=0.1_normal_load_uN=0.05",
+                               "case-006_kz_over_kx=0.1_normal_load_uN=0.2"}));
+    EXPECT_EQ(spec.cases[3].index, 4u);
+    EXPECT_EQ(spec.overrides(spec.cases[3]),
+              (std::vector<std::string>{"run.sliding_um=17.1", "interface.kz_over_kx=0.5",
+                                        "load.normal_load_uN=0.2"}));
+    EXPECT_EQ(spec.cases[3].values[0].where, kVirtualSweep.string() + ":6");
+}
+
+TEST(SweepSpec, NestedTablesNameTheSameKeysInFileOrder) {
+    // TOML tables are unordered maps; the expansion follows the file, not the alphabet.
+    const SweepSpec spec = parse_sweep(R"(
+base = "reference-16k.toml"
+[grid.load]
+normal_load_uN = [0.05, 0.2]
+[grid.interface]
+kz_over_kx = [1.0, 0.5]
+)", kVirtualSweep);
+    EXPECT_EQ(spec.swept_keys, (Strings{"load.normal_load_uN", "interface.kz_over_kx"}));
+    EXPECT_EQ(spec.cases[1].name, "case-002_normal_load_uN=0.05_kz_over_kx=0.5");
+}
+
+TEST(SweepSpec, TieCopiesTheSweptValueAndStaysOutOfTheName) {
+    const SweepSpec spec = parse_sweep(R"(
+base = "reference-16k.toml"
+[grid]
+"interface.kz_over_kx" = [1.0, 0.1]
+[tie]
+"interface.ky_over_kx" = "interface.kz_over_kx"
+)", kVirtualSweep);
+    EXPECT_EQ(spec.swept_keys, (Strings{"interface.kz_over_kx", "interface.ky_over_kx"}));
+    ASSERT_EQ(spec.cases.size(), 2u);
+    EXPECT_EQ(spec.cases[1].name, "case-002_kz_over_kx=0.1");
+    EXPECT_EQ(spec.overrides(spec.cases[1]),
+              (std::vector<std::string>{"interface.kz_over_kx=0.1", "interface.ky_over_kx=0.1"}));
+}
+
+TEST(SweepSpec, CaseListTakesAnyTomlValueAndTheUnionOfKeys) {
+    const SweepSpec spec = parse_sweep(R"(
+base = "reference-16k.toml"
+[[case]]
+"interface.kx_over_K" = 1.0
+[[case]]
+"interface.kx_over_K" = 0.1
+"run.dt_ps" = "auto"
+[[case]]
+"model.slider_um" = [17.1, 17.1, 8.55]
+[[case]]
+)", kVirtualSweep);
+    EXPECT_EQ(spec.swept_keys,
+              (std::vector<std::string>{"interface.kx_over_K", "run.dt_ps", "model.slider_um"}));
+    EXPECT_EQ(names(spec), (std::vector<std::string>{"case-001_kx_over_K=1.0",
+                                                     "case-002_kx_over_K=0.1_dt_ps=auto",
+                                                     "case-003_slider_um=_17.1_17.1_8.55_",
+                                                     "case-004"}));
+    EXPECT_EQ(spec.overrides(spec.cases[1]),
+              (std::vector<std::string>{"interface.kx_over_K=0.1", "run.dt_ps=\"auto\""}));
+    EXPECT_EQ(spec.overrides(spec.cases[2]),
+              (std::vector<std::string>{"model.slider_um=[17.1, 17.1, 8.55]"}));
+    EXPECT_TRUE(spec.overrides(spec.cases[3]).empty());
+}
+
+TEST(SweepSpec, DirectoryNamesAreSanitizedPaddedAndBounded) {
+    const auto value = [](std::string key, std::string label) {
+        return SweepAssignment{std::move(key), "", std::move(label), ""};
+    };
+    EXPECT_EQ(case_dir_name(7, 12, {value("sph.eos", "a/b c*:d"), value("run.x", "+1e-3")}),
+              "case-007_eos=a_b_c_d_x=+1e-3");
+    EXPECT_EQ(case_dir_name(7, 1000, {}), "case-0007");
+    EXPECT_EQ(case_dir_name(1, 1, {value("run.x", std::string(400, 'z'))}).size(), 200u);
+}
+
+TEST(SweepSpec, BaseIsResolvedAgainstTheSweepFileInTheCopy) {
+    const std::string text = "# my sweep\nbase = \"reference-16k.toml\"   # relative\n"
+                             "[grid]\n\"load.normal_load_uN\" = [0.05, 0.2]\n";
+    const SweepSpec spec = parse_sweep(text, kVirtualSweep);
+    EXPECT_TRUE(Contains(spec.resolved_toml, "# my sweep\n"));
+    EXPECT_TRUE(Contains(spec.resolved_toml, spec.base.string()));
+    EXPECT_FALSE(Contains(spec.resolved_toml, "# relative"));
+    // The copy expands to the same cases from anywhere.
+    const SweepSpec again = parse_sweep(spec.resolved_toml, "/somewhere/else/sweep.toml");
+    EXPECT_EQ(again.base, spec.base);
+    EXPECT_EQ(names(again), names(spec));
+}
+
+TEST(SweepSpec, BadSpecsNameFileLineAndKey) {
+    const std::string grid = "[grid]\n\"load.normal_load_uN\" = [0.1]\n";
+    const std::string tie = "[tie]\n\"interface.ky_over_kx\" = \"interface.kz_over_kx\"\n";
+    const std::string base = "base = \"r.toml\"\n";
+    const struct {
+        const char* what;
+        std::string toml;
+        Strings must_contain;  ///< besides the file name
+    } cases[] = {
+        {"no base", grid, {"base"}},
+        {"base not a string", "base = 3\n" + grid, {":1", "base"}},
+        {"nothing swept", base, {"[grid]", "[[case]]"}},
+        {"grid and case", base + grid + "[[case]]\n\"load.normal_load_uN\" = 0.2\n",
+         {":4", "[grid]", "[[case]]"}},
+        {"grid value not an array", base + "[grid]\n\"load.normal_load_uN\" = 0.1\n",
+         {":3", "load.normal_load_uN", "array"}},
+        {"empty grid array", base + "[grid]\n\n\"load.normal_load_uN\" = []\n",
+         {":4", "load.normal_load_uN", "non-empty"}},
+        {"key without section", base + "[grid]\nnormal_load_uN = [0.1]\n",
+         {":3", "normal_load_uN", "section.key"}},
+        {"key given twice", base + grid + "load.normal_load_uN = [0.2]\n",
+         {":4", "load.normal_load_uN", "twice"}},
+        {"tie to an unswept key", base + grid + tie,
+         {":5", "interface.ky_over_kx", "interface.kz_over_kx", "swept key"}},
+        {"tied key also swept",
+         base + "[grid]\n\"interface.kz_over_kx\" = [0.1]\n" +
+             "\"interface.ky_over_kx\" = [0.1]\n" + tie,
+         {":6", "interface.ky_over_kx"}},
+        {"tie target missing in a case",
+         base + "[[case]]\n\"interface.kz_over_kx\" = 0.1\n[[case]]\n" + tie,
+         {":6", "case 2", "interface.kz_over_kx"}},
+        {"set key also swept", base + "[set]\n\"load.normal_load_uN\" = 0.1\n" + grid,
+         {":3", "load.normal_load_uN", "[set]"}},
+        {"unknown top-level key", base + "bse = 1\n" + grid, {":2", "bse"}},
+        {"case not a table list", base + "case = 1\n", {":2", "case"}},
+        {"malformed TOML", base + "[grid]\n\"load.normal_load_uN\" = [0.1,,]\n",
+         {":3", "malformed"}},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.what);
+        try {
+            parse_sweep(c.toml, "dir/bad-sweep.toml");
+            ADD_FAILURE() << "accepted";
+        } catch (const config::ConfigError& e) {
+            EXPECT_TRUE(Contains(e.what(), "dir/bad-sweep.toml"));
+            for (const auto& part : c.must_contain) EXPECT_TRUE(Contains(e.what(), part));
+        }
+    }
+}
+
+TEST(SweepSpec, ValidationNamesTheSweepLineTheKeyAndTheCase) {
+    const std::string base = "base = \"reference-16k.toml\"\n";
+    const struct {
+        const char* what;
+        std::string toml;
+        Strings must_contain;
+    } cases[] = {
+        {"unknown key",
+         base + "[grid]\n\"load.normal_load_uN\" = [0.1]\n\"interface.kz_overkx\" = [0.1]\n",
+         {"sweep.toml:4", "interface.kz_overkx", "interface.kz_over_kx", "case 1 of 1"}},
+        {"bad value in the second case", base + "[grid]\n\"sph.eta\" = [1.2,\n  -1.0]\n",
+         {"sweep.toml:4", "sph.eta", "-1", "case 2 of 2"}},
+        {"bad [set] value",
+         base + "[set]\n\"run.steps\" = 2.5\n[grid]\n\"load.normal_load_uN\" = [0.1]\n",
+         {"sweep.toml:3", "run.steps", "2.5"}},
+        {"geometry", base + "[grid]\n\"model.n_l\" = [3000, 1600]\n",
+         {"sweep.toml:3", "model.n_l", "1600", "case 2 of 2"}},
+        {"missing base", "base = \"no-such.toml\"\n[grid]\n\"load.normal_load_uN\" = [0.1]\n",
+         {"sweep.toml:1", "no-such.toml"}},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.what);
+        const SweepSpec spec = parse_sweep(c.toml, kVirtualSweep);
+        try {
+            validate_sweep(spec);
+            ADD_FAILURE() << "accepted";
+        } catch (const config::ConfigError& e) {
+            for (const auto& part : c.must_contain) EXPECT_TRUE(Contains(e.what(), part));
+        }
+    }
+}
+
+TEST(SweepSpec, ValidationReturnsEachCasesEffectiveConfiguration) {
+    const SweepSpec spec = parse_sweep(R"(
+base = "reference-16k.toml"
+[set]
+"run.dt_ps" = 100.0
+[grid]
+"load.normal_load_uN" = [0.05, 0.2]
+)", kVirtualSweep);
+    const auto configs = validate_sweep(spec);
+    ASSERT_EQ(configs.size(), 2u);
+    const auto second = config::parse_config(configs[1], "config.toml", {});
+    EXPECT_DOUBLE_EQ(second.load.normal_load_uN, 0.2);
+    EXPECT_DOUBLE_EQ(*second.run.dt_ps, 100.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// sweep.csv
+
+TEST(SweepTable, SweptKeysThenSortedScalarMeasuresWithEmptyCells) {
+    const SweepSpec spec = parse_sweep(R"(
+base = "reference-16k.toml"
+[[case]]
+"run.dt_ps" = "auto"
+[[case]]
+"model.slider_um" = [17.1, 17.1, 8.55]
+[[case]]
+)", kVirtualSweep);
+    const std::vector<nlohmann::json> summaries = {
+        {{"state", "completed"}, {"mean_cof", 0.25}, {"stick_slip", true}, {"peaks", {1, 2}}},
+        {{"state", "unstable"}, {"mean_cof", nullptr}, {"message", "step 9, particle 2: \"bad\""}},
+        nullptr};
+    EXPECT_EQ(sweep_table_csv(spec, summaries),
+              "case,dir,run.dt_ps,model.slider_um,mean_cof,message,state,stick_slip\n"
+              "1,case-001_dt_ps=auto,auto,,0.25,,completed,true\n"
+              "2,case-002_slider_um=_17.1_17.1_8.55_,,\"[17.1, 17.1, 8.55]\",,"
+              "\"step 9, particle 2: \"\"bad\"\"\",unstable,\n"
+              "3,case-003,,,,,,\n");
+}
+
+// ---------------------------------------------------------------------------------------------
+// End to end
+
+std::string quote(const fs::path& p) {
+    std::string s = "'";
+    for (char c : p.string()) s += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return s + "'";
+}
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+    std::ofstream(p, std::ios::binary) << text;
+}
+
+/// A fresh directory per test, removed at the end; captured output goes to `io`, outside `work`.
+struct TempDir {
+    fs::path root, work, io;
+    TempDir() {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        root = fs::temp_directory_path() /
+               ("tribosph_sweep_" + std::string(info->name()) + "_" + std::to_string(::getpid()) +
+                "_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+        work = root / "work";
+        io = root / "io";
+        fs::create_directories(work);
+        fs::create_directories(io);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(root, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+};
+
+struct Result {
+    int status = -1;  ///< exit status, or -1 if the process did not exit normally
+    std::string err;
+};
+
+Result run_tribosph(const std::string& args, const fs::path& io) {
+    const fs::path err = io / "stderr";
+    const std::string cmd = quote(TRIBOSPH_BINARY) + " " + args + " >/dev/null 2>" + quote(err);
+    const int raw = std::system(cmd.c_str());
+    return {(raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1, read_text(err)};
+}
+
+std::set<std::string> listing(const fs::path& dir) {
+    std::set<std::string> out;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        out.insert(fs::relative(e.path(), dir).string());
+    return out;
+}
+
+/// sweep.csv as rows of column name -> cell (RFC 4180 quoting).
+std::vector<std::map<std::string, std::string>> read_table(const fs::path& file) {
+    std::vector<std::vector<std::string>> rows;
+    std::vector<std::string> row(1);
+    bool quoted = false;
+    const std::string text = read_text(file);
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (quoted && c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+            row.back() += '"';
+            ++i;
+        } else if (c == '"') {
+            quoted = !quoted;
+        } else if (!quoted && c == ',') {
+            row.emplace_back();
+        } else if (!quoted && c == '\n') {
+            rows.push_back(row);
+            row.assign(1, "");
+        } else {
+            row.back() += c;
+        }
+    }
+    std::vector<std::map<std::string, std::string>> out;
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        EXPECT_EQ(rows[r].size(), rows[0].size()) << "row " << r;
+        auto& m = out.emplace_back();
+        for (std::size_t c = 0; c < rows[r].size() && c < rows[0].size(); ++c)
+            m[rows[0][c]] = rows[r][c];
+    }
+    return out;
+}
+
+/// A sweep of `body` on a copy of the 16 000-particle reference case, next to the sweep file.
+fs::path write_sweep(const TempDir& dir, const std::string& body) {
+    fs::copy_file(kSource / "configs/paper/reference-16k.toml", dir.work / "reference-16k.toml");
+    write_text(dir.work / "sweep.toml", "base = \"reference-16k.toml\"\n" + body);
+    return dir.work / "sweep.toml";
+}
+
+TEST(SweepCli, RunsTwoCasesResumesAndRerunsAnUnfinishedOne) {
+    TempDir dir;
+    // 10 steps at a fast drive slide 1 um, past the one a_CG (0.855 um) where the analysis
+    // window starts, so that the means are defined.
+    const fs::path sweep = write_sweep(dir, R"(
+[set]
+"run.steps" = 10
+"run.threads" = 1
+"drive.velocity_m_s" = 2500.0
+[grid]
+"load.normal_load_uN" = [0.05, 0.2]
+)");
+    const fs::path out = dir.work / "out";
+    const std::string args = "sweep " + quote(sweep) + " --out " + quote(out) + " --jobs 2";
+    const Result first = run_tribosph(args, dir.io);
+    ASSERT_EQ(first.status, 0) << first.err;
+    EXPECT_TRUE(Contains(first.err, "case 1/2 done (completed) case-001_normal_load_uN=0.05"));
+    EXPECT_TRUE(Contains(first.err, "case 2/2 done (completed) case-002_normal_load_uN=0.2"));
+
+    const fs::path case1 = out / "case-001_normal_load_uN=0.05";
+    const fs::path case2 = out / "case-002_normal_load_uN=0.2";
+    const double loads[] = {0.05, 0.2};
+    for (const fs::path& c : {case1, case2}) {
+        EXPECT_TRUE(fs::is_regular_file(c / "summary.json")) << c;
+        EXPECT_TRUE(fs::is_regular_file(c / "run.log")) << c;
+    }
+    EXPECT_DOUBLE_EQ(config::load_config(case2 / "config.toml", {}).load.normal_load_uN, 0.2);
+    const auto copy = parse_sweep(read_text(out / "sweep.toml"), out / "sweep.toml");
+    EXPECT_EQ(copy.base, dir.work / "reference-16k.toml");
+
+    const std::string table = read_text(out / "sweep.csv");
+    const auto rows = read_table(out / "sweep.csv");
+    ASSERT_EQ(rows.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+        EXPECT_EQ(rows[k].at("case"), std::to_string(k + 1));
+        EXPECT_DOUBLE_EQ(std::stod(rows[k].at("load.normal_load_uN")), loads[k]);
+        EXPECT_EQ(rows[k].at("state"), "completed");
+        ASSERT_FALSE(rows[k].at("mean_F_nor_N").empty());
+    }
+    EXPECT_EQ(rows[0].at("dir"), case1.filename().string());
+    EXPECT_NE(std::stod(rows[0].at("mean_F_nor_N")), std::stod(rows[1].at("mean_F_nor_N")));
+
+    // Again: both cases are finished, nothing runs, the table is the same.
+    const auto mtime1 = fs::last_write_time(case1 / "summary.json");
+    const auto mtime2 = fs::last_write_time(case2 / "summary.json");
+    const Result second = run_tribosph(args, dir.io);
+    ASSERT_EQ(second.status, 0) << second.err;
+    EXPECT_TRUE(Contains(second.err, "case 1/2 skipped (completed)"));
+    EXPECT_TRUE(Contains(second.err, "case 2/2 skipped (completed)"));
+    EXPECT_FALSE(Contains(second.err, "/2 started"));
+    EXPECT_EQ(fs::last_write_time(case1 / "summary.json"), mtime1);
+    EXPECT_EQ(fs::last_write_time(case2 / "summary.json"), mtime2);
+    EXPECT_EQ(read_text(out / "sweep.csv"), table);
+
+    // A case directory without a finished summary is run again (into its non-empty directory).
+    fs::remove(case2 / "summary.json");
+    const Result third = run_tribosph(args + " --quiet", dir.io);
+    ASSERT_EQ(third.status, 0) << third.err;
+    EXPECT_EQ(third.err, "");
+    EXPECT_EQ(fs::last_write_time(case1 / "summary.json"), mtime1);
+    ASSERT_TRUE(fs::is_regular_file(case2 / "summary.json"));
+    const auto rerun = read_table(out / "sweep.csv");
+    ASSERT_EQ(rerun.size(), 2u);
+    EXPECT_EQ(rerun[1].at("mean_F_nor_N"), rows[1].at("mean_F_nor_N"));
+}
+
+TEST(SweepCli, UnstableCaseExitsThreeAndIsTabulated) {
+    TempDir dir;
+    // dt = 2000 ps (Courant number about 5) blows up within a few steps.
+    const fs::path sweep = write_sweep(dir, R"(
+[set]
+"run.steps" = 30
+"run.threads" = 1
+[[case]]
+"run.dt_ps" = 2000.0
+)");
+    const fs::path out = dir.work / "out";
+    const Result r = run_tribosph("sweep " + quote(sweep) + " --out " + quote(out), dir.io);
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_TRUE(Contains(r.err, "case 1/1 done (unstable) case-001_dt_ps=2000.0: numerical"));
+    const auto rows = read_table(out / "sweep.csv");
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0].at("state"), "unstable");
+    EXPECT_EQ(rows[0].at("run.dt_ps"), "2000.0");
+}
+
+TEST(SweepCli, BadKeyExitsTwoAndCreatesNothing) {
+    TempDir dir;
+    const fs::path sweep = write_sweep(dir, R"(
+[grid]
+"load.normal_load_uN" = [0.05, 0.2]
+"interface.kz_overkx" = [0.1]
+)");
+    const auto before = listing(dir.work);
+    const fs::path out = dir.work / "out";
+    const Result r = run_tribosph("sweep " + quote(sweep) + " --out " + quote(out), dir.io);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(Contains(r.err, sweep.string() + ":5"));
+    EXPECT_TRUE(Contains(r.err, "interface.kz_overkx"));
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(listing(dir.work), before);
+}
+
+}  // namespace
+}  // namespace tribosph::app
