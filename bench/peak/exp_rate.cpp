@@ -1,0 +1,63 @@
+#include <omp.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "peak_measures.hpp"
+#include "sph/fast_exp.hpp"
+
+namespace tribosph::bench {
+namespace {
+
+constexpr std::size_t per_thread = 16384;  // 128 KiB of arguments: L2-resident
+constexpr long sweeps = 5000;
+
+/// Arguments spread over [−9, 0] (−q² inside the cutoff κ = 3), shifted by `offset` / n.
+std::vector<double> arguments(double offset) {
+    std::vector<double> x(per_thread);
+    for (std::size_t k = 0; k < per_thread; ++k)
+        x[k] = -9.0 * (static_cast<double>(k) + offset) / static_cast<double>(per_thread);
+    return x;
+}
+
+/// Sums exp over x[0, per_thread) `sweeps` times. The empty asm hides from the compiler that
+/// x stays the same, so that every sweep rereads the array and none is folded into another.
+double sweep_exps(const double* x) {
+    double sum = 0;
+    for (long s = 0; s < sweeps; ++s) {
+        __asm__ volatile("" : "+r"(x) : : "memory");
+#pragma omp simd reduction(+ : sum)
+        for (std::size_t k = 0; k < per_thread; ++k) sum += sph::fast_exp_nonpositive(x[k]);
+    }
+    return sum;
+}
+
+}  // namespace
+
+double exp_ns(int threads) {
+    double best = std::numeric_limits<double>::infinity();
+    volatile double sink = 0;
+    for (int rep = 0; rep < 5; ++rep) {
+        double sum = 0;
+        double elapsed = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : sum)
+        {
+            const std::vector<double> x = arguments(0.5 / (1 + omp_get_thread_num()));
+#pragma omp barrier
+#pragma omp single
+            elapsed = -omp_get_wtime();  // the implied barrier starts all threads together
+            sum += sweep_exps(x.data());
+#pragma omp barrier
+#pragma omp single
+            elapsed += omp_get_wtime();
+        }
+        best = std::min(best, elapsed);
+        sink = sink + sum;
+    }
+    const double exps = static_cast<double>(per_thread) * static_cast<double>(sweeps) * threads;
+    return best / exps * 1e9;
+}
+
+}  // namespace tribosph::bench

@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Prints the Markdown report of bench/run.sh.
+
+Usage: /usr/bin/python3 bench/run_report.py CASES_TSV PEAK_TXT
+
+CASES_TSV: one run per line, tab-separated: label, threads, summary.json of the run, the
+`tribosph model --json` output of its configuration, peak RSS in KiB (/usr/bin/time -v).
+PEAK_TXT: the output of tribosph_peak, printed as it is; its line
+`peak_fma_gflops_all=... t_exp_ns_all=...` gives the peaks.
+
+The pair counts are nominal: n̄ = neighbours_in_cutoff, the lattice neighbours of an interior
+particle within κ h0; a full-list pass visits N n̄ entries (each pair once per
+direction), N n̄ / 2 distinct pairs.
+"""
+
+import json
+import sys
+
+FLOPS_PER_PAIR = 150  # the issue's estimate of the flops of one distinct pair
+FLOOR_CASE = "432k"
+FLOOR_THREADS = 2
+TARGET_RATIO = 3.0
+
+
+def read_cases(path):
+    cases = []
+    with open(path) as f:
+        for line in f:
+            label, threads, summary, model, rss_kib = line.rstrip("\n").split("\t")
+            with open(summary) as s, open(model) as m:
+                cases.append({"label": label, "threads": int(threads), "summary": json.load(s),
+                              "model": json.load(m), "rss_bytes": int(rss_kib) * 1024})
+    return cases
+
+
+def read_peak(path):
+    """The text of tribosph_peak and its machine-readable values."""
+    with open(path) as f:
+        text = f.read()
+    for line in text.splitlines():
+        if line.startswith("peak_fma_gflops_all="):
+            return text, {k: float(v) for k, v in (kv.split("=") for kv in line.split())}
+    sys.exit("run_report.py: no peak_fma_gflops_all= line in " + path)
+
+
+def step_time(case):
+    s = case["summary"]
+    return s["wall_s"] / s["steps"]
+
+
+def print_cases(cases):
+    print("| case | N | threads | steps | wall per step [ms] | particle-steps/s "
+          "| pair visits/s (full list, N·n̄ per step) | distinct pairs/s (N·n̄/2 per step) "
+          "| n̄ | list rebuilds | peak RSS [MiB] | bytes per particle |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for c in cases:
+        s, n_bar = c["summary"], c["model"]["neighbours_in_cutoff"]
+        n, t = s["n_particles"], step_time(c)
+        print(f"| {c['label']} | {n} | {c['threads']} | {s['steps']} | {t * 1e3:.2f} "
+              f"| {s['particle_steps_per_s']:.3g} | {n * n_bar / t:.3g} | {n * n_bar / 2 / t:.3g} "
+              f"| {n_bar} | {s['neighbour_rebuilds']} | {c['rss_bytes'] / 2**20:.0f} "
+              f"| {c['rss_bytes'] / n:.0f} |")
+
+
+def print_floor(cases, peak):
+    case = next((c for c in cases
+                 if c["label"] == FLOOR_CASE and c["threads"] == FLOOR_THREADS), None)
+    if case is None:
+        print(f"\nNo {FLOOR_CASE} run at {FLOOR_THREADS} threads: no floor comparison")
+        return
+    n = case["summary"]["n_particles"]
+    pairs = n * case["model"]["neighbours_in_cutoff"] / 2
+    f_peak, t_exp, threads = peak["peak_fma_gflops_all"], peak["t_exp_ns_all"], int(peak["threads"])
+    floor = pairs * (FLOPS_PER_PAIR / (f_peak * 1e9) + t_exp * 1e-9)
+    ratio = step_time(case) / floor
+    print(f"\nT_floor = P × ({FLOPS_PER_PAIR} / F_peak + t_exp), "
+          f"P = N·n̄/2 distinct pairs, F_peak and t_exp with all {threads} threads "
+          "(t_exp as throughput: wall time / exps of all threads).\n")
+    if threads != FLOOR_THREADS:
+        print(f"Note: the peaks are for {threads} threads, the step time for {FLOOR_THREADS}.\n")
+    print("| P | F_peak [GFLOP/s] | t_exp [ns] | T_floor [ms] "
+          f"| wall per step, {FLOOR_THREADS} threads [ms] | ratio (target ≤ {TARGET_RATIO:g}) |")
+    print("|---:|---:|---:|---:|---:|---:|")
+    print(f"| {pairs:.4g} | {f_peak:.1f} | {t_exp:.3f} | {floor * 1e3:.1f} "
+          f"| {step_time(case) * 1e3:.1f} | {ratio:.2f} |")
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    cases = read_cases(sys.argv[1])
+    peak_text, peak = read_peak(sys.argv[2])
+    print("### Whole runs (wall time of the step loop; peak RSS of the whole process)\n")
+    print_cases(cases)
+    print("\n### This machine (tribosph_peak)\n")
+    print(peak_text.rstrip())
+    print(f"\n### Floor of the {FLOOR_CASE} step")
+    print_floor(cases, peak)
+
+
+if __name__ == "__main__":
+    main()
