@@ -32,7 +32,11 @@ def read_sweep(results, name):
         rows = list(csv.DictReader(f))
     for r in rows:
         r["_dir"] = os.path.join(results, name, r["dir"]) if not os.path.isabs(r["dir"]) else r["dir"]
-    return rows
+    finished = [r for r in rows if r.get("state") in ("completed", "unstable")]
+    if len(finished) < len(rows):
+        print(f"plot_figures: {name}: {len(rows) - len(finished)} unfinished case(s) left out",
+              file=sys.stderr)
+    return finished
 
 
 def num(row, key):
@@ -100,7 +104,8 @@ def fig3(results, out):
 def measure_plot(ax, rows, xkey, label, marker):
     rows = sorted(rows, key=lambda r: num(r, xkey))
     x = [num(r, xkey) for r in rows]
-    for key, style, name in [("mean_cof", "-", "mean CoF"), ("ratio_of_means_cof", "--", "⟨F_fri⟩/⟨F_nor⟩")]:
+    for key, style, name in [("mean_cof", "-", "mean CoF"), ("ratio_of_means_cof", "--", "⟨F_fri⟩/⟨F_nor⟩"),
+                             ("mean_abs_cof", ":", "mean |CoF|")]:
         ax.plot(x, [num(r, key) for r in rows], style, marker=marker, label=f"{label}: {name}")
     amp = np.array([num(r, "cof_amplitude") for r in rows])
     mean = np.array([num(r, "mean_cof") for r in rows])
@@ -159,13 +164,17 @@ def dt_convergence(results, out):
     for ax, (key, label) in zip(axes.flat, panels):
         y = np.array([num(r, key) for r in rows])
         ax.plot(c[stable], y[stable], "o-", label="completed")
-        if (~stable).any():
-            ax.plot(c[~stable], np.where(np.isfinite(y[~stable]), y[~stable], 0), "rx", ms=9,
-                    label="unstable (stopped)")
+        shown = ~stable & np.isfinite(y)
+        if shown.any():
+            ax.plot(c[shown], y[shown], "rx", ms=9, label="unstable (value up to the stop)")
         ax.set_ylabel(label)
         if key == "energy_balance_error":
             ax.set_yscale("log")
         ax.axvline(0.713, color="0.6", ls=":", lw=0.8)
+    for r in rows:
+        if r.get("state") != "completed":
+            axes[0, 0].annotate(f"{int(num(r, 'steps'))} steps", (num(r, "courant"), num(r, "mean_cof")),
+                                fontsize=7, textcoords="offset points", xytext=(4, 4))
     axes[0, 0].legend(fontsize=8)
     for ax in axes[1]:
         ax.set_xlabel("Courant number c_shear dt / h0  (dotted: the paper's 285 ps)")

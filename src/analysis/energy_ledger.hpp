@@ -18,6 +18,25 @@ public:
     double work_interface() const { return work_interface_; }
     double heat_viscosity() const { return heat_viscosity_; }
 
+    /// The running sums and the previous observation: all a checkpoint needs to continue the
+    /// ledger exactly.
+    struct Saved {
+        Observables previous;
+        double work_drive = 0, work_dissipation = 0, work_load = 0, work_interface = 0;
+        double heat_viscosity = 0;
+    };
+    Saved save() const {
+        return {previous_, work_drive_, work_dissipation_, work_load_, work_interface_, heat_viscosity_};
+    }
+    void restore(const Saved& s) {
+        previous_ = s.previous;
+        work_drive_ = s.work_drive;
+        work_dissipation_ = s.work_dissipation;
+        work_load_ = s.work_load;
+        work_interface_ = s.work_interface;
+        heat_viscosity_ = s.heat_viscosity;
+    }
+
 private:
     Observables previous_;
     double work_drive_ = 0, work_dissipation_ = 0, work_load_ = 0, work_interface_ = 0;

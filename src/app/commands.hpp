@@ -25,6 +25,7 @@ struct ModelOptions {
 struct RunOptions {
     std::filesystem::path config;
     std::filesystem::path out;
+    std::filesystem::path restart;  ///< continue the run in this directory (instead of config/out)
     std::vector<std::string> overrides;
     bool force = false;
     bool quiet = false;
@@ -39,7 +40,8 @@ struct SweepOptions {
 
 /// `tribosph model`: builds the CG model and prints its table (SPEC §1), no simulation.
 int model_command(const ModelOptions& options);
-/// `tribosph run`: runs a simulation into a directory (SPEC §9 outputs).
+/// `tribosph run`: runs a simulation into a directory (SPEC §9 outputs), or continues one from
+/// its checkpoint (`--restart DIR`).
 int run_command(const RunOptions& options);
 /// `tribosph analyze DIR`: recomputes DIR/summary.json from DIR/timeseries.csv.
 int analyze_command(const std::filesystem::path& dir);

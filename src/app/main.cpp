@@ -22,10 +22,15 @@ int main(int argc, char** argv) {
 
     RunOptions run;
     auto* run_cmd = app.add_subcommand("run", "run a simulation");
-    run_cmd->add_option("CONFIG", run.config, "configuration file (TOML)")->required();
-    run_cmd->add_option("--out", run.out, "run directory (must be absent or empty)")->required();
+    auto* run_config = run_cmd->add_option("CONFIG", run.config, "configuration file (TOML)");
+    auto* run_out = run_cmd->add_option("--out", run.out, "run directory (must be absent or empty)");
+    auto* run_force = run_cmd->add_flag("--force", run.force, "write into a non-empty run directory");
+    run_cmd->add_option("--restart", run.restart,
+                        "continue the run in DIR from DIR/checkpoint.h5 (instead of CONFIG --out)")
+        ->excludes(run_config)
+        ->excludes(run_out)
+        ->excludes(run_force);
     run_cmd->add_option("--set", run.overrides, "override a key: section.key=value (TOML value)");
-    run_cmd->add_flag("--force", run.force, "write into a non-empty run directory");
     run_cmd->add_flag("--quiet", run.quiet, "no progress or messages on stderr");
 
     std::filesystem::path analyze_dir;

@@ -4,17 +4,14 @@
 #include <cmath>
 
 #include "app/commands.hpp"
-#include "app/model_report.hpp"
-#include "config/config_error.hpp"
-#include "config/config_loader.hpp"
-#include "config/config_writer.hpp"
-#include "integrate/simulation.hpp"
-#include "integrate/time_step.hpp"
-#include "io/file_output.hpp"
+#include "app/run_loop.hpp"
+#include "app/run_outputs.hpp"
+#include "app/run_setup.hpp"
+#include "app/signal_guard.hpp"
+#include "integrate/simulation_checkpoint.hpp"
 #include "io/progress.hpp"
 #include "io/run_summary.hpp"
 #include "io/state_dump.hpp"
-#include "io/timeseries_writer.hpp"
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -32,19 +29,39 @@ long configure_threads(long requested) {
 #endif
 }
 
-void print_start(const config::Config& config, const model::CgModel& cg,
-                 const integrate::TimeStep& ts, long steps, long threads) {
+void print_start(const RunSetup& setup, long threads) {
+    const auto& config = setup.config;
+    const auto& cg = setup.sim->cg();
+    const auto& ts = setup.time_step;
     fmt::print(stderr, "tribosph {}: N_l = {}, {} particles, a_CG = {:.6g} um, {} threads\n",
                TRIBOSPH_VERSION, cg.n_l, cg.n_cg, cg.a_cg_m * 1e6, threads);
-    fmt::print(stderr, "dt = {:.6g} ps ({}), Courant number {:.3g}; {} steps for {:.6g} um of sliding\n",
-               ts.dt * 1e12, config.run.dt_ps ? "fixed" : "auto", ts.courant, steps,
-               steps * ts.dt * config.drive.velocity_m_s * 1e6);
+    fmt::print(stderr,
+               "dt = {:.6g} ps ({}), Courant number {:.3g}; {} steps for {:.6g} um of sliding\n",
+               ts.dt * 1e12, config.run.dt_ps ? "fixed" : "auto", ts.courant, setup.steps,
+               setup.steps * ts.dt * config.drive.velocity_m_s * 1e6);
+    if (setup.restart)
+        fmt::print(stderr, "continuing {} from its checkpoint at step {} (t = {:.6g} ns)\n",
+                   setup.dir.string(), setup.sim->steps_done(), setup.sim->state().time * 1e9);
     if (ts.warn)
-        fmt::print(stderr,
-                   "warning: run.dt_ps = {} gives Courant number {:.3g} > run.courant_warn = {:.3g}; "
-                   "dt_ps = \"auto\" would use {:.4g} ps (Courant {:.3g})\n",
-                   *config.run.dt_ps, ts.courant, config.run.courant_warn, ts.auto_dt * 1e12,
-                   config.run.courant);
+        fmt::print(
+            stderr,
+            "warning: run.dt_ps = {} gives Courant number {:.3g} > run.courant_warn = {:.3g}; "
+            "dt_ps = \"auto\" would use {:.4g} ps (Courant {:.3g})\n",
+            *config.run.dt_ps, ts.courant, config.run.courant_warn, ts.auto_dt * 1e12,
+            config.run.courant);
+}
+
+io::RunInfo run_info(const RunSetup& setup, long threads) {
+    io::RunInfo info;
+    info.n_particles = setup.sim->cg().n_cg;
+    info.steps_planned = setup.steps;
+    info.dt_s = setup.sim->dt();
+    info.auto_dt_s = setup.sim->auto_dt();
+    info.courant = setup.time_step.courant;
+    info.a_cg_m = setup.sim->cg().a_cg_m;
+    info.velocity_m_s = setup.config.drive.velocity_m_s;
+    info.threads = threads;
+    return info;
 }
 
 double number_or_nan(const nlohmann::json& j, const char* key) {
@@ -55,73 +72,54 @@ double number_or_nan(const nlohmann::json& j, const char* key) {
 
 int run_command(const RunOptions& options) {
     // Everything that can be wrong with the input is checked before anything is written.
-    const auto config = config::load_config(options.config, options.overrides);
-    io::check_output_directory(options.out, options.force);
-    const auto cg = model::build_cg_model(config.material, config.model, config.sph);
-    const auto ts = integrate::choose_time_step(config, cg);
-    const long steps = integrate::total_steps(config, ts.dt);
-    if (steps <= 0)
-        throw config::ConfigError("run.steps = 0 and drive.velocity_m_s = 0: set run.steps > 0");
-    const long threads = configure_threads(config.run.threads);
-    if (!options.quiet) print_start(config, cg, ts, steps, threads);
+    RunSetup setup = options.restart.empty() ? prepare_new_run(options) : prepare_restart(options);
+    auto& sim = *setup.sim;
+    const long threads = configure_threads(setup.config.run.threads);
+    if (!options.quiet) print_start(setup, threads);
 
-    integrate::Simulation sim(config);
-    std::filesystem::create_directories(options.out);
-    io::write_file_atomically(options.out / "config.toml", config::to_toml(config));
-    std::filesystem::remove(options.out / "last_good_state.csv");
-
-    io::RunInfo info;
-    info.n_particles = cg.n_cg;
-    info.steps_planned = steps;
-    info.dt_s = sim.dt();
-    info.auto_dt_s = sim.auto_dt();
-    info.courant = ts.courant;
-    info.a_cg_m = cg.a_cg_m;
-    info.velocity_m_s = config.drive.velocity_m_s;
-    info.threads = threads;
-
-    io::TimeseriesWriter series(options.out / "timeseries.csv");
-    analysis::EnergyLedger ledger;
-    analysis::Observables obs = sim.observe();
-    ledger.start(obs);
-    series.write(0, sim.state().time, config.drive.velocity_m_s, obs, ledger, sim.contacts());
-
-    io::Progress progress(steps, options.quiet);
+    SignalGuard signals;  // from here on SIGINT/SIGTERM end the run with its state saved
+    RunOutputs outputs(setup);
+    io::RunInfo info = run_info(setup, threads);
+    const long first_step = sim.steps_done();
+    io::Progress progress(setup.steps, options.quiet);
     const auto start = std::chrono::steady_clock::now();
-    for (long n = 1; n <= steps; ++n) {
-        sim.step();
-        if (auto problem = sim.check_stability()) {
-            info.state = "unstable";
-            info.message = fmt::format("numerical instability at step {} (t = {:.6g} ns): {}", n,
-                                       sim.state().time * 1e9, *problem);
-            io::write_state_csv(options.out / "last_good_state.csv", sim.last_good_state(), sim.tags());
-            break;
-        }
-        obs = sim.observe();
-        ledger.advance(obs, sim.dt());
-        if (n % config.run.output_every == 0 || n == steps)
-            series.write(n, sim.state().time, config.drive.velocity_m_s, obs, ledger, sim.contacts());
-        progress.update(n, sim.state().time, obs.cof);
-    }
+    const LoopEnd end = run_loop(setup, outputs, signals, progress);
     progress.finish();
     info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    info.steps = sim.steps_done() - (info.state == "unstable" ? 1 : 0);
-    info.particle_steps_per_s = info.wall_s > 0 ? static_cast<double>(cg.n_cg) * sim.steps_done() / info.wall_s : 0;
+    const double stepped = static_cast<double>(sim.steps_done() - first_step);
+    info.particle_steps_per_s = info.wall_s > 0 ? info.n_particles * stepped / info.wall_s : 0;
     info.neighbour_rebuilds = static_cast<long>(sim.neighbour_rebuilds());
+    if (end.state == "unstable") {
+        // Keep the last good state: as CSV, and (rates re-evaluated there) as the checkpoint.
+        io::write_state_csv(setup.dir / "last_good_state.csv", sim.last_good_state(), sim.tags());
+        integrate::SimulationCheckpoint::rewind_to_last_good(sim);
+    }
+    outputs.write_checkpoint();
+    info.steps = sim.steps_done();
+    info.state = end.state;
+    info.message = end.message;
 
-    const auto summary = io::write_summary(options.out, info);
-    if (info.state == "unstable") {
-        fmt::print(stderr, "error: {}\nthe last good state (step {}) is in {}\n", info.message,
-                   info.steps, (options.out / "last_good_state.csv").string());
+    const auto summary = io::write_summary(setup.dir, info);
+    if (end.state == "unstable") {
+        fmt::print(stderr, "error: {}\nthe last good state (step {}) is in {} and {}\n",
+                   info.message, info.steps, (setup.dir / "last_good_state.csv").string(),
+                   (setup.dir / "checkpoint.h5").string());
         return exit_unstable;
     }
+    if (end.state == "interrupted") {
+        fmt::print(stderr, "{}\nstate saved in {}\n", info.message,
+                   (setup.dir / "checkpoint.h5").string());
+        return 128 + end.signal;
+    }
     if (!options.quiet)
-        fmt::print(stderr,
-                   "done: {} steps in {:.1f} s ({:.3g} particle-steps/s), {} neighbour-list builds\n"
-                   "mean CoF {:.4g}, ratio of means {:.4g}, stick-slip period {:.4g} um (a_CG {:.4g} um)\n",
-                   info.steps, info.wall_s, info.particle_steps_per_s, info.neighbour_rebuilds,
-                   number_or_nan(summary, "mean_cof"), number_or_nan(summary, "ratio_of_means_cof"),
-                   number_or_nan(summary, "stick_slip_period_m") * 1e6, cg.a_cg_m * 1e6);
+        fmt::print(
+            stderr,
+            "done: {} steps in {:.1f} s ({:.3g} particle-steps/s), {} neighbour-list builds\n"
+            "mean CoF {:.4g}, ratio of means {:.4g}, stick-slip period {:.4g} um (a_CG {:.4g} "
+            "um)\n",
+            info.steps, info.wall_s, info.particle_steps_per_s, info.neighbour_rebuilds,
+            number_or_nan(summary, "mean_cof"), number_or_nan(summary, "ratio_of_means_cof"),
+            number_or_nan(summary, "stick_slip_period_m") * 1e6, info.a_cg_m * 1e6);
     return exit_completed;
 }
 

@@ -2,6 +2,7 @@
 
 #include "forces/force_laws.hpp"
 #include "forces/force_params.hpp"
+#include "particles/periodic_y.hpp"
 
 namespace tribosph::forces {
 
@@ -18,6 +19,7 @@ struct ForceModel {
     double a_cg;       ///< used when range = a_cg
     double load;       ///< total normal load L [N], acting in −z
     bool load_on_top_layer;
+    particles::PeriodicY periodic;  ///< set from the geometry when model.periodic_y
 
     static ForceModel from(const DriveParams& d, const InterfaceParams& i, const LoadParams& l,
                            double a_cg_m);

@@ -17,13 +17,14 @@ std::size_t InterfaceSprings::apply(const ForceModel& m, const particles::Partic
         for (const std::uint32_t j : tags.substrate_top) reach = std::max(reach, d.h[j]);
         for (const std::uint32_t i : tags.slider_bottom) reach = std::max(reach, d.h[i]);
     }
-    grid_.build(s.x, s.y, s.z, tags.substrate_top, reach);
+    grid_.build(s.x, s.y, s.z, tags.substrate_top, reach, m.periodic);
 
     std::size_t contacts = 0;
     for (const std::uint32_t i : tags.slider_bottom) {
         grid_.for_each_candidate(s.x[i], s.y[i], s.z[i], [&](std::uint32_t j) {
             const double range = m.range == InterfaceRange::pair_h ? 0.5 * (d.h[i] + d.h[j]) : m.a_cg;
-            const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], dz = s.z[i] - s.z[j];
+            const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
+            const double dy = m.periodic.separation(s.y[i] - s.y[j]);
             if (dx * dx + dy * dy + dz * dz >= range * range) return;
             ++contacts;
             const Vec3 f = interface_spring_force(m.k_interface, range, dx, dy, dz);

@@ -13,6 +13,8 @@ struct RunParams {
     double sliding_um = 8.55;
     long steps = 0;
     long output_every = 1;
+    long checkpoint_every = 0;  ///< 0: only at the end, on interruption and on instability
+    long snapshot_every = 0;    ///< 0: no snapshots
     long threads = 0;
     double max_speed_m_s = 1.0e4;
     double max_displacement_a_cg = 5.0;
@@ -29,11 +31,16 @@ struct RunParams {
         v.number("sliding_um", sliding_um, Range::positive, "um", "drive travel V t: the run length");
         v.integer("steps", steps, 0, "1", "if > 0, the number of steps (overrides sliding_um)");
         v.integer("output_every", output_every, 1, "steps", "time-series row every this many steps");
+        v.integer("checkpoint_every", checkpoint_every, 0, "steps",
+                  "DIR/checkpoint.h5 every this many steps; 0 = only at the end, on interruption "
+                  "and on instability");
+        v.integer("snapshot_every", snapshot_every, 0, "steps",
+                  "ParaView snapshot (DIR/snapshots/) every this many steps, from step 0; 0 = none");
         v.integer("threads", threads, 0, "1", "OpenMP threads; 0 = OMP_NUM_THREADS or all cores");
         v.number("max_speed_m_s", max_speed_m_s, Range::positive, "m/s",
                  "instability bound: particle speed relative to its drive velocity");
         v.number("max_displacement_a_cg", max_displacement_a_cg, Range::positive, "a_CG",
-                 "instability bound: distance of a particle from its anchor (x0 + V_dis t)");
+                 "instability bound: displacement of a particle relative to its body's mean displacement");
         v.number("max_density_ratio", max_density_ratio, Range::positive, "1",
                  "instability bound: rho/rho0 outside [1/r, r]");
     }

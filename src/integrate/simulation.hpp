@@ -53,11 +53,18 @@ public:
     double courant() const;
     long steps_done() const { return steps_done_; }
     std::size_t contacts() const { return contacts_; }
-    std::size_t neighbour_rebuilds() const { return list_.builds(); }
+    /// Verlet-list builds since t = 0 (carried over a restart).
+    std::size_t neighbour_rebuilds() const {
+        return builds_restored_ + (list_.builds() - builds_at_restore_);
+    }
     std::size_t neighbour_entries() const { return list_.total_entries(); }
 
 private:
+    friend struct SimulationCheckpoint;  // captures and restores the state below (exact restart)
+
     void evaluate_rates();
+    /// Sets the y period (model.periodic_y) in the SPH and force models; checks it is wide enough.
+    void configure_periodic_y();
     double max_signal_speed() const;
     double min_smoothing_length() const;
 
@@ -74,6 +81,13 @@ private:
     double dt_ = 0, auto_dt_ = 0, skin_ = 0;
     long steps_done_ = 0;
     std::size_t contacts_ = 0;
+    /// Positions and κ h_max at the last Verlet-list build: the list (its pairs and their
+    /// order) and the rebuild criterion depend on these alone, so a checkpoint stores them.
+    struct ListOrigin {
+        std::vector<double> x, y, z;
+        double kappa_h_max = 0;
+    } list_origin_;
+    std::size_t builds_restored_ = 0, builds_at_restore_ = 0;  ///< see neighbour_rebuilds()
 };
 
 }  // namespace tribosph::integrate

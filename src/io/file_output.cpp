@@ -1,6 +1,8 @@
 #include "io/file_output.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <stdexcept>
@@ -11,13 +13,27 @@ namespace tribosph::io {
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& content) {
     const std::filesystem::path tmp = file.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out << content;
-        out.flush();
-        if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    try {
+        {
+            std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+            out << content;
+            out.flush();
+            if (!out) throw std::runtime_error("cannot write " + tmp.string());
+        }
+        sync_file(tmp);
+        std::filesystem::rename(tmp, file);
+    } catch (...) {
+        std::error_code ec;
+        std::filesystem::remove(tmp, ec);
+        throw;
     }
-    std::filesystem::rename(tmp, file);
+}
+
+void sync_file(const std::filesystem::path& file) {
+    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+    const bool ok = fd >= 0 && ::fsync(fd) == 0;
+    if (fd >= 0) ::close(fd);
+    if (!ok) throw std::runtime_error("cannot sync " + file.string() + " to disk");
 }
 
 void check_output_directory(const std::filesystem::path& dir, bool force) {

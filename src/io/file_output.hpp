@@ -5,8 +5,13 @@
 
 namespace tribosph::io {
 
-/// Writes `content` to `file` whole or not at all (temporary file, then rename).
+/// Writes `content` to `file` whole or not at all (FILE.tmp, synced to disk, then renamed over
+/// `file`; the temporary is removed if writing fails).
 void write_file_atomically(const std::filesystem::path& file, const std::string& content);
+
+/// Forces a written file's data to disk (fsync), so that a rename after it never exposes a
+/// partly written file after a crash. Throws std::runtime_error naming the file on failure.
+void sync_file(const std::filesystem::path& file);
 
 /// Checks that `dir` may receive a run: absent, empty, or `force`. Throws config::ConfigError
 /// (exit 2, nothing touched) otherwise. Does not create anything.

@@ -12,9 +12,10 @@ const char* TimeseriesWriter::header() {
            "W_drive_J,W_dissipation_J,W_load_J,W_interface_J,Q_viscosity_J";
 }
 
-TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& file)
-    : file_(std::fopen(file.c_str(), "w")) {
+TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& file, bool append)
+    : file_(std::fopen(file.c_str(), append ? "a" : "w")) {
     if (!file_) throw std::runtime_error("cannot write " + file.string());
+    if (append) return;
     fmt::print(file_, "{}\n", header());
     std::fflush(file_);
 }

@@ -12,7 +12,8 @@ namespace tribosph::io {
 /// output step, flushed at once so a crash loses at most the row being written.
 class TimeseriesWriter {
 public:
-    explicit TimeseriesWriter(const std::filesystem::path& file);
+    /// Starts `file` with the header, or with `append` adds rows to the file as it is (restart).
+    explicit TimeseriesWriter(const std::filesystem::path& file, bool append = false);
     ~TimeseriesWriter();
     TimeseriesWriter(const TimeseriesWriter&) = delete;
     TimeseriesWriter& operator=(const TimeseriesWriter&) = delete;

@@ -63,6 +63,11 @@ std::optional<GeometryError> geometry_error(const MaterialParams& mat, const Mod
                             d.body, d.axis, d.length_m * 1e6, d.length_m / a_bcc,
                             mat.a_bcc_angstrom)};
     }
+    if (m.periodic_y && std::abs(m.slider_um[1] - m.substrate_um[1]) > whole_tolerance * m.substrate_um[1])
+        return GeometryError{"model.periodic_y",
+                             fmt::format("periodic_y = true needs equal widths, but the slider is {} um "
+                                         "and the substrate {} um wide in y",
+                                         m.slider_um[1], m.substrate_um[1])};
     const double a = m.n_l * a_bcc;
     for (const auto& d : dimensions(m)) {
         if (whole_cells(d.length_m, a) < 0) {

@@ -6,7 +6,8 @@ namespace tribosph::neighbors {
 
 void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
                      const std::vector<double>& z, const std::vector<std::uint32_t>& ids,
-                     double cell_size) {
+                     double cell_size, particles::PeriodicY periodic) {
+    periodic_ = periodic;
     const std::vector<double>* coords[3] = {&x, &y, &z};
     std::array<double, 3> lo, hi;
     lo.fill(std::numeric_limits<double>::max());
@@ -17,10 +18,16 @@ void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
             hi[k] = std::max(hi[k], (*coords[k])[i]);
         }
     if (ids.empty()) lo.fill(0.0), hi.fill(0.0);
-    inv_cell_ = 1.0 / cell_size;
     origin_ = lo;
-    for (int k = 0; k < 3; ++k)
-        dims_[k] = std::max(1L, static_cast<long>(std::floor((hi[k] - lo[k]) * inv_cell_)) + 1);
+    for (int k = 0; k < 3; ++k) {
+        inv_cell_[k] = 1.0 / cell_size;
+        dims_[k] = std::max(1L, static_cast<long>(std::floor((hi[k] - lo[k]) * inv_cell_[k])) + 1);
+    }
+    if (periodic.enabled()) {  // cells of edge ≥ cell_size tiling [0, L_y) exactly
+        origin_[1] = 0.0;
+        dims_[1] = std::max(1L, static_cast<long>(std::floor(periodic.length / cell_size)));
+        inv_cell_[1] = static_cast<double>(dims_[1]) / periodic.length;
+    }
 
     const std::size_t n_cells = static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]);
     std::vector<std::size_t> cell_of_id(ids.size());

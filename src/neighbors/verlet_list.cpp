@@ -9,18 +9,20 @@
 namespace tribosph::neighbors {
 
 void VerletList::build(const particles::ParticleState& s, const particles::ParticleTags& tags,
-                       double kappa_h_max, double skin, bool cross_body) {
+                       double kappa_h_max, double skin, bool cross_body,
+                       particles::PeriodicY periodic) {
     const std::size_t n = s.size();
     const double radius = kappa_h_max + skin;
     const double r2_list = radius * radius;
     std::vector<std::uint32_t> all(n);
     std::iota(all.begin(), all.end(), 0u);
-    grid_.build(s.x, s.y, s.z, all, radius);
+    grid_.build(s.x, s.y, s.z, all, radius, periodic);
 
     auto visit = [&](std::size_t i, auto&& take) {
         grid_.for_each_candidate(s.x[i], s.y[i], s.z[i], [&](std::uint32_t j) {
             if (j == i || (!cross_body && tags.body[j] != tags.body[i])) return;
-            const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], dz = s.z[i] - s.z[j];
+            const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
+            const double dy = periodic.separation(s.y[i] - s.y[j]);
             if (dx * dx + dy * dy + dz * dz < r2_list) take(j);
         });
     };

@@ -17,9 +17,10 @@ namespace tribosph::neighbors {
 class VerletList {
 public:
     /// Lists, for every particle, the others of the same body (or of any body if `cross_body`)
-    /// closer than `kappa_h_max + skin`. Neighbour order is fixed (by cell, then index).
+    /// closer than `kappa_h_max + skin` (minimum image in y when `periodic`). Neighbour order
+    /// is fixed (ascending index).
     void build(const particles::ParticleState& state, const particles::ParticleTags& tags,
-               double kappa_h_max, double skin, bool cross_body);
+               double kappa_h_max, double skin, bool cross_body, particles::PeriodicY periodic = {});
 
     /// True when some pair now within κ h_max might be missing from the list.
     bool needs_rebuild(const particles::ParticleState& state, const particles::ParticleTags& tags,

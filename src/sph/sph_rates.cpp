@@ -1,4 +1,6 @@
 #include "sph/sph_rates.hpp"
+
+#include <cmath>
 #include "particles/parallel_threshold.hpp"
 
 #include "sph/artificial_viscosity.hpp"
@@ -24,12 +26,13 @@ struct ParticleSums {
 
 /// The pair loop of particle i: eqs. (1), (2), (3) with (5), and the velocity gradient of
 /// (8)–(9). Branch-free, so that it vectorises; pairs beyond the cutoff contribute exactly 0.
-template <bool MeanKernel>
+template <bool MeanKernel, bool PeriodicY>
 [[gnu::always_inline]] inline ParticleSums sum_pairs(const SphModel& m, const PairInputs& in,
                                                      std::size_t i, const std::uint32_t* nb,
                                                      std::size_t count) {
     const ArtificialViscosity viscosity{m.av_A, m.av_B, m.av_eps};
     const double kappa2 = m.kappa * m.kappa;
+    const double ly = m.periodic.length, inv_ly = PeriodicY ? 1.0 / ly : 0.0;
     const double xi = in.x[i], yi = in.y[i], zi = in.z[i];
     const double vxi = in.vx[i], vyi = in.vy[i], vzi = in.vz[i];
     const double hi = in.h[i], rhoi = in.rho[i], ci = in.c[i];
@@ -40,7 +43,9 @@ template <bool MeanKernel>
 #pragma omp simd reduction(+ : drho, du, du_visc, ax, ay, az, g0, g1, g2, g3, g4, g5, g6, g7, g8)
     for (std::size_t k = 0; k < count; ++k) {
         const std::uint32_t j = nb[k];
-        const double dx = xi - in.x[j], dy = yi - in.y[j], dz = zi - in.z[j];
+        const double dx = xi - in.x[j], dz = zi - in.z[j];
+        double dy = yi - in.y[j];
+        if constexpr (PeriodicY) dy -= ly * std::nearbyint(dy * inv_ly);  // minimum image
         const double r2 = dx * dx + dy * dy + dz * dz;
         const double hj = in.h[j];
         const double hij = 0.5 * (hi + hj);
@@ -93,13 +98,38 @@ template <bool MeanKernel>
 TRIBOSPH_TARGET_CLONES ParticleSums sum_pairs_mean_h(const SphModel& m, const PairInputs& in,
                                                      std::size_t i, const std::uint32_t* nb,
                                                      std::size_t count) {
-    return sum_pairs<false>(m, in, i, nb, count);
+    return sum_pairs<false, false>(m, in, i, nb, count);
 }
 
 TRIBOSPH_TARGET_CLONES ParticleSums sum_pairs_mean_kernel(const SphModel& m, const PairInputs& in,
                                                           std::size_t i, const std::uint32_t* nb,
                                                           std::size_t count) {
-    return sum_pairs<true>(m, in, i, nb, count);
+    return sum_pairs<true, false>(m, in, i, nb, count);
+}
+
+TRIBOSPH_TARGET_CLONES ParticleSums sum_pairs_mean_h_periodic(const SphModel& m,
+                                                              const PairInputs& in, std::size_t i,
+                                                              const std::uint32_t* nb,
+                                                              std::size_t count) {
+    return sum_pairs<false, true>(m, in, i, nb, count);
+}
+
+TRIBOSPH_TARGET_CLONES ParticleSums sum_pairs_mean_kernel_periodic(const SphModel& m,
+                                                                   const PairInputs& in,
+                                                                   std::size_t i,
+                                                                   const std::uint32_t* nb,
+                                                                   std::size_t count) {
+    return sum_pairs<true, true>(m, in, i, nb, count);
+}
+
+/// The pair loop matching the model's options.
+using PairSum = ParticleSums (*)(const SphModel&, const PairInputs&, std::size_t,
+                                 const std::uint32_t*, std::size_t);
+PairSum select_pair_sum(const SphModel& m) {
+    const bool mean_kernel = m.smoothing == PairSmoothing::mean_kernel;
+    if (m.periodic.enabled())
+        return mean_kernel ? sum_pairs_mean_kernel_periodic : sum_pairs_mean_h_periodic;
+    return mean_kernel ? sum_pairs_mean_kernel : sum_pairs_mean_h;
 }
 
 }  // namespace
@@ -132,14 +162,13 @@ void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
                         s.vz.data(),    s.rho.data(),   tags.mass.data(), d.h.data(), d.c.data(),
                         d.vol.data(),   d.txx.data(),   d.tyy.data(), d.tzz.data(), d.txy.data(),
                         d.txz.data(),   d.tyz.data()};
-    const bool mean_kernel = m.smoothing == PairSmoothing::mean_kernel;
+    const PairSum sum_pairs_of = select_pair_sum(m);
 
 #pragma omp parallel for schedule(dynamic, 64) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t* nb = list.begin(i);
         const auto count = static_cast<std::size_t>(list.end(i) - nb);
-        const ParticleSums sums = mean_kernel ? sum_pairs_mean_kernel(m, in, i, nb, count)
-                                              : sum_pairs_mean_h(m, in, i, nb, count);
+        const ParticleSums sums = sum_pairs_of(m, in, i, nb, count);
         r.drho[i] = sums.drho;
         r.du[i] = sums.du;
         r.du_visc[i] = sums.du_visc;

@@ -311,7 +311,8 @@ Result* CliShortRun::result_ = nullptr;
 
 TEST_F(CliShortRun, QuietPrintsNothingOnStderr) {
     EXPECT_EQ(result_->err, "");
-    EXPECT_EQ(listing(run_dir_), (std::set<std::string>{"config.toml", "summary.json", "timeseries.csv"}));
+    EXPECT_EQ(listing(run_dir_), (std::set<std::string>{"checkpoint.h5", "config.toml", "summary.json",
+                                                         "timeseries.csv"}));
 }
 
 TEST_F(CliShortRun, TimeseriesRowsAndColumns) {

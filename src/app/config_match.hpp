@@ -1,0 +1,29 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+
+namespace tribosph::app {
+
+/// Keys that may differ between the configuration a checkpoint was written with and the one a
+/// restart continues with: the run length, the output cadences, the thread count and the
+/// warning and instability bounds. None of them changes the computed trajectory.
+inline const char* const kRestartMayChange[] = {"run.steps",
+                                                "run.sliding_um",
+                                                "run.output_every",
+                                                "run.checkpoint_every",
+                                                "run.snapshot_every",
+                                                "run.threads",
+                                                "run.courant_warn",
+                                                "run.max_speed_m_s",
+                                                "run.max_displacement_a_cg",
+                                                "run.max_density_ratio"};
+
+/// The keys (other than kRestartMayChange) whose values differ between `saved` and `now`, one
+/// "section.key = SAVED (checkpoint) vs NOW" per key, in file order. Empty if they match.
+std::vector<std::string> restart_config_differences(const config::Config& saved,
+                                                    const config::Config& now);
+
+}  // namespace tribosph::app

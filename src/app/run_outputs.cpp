@@ -1,0 +1,69 @@
+#include "app/run_outputs.hpp"
+
+#include "config/config_writer.hpp"
+#include "integrate/simulation_checkpoint.hpp"
+#include "io/checkpoint.hpp"
+#include "io/file_output.hpp"
+
+namespace tribosph::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Writes config.toml and prepares timeseries.csv before the writer opens it: a new run drops
+/// the files of an earlier one, a restart cuts the series back to the checkpoint.
+const fs::path& prepare_directory(const RunSetup& s, const std::string& config_toml) {
+    fs::create_directories(s.dir);
+    io::write_file_atomically(s.dir / "config.toml", config_toml);
+    fs::remove(s.dir / "last_good_state.csv");
+    if (s.restart) {
+        io::write_file_atomically(s.dir / "timeseries.csv", s.series_prefix);
+        for (const auto& f : s.later_snapshots) fs::remove(f);
+    } else {
+        fs::remove(s.dir / "checkpoint.h5");
+        io::SnapshotWriter::remove_series(s.dir / "snapshots");
+    }
+    return s.dir;
+}
+
+}  // namespace
+
+RunOutputs::RunOutputs(RunSetup& setup)
+    : setup_(setup),
+      config_toml_(config::to_toml(setup.config)),
+      series_(prepare_directory(setup, config_toml_) / "timeseries.csv", setup.restart) {
+    const bool any_snapshots = !setup.snapshots.empty() || !setup.later_snapshots.empty();
+    if (setup.config.run.snapshot_every > 0 || any_snapshots)
+        snapshots_.emplace(setup.dir / "snapshots", setup.snapshots);
+    if (setup.restart) {
+        if (any_snapshots) snapshots_->write_index();  // drops the snapshots after the checkpoint
+        return;
+    }
+    const auto& sim = *setup.sim;
+    const analysis::Observables o = sim.observe();
+    setup.ledger.start(o);
+    write_row(0, o);
+    if (setup.config.run.snapshot_every > 0) snapshots_->write(sim);
+}
+
+void RunOutputs::after_step(long n, const analysis::Observables& o) {
+    const auto& run = setup_.config.run;
+    if (n % run.output_every == 0 || n == setup_.steps) write_row(n, o);
+    if (run.snapshot_every > 0 && n % run.snapshot_every == 0) snapshots_->write(*setup_.sim);
+    if (run.checkpoint_every > 0 && n % run.checkpoint_every == 0 && n < setup_.steps)
+        write_checkpoint();
+}
+
+void RunOutputs::write_row(long n, const analysis::Observables& o) {
+    const auto& sim = *setup_.sim;
+    series_.write(n, sim.state().time, setup_.config.drive.velocity_m_s, o, setup_.ledger,
+                  sim.contacts());
+}
+
+void RunOutputs::write_checkpoint() {
+    io::Checkpoint c{config_toml_, integrate::SimulationCheckpoint::capture(*setup_.sim),
+                     setup_.sim->tags(), setup_.ledger.save()};
+    io::write_checkpoint(setup_.dir / "checkpoint.h5", c);
+}
+
+}  // namespace tribosph::app

@@ -1,0 +1,26 @@
+#include "app/run_setup.hpp"
+
+#include "config/config_error.hpp"
+#include "config/config_loader.hpp"
+#include "io/file_output.hpp"
+#include "model/cg_model.hpp"
+
+namespace tribosph::app {
+
+RunSetup prepare_new_run(const RunOptions& options) {
+    if (options.config.empty() || options.out.empty())
+        throw config::ConfigError("run: give CONFIG and --out DIR (or --restart DIR)");
+    RunSetup s;
+    s.config = config::load_config(options.config, options.overrides);
+    s.dir = options.out;
+    io::check_output_directory(s.dir, options.force);
+    const auto cg = model::build_cg_model(s.config.material, s.config.model, s.config.sph);
+    s.time_step = integrate::choose_time_step(s.config, cg);
+    s.steps = integrate::total_steps(s.config, s.time_step.dt);
+    if (s.steps <= 0)
+        throw config::ConfigError("run.steps = 0 and drive.velocity_m_s = 0: set run.steps > 0");
+    s.sim = std::make_unique<integrate::Simulation>(s.config);
+    return s;
+}
+
+}  // namespace tribosph::app

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "analysis/energy_ledger.hpp"
+#include "integrate/simulation_checkpoint.hpp"
+#include "particles/particle_state.hpp"
+
+namespace tribosph::io {
+
+/// The contents of DIR/checkpoint.h5: all a run needs to continue exactly (README: Checkpoints
+/// and restart).
+struct Checkpoint {
+    std::string config_toml;  ///< the effective configuration (config::to_toml)
+    integrate::SimulationCheckpoint simulation;
+    particles::ParticleTags tags;  ///< mass, x0, y0, z0, body, layer, fixed (stored to
+                                   ///< check the model; the index lists are not)
+    analysis::EnergyLedger::Saved ledger;
+};
+
+/// Writes `checkpoint` to `file` whole or not at all (FILE.tmp, synced, then renamed over
+/// `file`), with a 64-bit FNV-1a checksum of every dataset and attribute stored as the root
+/// attribute `checksum_fnv1a64`. Throws std::runtime_error if it cannot be written.
+///
+/// Layout: root attributes `format` ("tribosph checkpoint"), `format_version`, `config_toml`,
+/// `n_particles`, `step`, `dt_s`, `time_s`, `contacts`, `neighbour_builds`,
+/// `list_kappa_h_max_m`; groups `state` (x y z vx vy vz rho u sxx syy szz sxy sxz syz),
+/// `rates` (drho du du_visc ax ay az dsxx dsyy dszz dsxy dsxz dsyz fx_int fy_int fz_int),
+/// `tags` (mass x0 y0 z0 body layer fixed), `neighbors` (x_build y_build z_build), each a
+/// dataset of n_particles values in SI units, and `ledger` (attributes: the works and the
+/// previous observation's fields).
+void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint);
+
+/// Reads and verifies a checkpoint. Throws io::InputError (exit status 2) naming the file if it
+/// is missing, unreadable, not a tribosph checkpoint, of another format version, inconsistent,
+/// or damaged (checksum mismatch).
+Checkpoint read_checkpoint(const std::filesystem::path& file);
+
+}  // namespace tribosph::io

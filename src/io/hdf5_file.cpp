@@ -1,0 +1,239 @@
+#include "io/hdf5_file.hpp"
+
+#include <fmt/format.h>
+#include <hdf5.h>
+
+#include <algorithm>
+#include <mutex>
+#include <stdexcept>
+#include <type_traits>
+
+namespace tribosph::io {
+namespace {
+
+static_assert(std::is_same_v<hid_t, std::int64_t>, "Hdf5File stores hid_t as std::int64_t");
+
+/// Closes one HDF5 identifier with the function that matches its kind.
+class Id {
+  public:
+    Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+    ~Id() {
+        if (id_ >= 0) close_(id_);
+    }
+    Id(const Id&) = delete;
+    Id& operator=(const Id&) = delete;
+    hid_t get() const { return id_; }
+    bool ok() const { return id_ >= 0; }
+
+  private:
+    hid_t id_;
+    herr_t (*close_)(hid_t);
+};
+
+void silence_hdf5_errors() {
+    static std::once_flag once;
+    std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
+
+template <class T>
+hid_t memory_type() {
+    if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+    if constexpr (std::is_same_v<T, std::int32_t>) return H5T_NATIVE_INT32;
+    if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
+    if constexpr (std::is_same_v<T, std::int64_t>) return H5T_NATIVE_INT64;
+    if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_NATIVE_UINT64;
+}
+
+/// Little-endian file types, so files are the same on every machine.
+template <class T>
+hid_t file_type() {
+    if constexpr (std::is_same_v<T, double>) return H5T_IEEE_F64LE;
+    if constexpr (std::is_same_v<T, std::int32_t>) return H5T_STD_I32LE;
+    if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_STD_U8LE;
+    if constexpr (std::is_same_v<T, std::int64_t>) return H5T_STD_I64LE;
+    if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_STD_U64LE;
+}
+
+}  // namespace
+
+Hdf5File Hdf5File::create(const std::filesystem::path& path) {
+    silence_hdf5_errors();
+    const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (id < 0) throw std::runtime_error(fmt::format("{}: cannot create HDF5 file", path.string()));
+    return Hdf5File(path, id);
+}
+
+Hdf5File Hdf5File::open_read_only(const std::filesystem::path& path) {
+    silence_hdf5_errors();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw std::runtime_error(fmt::format("{}: no such file", path.string()));
+    const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id < 0)
+        throw std::runtime_error(
+            fmt::format("{}: cannot open: not an HDF5 file, or damaged", path.string()));
+    return Hdf5File(path, id);
+}
+
+Hdf5File::Hdf5File(Hdf5File&& other) noexcept : path_(std::move(other.path_)), id_(other.id_) {
+    other.id_ = -1;
+}
+
+Hdf5File::~Hdf5File() {
+    if (id_ >= 0) H5Fclose(id_);
+}
+
+void Hdf5File::close() {
+    if (id_ < 0) return;
+    const herr_t flushed = H5Fflush(id_, H5F_SCOPE_GLOBAL);
+    const herr_t closed = H5Fclose(id_);
+    id_ = -1;
+    if (flushed < 0 || closed < 0) fail("cannot flush and close the file");
+}
+
+void Hdf5File::fail(const std::string& what) const {
+    throw std::runtime_error(fmt::format("{}: {}", path_.string(), what));
+}
+
+void Hdf5File::create_group(const std::string& path) {
+    Id g(H5Gcreate2(id_, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (!g.ok()) fail(fmt::format("cannot create group {}", path));
+}
+
+bool Hdf5File::exists(const std::string& path) const {
+    // H5Lexists needs every intermediate link to exist, so check the prefixes one by one.
+    for (std::size_t pos = 0; pos != std::string::npos;) {
+        pos = path.find('/', pos + 1);
+        const std::string prefix = path.substr(0, pos);
+        if (!prefix.empty() && prefix != "/" && H5Lexists(id_, prefix.c_str(), H5P_DEFAULT) <= 0)
+            return false;
+    }
+    return true;
+}
+
+template <class T>
+void Hdf5File::write_dataset(const std::string& path, const T* data, std::size_t rows,
+                             std::size_t cols) {
+    const hsize_t dims[2] = {rows, cols};
+    Id space(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose);
+    if (!space.ok()) fail(fmt::format("cannot create the dataspace of {}", path));
+    Id set(H5Dcreate2(id_, path.c_str(), file_type<T>(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                      H5P_DEFAULT),
+           H5Dclose);
+    if (!set.ok()) fail(fmt::format("cannot create dataset {}", path));
+    if (rows * cols == 0) return;
+    if (H5Dwrite(set.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+        fail(fmt::format("cannot write dataset {}", path));
+}
+
+std::vector<std::size_t> Hdf5File::dataset_shape(const std::string& path) const {
+    Id set(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!set.ok()) fail(fmt::format("no dataset {}", path));
+    Id space(H5Dget_space(set.get()), H5Sclose);
+    const int rank = space.ok() ? H5Sget_simple_extent_ndims(space.get()) : -1;
+    if (rank < 0 || rank > 8) fail(fmt::format("cannot read the dimensions of {}", path));
+    hsize_t dims[8] = {};
+    H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+    return std::vector<std::size_t>(dims, dims + rank);
+}
+
+std::uint64_t Hdf5File::dataset_offset(const std::string& path) const {
+    Id set(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!set.ok()) fail(fmt::format("no dataset {}", path));
+    const haddr_t offset = H5Dget_offset(set.get());
+    if (offset == HADDR_UNDEF) fail(fmt::format("dataset {} has no contiguous storage", path));
+    return offset;
+}
+
+template <class T>
+std::vector<T> Hdf5File::read_dataset(const std::string& path) const {
+    std::size_t count = 1;
+    for (const std::size_t d : dataset_shape(path)) count *= d;
+    std::vector<T> out(count);
+    if (count == 0) return out;
+    Id set(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!set.ok() ||
+        H5Dread(set.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+        fail(fmt::format("cannot read dataset {}", path));
+    return out;
+}
+
+template <class T>
+void Hdf5File::write_attribute(const std::string& object, const std::string& name, const T& value) {
+    Id obj(H5Oopen(id_, object.c_str(), H5P_DEFAULT), H5Oclose);
+    if (!obj.ok()) fail(fmt::format("no object {} for attribute {}", object, name));
+    Id space(H5Screate(H5S_SCALAR), H5Sclose);
+    if constexpr (std::is_same_v<T, std::string>) {
+        Id type(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(type.get(), std::max<std::size_t>(value.size(), 1));
+        H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+        Id attr(
+            H5Acreate2(obj.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+            H5Aclose);
+        const std::string padded = value.empty() ? std::string(1, '\0') : value;
+        if (!attr.ok() || H5Awrite(attr.get(), type.get(), padded.data()) < 0)
+            fail(fmt::format("cannot write attribute {} of {} ({} bytes)", name, object,
+                             value.size()));
+    } else {
+        Id attr(H5Acreate2(obj.get(), name.c_str(), file_type<T>(), space.get(), H5P_DEFAULT,
+                           H5P_DEFAULT),
+                H5Aclose);
+        if (!attr.ok() || H5Awrite(attr.get(), memory_type<T>(), &value) < 0)
+            fail(fmt::format("cannot write attribute {} of {}", name, object));
+    }
+}
+
+template <class T>
+T Hdf5File::read_attribute(const std::string& object, const std::string& name) const {
+    Id attr(H5Aopen_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    if (!attr.ok()) fail(fmt::format("no attribute {} on {}", name, object));
+    if constexpr (std::is_same_v<T, std::string>) {
+        Id stored(H5Aget_type(attr.get()), H5Tclose);
+        if (!stored.ok() || H5Tget_class(stored.get()) != H5T_STRING ||
+            H5Tis_variable_str(stored.get()) != 0)
+            fail(fmt::format("attribute {} of {} is not a fixed-length string", name, object));
+        const std::size_t size = H5Tget_size(stored.get());
+        if (size == 0 || size > (std::size_t{1} << 30))
+            fail(fmt::format("attribute {} of {} has a bad size", name, object));
+        Id type(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(type.get(), size);
+        H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+        std::string out(size, '\0');
+        if (H5Aread(attr.get(), type.get(), out.data()) < 0)
+            fail(fmt::format("cannot read attribute {} of {}", name, object));
+        out.resize(out.find('\0') == std::string::npos ? size : out.find('\0'));
+        return out;
+    } else {
+        T value{};
+        if (H5Aread(attr.get(), memory_type<T>(), &value) < 0)
+            fail(fmt::format("cannot read attribute {} of {}", name, object));
+        return value;
+    }
+}
+
+template void Hdf5File::write_dataset<double>(const std::string&, const double*, std::size_t,
+                                              std::size_t);
+template void Hdf5File::write_dataset<std::int32_t>(const std::string&, const std::int32_t*,
+                                                    std::size_t, std::size_t);
+template void Hdf5File::write_dataset<std::uint8_t>(const std::string&, const std::uint8_t*,
+                                                    std::size_t, std::size_t);
+template std::vector<double> Hdf5File::read_dataset<double>(const std::string&) const;
+template std::vector<std::int32_t> Hdf5File::read_dataset<std::int32_t>(const std::string&) const;
+template std::vector<std::uint8_t> Hdf5File::read_dataset<std::uint8_t>(const std::string&) const;
+template void Hdf5File::write_attribute<double>(const std::string&, const std::string&,
+                                                const double&);
+template void Hdf5File::write_attribute<std::int64_t>(const std::string&, const std::string&,
+                                                      const std::int64_t&);
+template void Hdf5File::write_attribute<std::uint64_t>(const std::string&, const std::string&,
+                                                       const std::uint64_t&);
+template void Hdf5File::write_attribute<std::string>(const std::string&, const std::string&,
+                                                     const std::string&);
+template double Hdf5File::read_attribute<double>(const std::string&, const std::string&) const;
+template std::int64_t Hdf5File::read_attribute<std::int64_t>(const std::string&,
+                                                             const std::string&) const;
+template std::uint64_t Hdf5File::read_attribute<std::uint64_t>(const std::string&,
+                                                               const std::string&) const;
+template std::string Hdf5File::read_attribute<std::string>(const std::string&,
+                                                           const std::string&) const;
+
+}  // namespace tribosph::io

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tribosph::io {
+
+/// A thin owner of one HDF5 file (C API) with the few operations tribosph's checkpoints and
+/// snapshots need: groups, one- or two-dimensional datasets of numbers, and scalar attributes
+/// (numbers or text) on the root or a group. Object paths are HDF5 paths ("/state/x"). Every
+/// failure throws std::runtime_error naming the file and the object; HDF5's own error printing
+/// is switched off. Element types: double, std::int32_t, std::uint8_t (datasets); double,
+/// std::int64_t, std::uint64_t, std::string (attributes).
+class Hdf5File {
+  public:
+    /// Creates (or truncates) `path` for writing.
+    static Hdf5File create(const std::filesystem::path& path);
+    /// Opens an existing file read-only.
+    static Hdf5File open_read_only(const std::filesystem::path& path);
+
+    Hdf5File(Hdf5File&& other) noexcept;
+    Hdf5File& operator=(Hdf5File&&) = delete;
+    Hdf5File(const Hdf5File&) = delete;
+    ~Hdf5File();
+
+    /// Flushes and closes the file, throwing if HDF5 reports an error (the destructor closes
+    /// silently).
+    void close();
+
+    void create_group(const std::string& path);
+    /// Whether a link `path` exists (each component of the path is checked).
+    bool exists(const std::string& path) const;
+
+    /// Writes a rows × cols dataset (1-D if cols == 1) from row-major `data`.
+    template <class T>
+    void write_dataset(const std::string& path, const T* data, std::size_t rows,
+                       std::size_t cols = 1);
+    template <class T>
+    void write_dataset(const std::string& path, const std::vector<T>& data) {
+        write_dataset(path, data.data(), data.size(), 1);
+    }
+    /// Reads a whole dataset (converted to T), row-major.
+    template <class T>
+    std::vector<T> read_dataset(const std::string& path) const;
+    /// Dimensions of a dataset.
+    std::vector<std::size_t> dataset_shape(const std::string& path) const;
+    /// File address of a contiguous dataset's raw data (tests use it to damage data on purpose).
+    std::uint64_t dataset_offset(const std::string& path) const;
+
+    template <class T>
+    void write_attribute(const std::string& object, const std::string& name, const T& value);
+    template <class T>
+    T read_attribute(const std::string& object, const std::string& name) const;
+
+    const std::filesystem::path& path() const { return path_; }
+
+  private:
+    Hdf5File(std::filesystem::path path, std::int64_t id) : path_(std::move(path)), id_(id) {}
+    [[noreturn]] void fail(const std::string& what) const;
+
+    std::filesystem::path path_;
+    std::int64_t id_ = -1;  ///< hid_t
+};
+
+}  // namespace tribosph::io

@@ -1,0 +1,116 @@
+#pragma once
+
+// Helpers of the end-to-end tests that run the `tribosph` executable on run directories
+// (test_restart.cpp, test_signals.cpp): a temporary directory per test, running the executable
+// with captured output, reading files, and listing a directory with the contents of its files.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+namespace tribosph::e2e {
+
+namespace fs = std::filesystem;
+
+inline const fs::path kReference16k =
+    fs::path(TRIBOSPH_SOURCE_DIR) / "configs/paper/reference-16k.toml";
+
+inline std::string quote(const fs::path& p) {
+    std::string s = "'";
+    for (char c : p.string()) s += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return s + "'";
+}
+
+inline std::string read_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+inline void write_text(const fs::path& p, const std::string& text) {
+    std::ofstream(p, std::ios::binary) << text;
+}
+
+/// A fresh directory per test (or suite), removed at the end.
+struct TempDir {
+    fs::path root;
+    explicit TempDir(const std::string& tag = "") {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        std::string name = "tribosph_" + tag;
+        if (info) name += std::string(info->test_suite_name()) + "_" + info->name();
+        name += "_" + std::to_string(::getpid()) + "_" +
+                std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+        std::replace(name.begin(), name.end(), '/', '_');
+        root = fs::temp_directory_path() / name;
+        fs::create_directories(root / "io");
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(root, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+};
+
+struct Result {
+    int status = -1;  ///< exit status, or -1 if the process did not exit normally
+    std::string err;
+};
+
+/// Runs `tribosph ARGS` (ARGS already shell-quoted); stdout and stderr go to files in `io`.
+inline Result run_tribosph(const std::string& args, const fs::path& io,
+                           const std::string& tag = "cmd") {
+    const fs::path out = io / (tag + ".stdout"), err = io / (tag + ".stderr");
+    const std::string cmd =
+        quote(TRIBOSPH_BINARY) + " " + args + " >" + quote(out) + " 2>" + quote(err);
+    const int raw = std::system(cmd.c_str());
+    Result r;
+    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+    r.err = read_text(err);
+    return r;
+}
+
+/// Every file under `dir` (relative path) with its contents: equal before and after means
+/// nothing was touched.
+inline std::map<std::string, std::string> contents(const fs::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read_text(e.path());
+    return files;
+}
+
+/// Number of complete lines of a file (0 if absent).
+inline long count_lines(const fs::path& p) {
+    const std::string text = read_text(p);
+    return static_cast<long>(std::count(text.begin(), text.end(), '\n'));
+}
+
+inline ::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+    if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
+}
+
+/// Compares two time series as text, row by row (bit-identical numbers print identically).
+inline void expect_same_rows(const std::string& expected, const std::string& actual) {
+    std::istringstream a(expected), b(actual);
+    std::string la, lb;
+    long row = 0;
+    while (std::getline(a, la)) {
+        ASSERT_TRUE(std::getline(b, lb)) << "row " << row << " missing: " << la;
+        ASSERT_EQ(la, lb) << "row " << row;
+        ++row;
+    }
+    EXPECT_FALSE(std::getline(b, lb)) << "extra row " << row << ": " << lb;
+}
+
+}  // namespace tribosph::e2e

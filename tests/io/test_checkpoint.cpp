@@ -1,0 +1,267 @@
+// Checkpoints (io/checkpoint.hpp, integrate/simulation_checkpoint.hpp): every field survives the
+// HDF5 round trip bit for bit; a simulation restored from a checkpoint continues bit-identically
+// (and re-evaluating the rates instead would not: the rates must be stored); a damaged byte in
+// any dataset, in the stored configuration, a truncated, foreign or missing file are refused
+// with io::InputError naming the file.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "config/config_writer.hpp"
+#include "integrate/simulation.hpp"
+#include "io/checkpoint.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/input_error.hpp"
+
+namespace tribosph {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// 192 particles (4×4×4 slider on 8×4×4 substrate, N_l = 3000) with all forces of the reference
+/// case, some pressure (u0) so that particles move, and a skin so small that the Verlet list is
+/// rebuilt every few steps. One OpenMP thread: the model is tiny.
+config::Config small_config() {
+    config::Config c;
+    c.model.slider_um = {3.42, 3.42, 3.42};
+    c.model.substrate_um = {6.84, 3.42, 3.42};
+    c.sph.u0_J_kg = 2e4;
+    c.neighbors.skin_h = 1e-8;
+    c.run.threads = 1;
+    return c;
+}
+
+struct SingleThread {
+#ifdef _OPENMP
+    int saved = omp_get_max_threads();
+    SingleThread() {
+        omp_set_num_threads(1);
+    }
+    ~SingleThread() {
+        omp_set_num_threads(saved);
+    }
+#endif
+};
+
+struct TempFile {
+    fs::path dir;
+    TempFile() {
+        dir = fs::temp_directory_path() /
+              ("tribosph_ckpt_" + std::to_string(::getpid()) + "_" +
+               std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+        fs::create_directories(dir);
+    }
+    ~TempFile() {
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+    }
+    fs::path operator/(const std::string& name) const { return dir / name; }
+};
+
+std::string read_bytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void write_bytes(const fs::path& p, const std::string& bytes) {
+    std::ofstream(p, std::ios::binary) << bytes;
+}
+
+/// Steps `sim` to `step`, advancing `ledger` as the run loop does.
+void advance(integrate::Simulation& sim, analysis::EnergyLedger& ledger, long step) {
+    while (sim.steps_done() < step) {
+        sim.step();
+        ledger.advance(sim.observe(), sim.dt());
+    }
+}
+
+io::Checkpoint capture(const config::Config& config, const integrate::Simulation& sim,
+                       const analysis::EnergyLedger& ledger) {
+    return {config::to_toml(config), integrate::SimulationCheckpoint::capture(sim), sim.tags(),
+            ledger.save()};
+}
+
+/// Every evolved field, bit for bit.
+void expect_same_state(const particles::ParticleState& a, const particles::ParticleState& b) {
+    EXPECT_EQ(a.time, b.time);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.y, b.y);
+    EXPECT_EQ(a.z, b.z);
+    EXPECT_EQ(a.vx, b.vx);
+    EXPECT_EQ(a.vy, b.vy);
+    EXPECT_EQ(a.vz, b.vz);
+    EXPECT_EQ(a.rho, b.rho);
+    EXPECT_EQ(a.u, b.u);
+    EXPECT_EQ(a.sxx, b.sxx);
+    EXPECT_EQ(a.syy, b.syy);
+    EXPECT_EQ(a.szz, b.szz);
+    EXPECT_EQ(a.sxy, b.sxy);
+    EXPECT_EQ(a.sxz, b.sxz);
+    EXPECT_EQ(a.syz, b.syz);
+}
+
+class CheckpointFile : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        sim_ = std::make_unique<integrate::Simulation>(config_);
+        ledger_.start(sim_->observe());
+        advance(*sim_, ledger_, 7);
+        file_ = tmp_ / "checkpoint.h5";
+        io::write_checkpoint(file_, capture(config_, *sim_, ledger_));
+    }
+
+    SingleThread single_;
+    config::Config config_ = small_config();
+    std::unique_ptr<integrate::Simulation> sim_;
+    analysis::EnergyLedger ledger_;
+    TempFile tmp_;
+    fs::path file_;
+};
+
+TEST_F(CheckpointFile, RoundTripKeepsEveryFieldBitForBit) {
+    const io::Checkpoint c = io::read_checkpoint(file_);
+    const auto expected = capture(config_, *sim_, ledger_);
+    EXPECT_FALSE(fs::exists(file_.string() + ".tmp"));
+    EXPECT_EQ(c.config_toml, expected.config_toml);
+    EXPECT_EQ(c.simulation.steps_done, 7);
+    EXPECT_EQ(c.simulation.dt, sim_->dt());
+    expect_same_state(c.simulation.state, sim_->state());
+    const auto& r = c.simulation.rates;
+    const auto& e = sim_->rates();
+    EXPECT_EQ(r.drho, e.drho);
+    EXPECT_EQ(r.du, e.du);
+    EXPECT_EQ(r.du_visc, e.du_visc);
+    EXPECT_EQ(r.ax, e.ax);
+    EXPECT_EQ(r.ay, e.ay);
+    EXPECT_EQ(r.az, e.az);
+    EXPECT_EQ(r.dsxx, e.dsxx);
+    EXPECT_EQ(r.dsyz, e.dsyz);
+    EXPECT_EQ(r.fx_int, e.fx_int);
+    EXPECT_EQ(r.fz_int, e.fz_int);
+    EXPECT_EQ(c.simulation.contacts, sim_->contacts());
+    EXPECT_EQ(c.simulation.list_x, expected.simulation.list_x);
+    EXPECT_EQ(c.simulation.list_kappa_h_max, expected.simulation.list_kappa_h_max);
+    EXPECT_EQ(c.simulation.neighbour_builds, sim_->neighbour_rebuilds());
+    EXPECT_EQ(c.tags.mass, sim_->tags().mass);
+    EXPECT_EQ(c.tags.x0, sim_->tags().x0);
+    EXPECT_EQ(c.tags.body, sim_->tags().body);
+    EXPECT_EQ(c.tags.layer, sim_->tags().layer);
+    EXPECT_EQ(c.tags.fixed, sim_->tags().fixed);
+    EXPECT_EQ(c.ledger.work_drive, ledger_.work_drive());
+    EXPECT_EQ(c.ledger.heat_viscosity, ledger_.heat_viscosity());
+    EXPECT_EQ(c.ledger.previous.power_interface, expected.ledger.previous.power_interface);
+}
+
+TEST_F(CheckpointFile, RestoredSimulationContinuesBitIdentically) {
+    analysis::EnergyLedger ledger = ledger_;
+    advance(*sim_, ledger_, 20);
+    ASSERT_GT(sim_->neighbour_rebuilds(), 3u) << "the test should cross Verlet-list rebuilds";
+
+    const io::Checkpoint c = io::read_checkpoint(file_);
+    integrate::Simulation restored(config_);
+    c.simulation.restore(restored);
+    ledger.restore(c.ledger);
+    advance(restored, ledger, 20);
+    expect_same_state(restored.state(), sim_->state());
+    EXPECT_EQ(restored.rates().ax, sim_->rates().ax);
+    EXPECT_EQ(restored.contacts(), sim_->contacts());
+    EXPECT_EQ(restored.neighbour_rebuilds(), sim_->neighbour_rebuilds());
+    EXPECT_EQ(ledger.work_drive(), ledger_.work_drive());
+    EXPECT_EQ(ledger.work_interface(), ledger_.work_interface());
+    EXPECT_EQ(ledger.heat_viscosity(), ledger_.heat_viscosity());
+
+    // The control: the state alone, with the rates re-evaluated there, does not continue the run.
+    integrate::Simulation from_state(config_);
+    from_state.restore(c.simulation.state, c.simulation.steps_done);
+    for (long n = 7; n < 20; ++n) from_state.step();
+    EXPECT_NE(from_state.state().x, sim_->state().x);
+}
+
+TEST_F(CheckpointFile, DamageInAnyDatasetIsDetected) {
+    std::vector<std::string> datasets;
+    for (const char* group : {"state", "rates", "tags", "neighbors"})
+        for (const char* name :
+             {"x",       "y",    "z",      "vx",     "vy",      "vz",      "rho",    "u",
+              "sxx",     "syy",  "szz",    "sxy",    "sxz",     "syz",     "drho",   "du",
+              "du_visc", "ax",   "ay",     "az",     "dsxx",    "dsyy",    "dszz",   "dsxy",
+              "dsxz",    "dsyz", "fx_int", "fy_int", "fz_int",  "mass",    "x0",     "y0",
+              "z0",      "body", "layer",  "fixed",  "x_build", "y_build", "z_build"}) {
+            const std::string path = std::string("/") + group + "/" + name;
+            if (io::Hdf5File::open_read_only(file_).exists(path)) datasets.push_back(path);
+        }
+    ASSERT_EQ(datasets.size(), 14u + 15u + 7u + 3u);
+
+    const std::string good = read_bytes(file_);
+    for (const auto& path : datasets) {
+        const auto shape = io::Hdf5File::open_read_only(file_).dataset_shape(path);
+        const auto offset = io::Hdf5File::open_read_only(file_).dataset_offset(path);
+        std::string bad = good;
+        const std::size_t at = offset + shape[0] / 2;
+        bad[at] = static_cast<char>(bad[at] ^ 0x01);
+        write_bytes(file_, bad);
+        try {
+            io::read_checkpoint(file_);
+            ADD_FAILURE() << "damage in " << path << " not detected";
+        } catch (const io::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("checksum mismatch"), std::string::npos)
+                << e.what();
+            EXPECT_NE(std::string(e.what()).find(file_.string()), std::string::npos) << e.what();
+        }
+    }
+
+    // The configuration text is an attribute (in the file's metadata): damage there is caught too.
+    std::string bad = good;
+    const std::size_t at = bad.find("shear_modulus_GPa");
+    ASSERT_NE(at, std::string::npos);
+    bad[at] = 'S';
+    write_bytes(file_, bad);
+    EXPECT_THROW(io::read_checkpoint(file_), io::InputError);
+}
+
+TEST_F(CheckpointFile, TruncatedForeignOrMissingFilesAreRefused) {
+    const std::string good = read_bytes(file_);
+    for (const std::string& bytes : {good.substr(0, good.size() / 2), good.substr(0, 100),
+                                     std::string("[material]\n"), std::string()}) {
+        write_bytes(file_, bytes);
+        try {
+            io::read_checkpoint(file_);
+            ADD_FAILURE() << "a file of " << bytes.size() << " bytes was accepted";
+        } catch (const io::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(file_.string()), std::string::npos) << e.what();
+        }
+    }
+    {  // an HDF5 file that is not a checkpoint
+        io::Hdf5File h5 = io::Hdf5File::create(file_);
+        h5.write_dataset("x", std::vector<double>{1.0, 2.0});
+        h5.close();
+    }
+    EXPECT_THROW(io::read_checkpoint(file_), io::InputError);
+    EXPECT_THROW(io::read_checkpoint(tmp_ / "no_such.h5"), io::InputError);
+}
+
+TEST_F(CheckpointFile, FailedWriteLeavesNoTemporary) {
+    const fs::path missing_dir = tmp_ / "no_such_dir" / "checkpoint.h5";
+    EXPECT_THROW(io::write_checkpoint(missing_dir, capture(config_, *sim_, ledger_)),
+                 std::runtime_error);
+    EXPECT_FALSE(fs::exists(missing_dir.string() + ".tmp"));
+    // Writing over an existing checkpoint replaces it whole.
+    advance(*sim_, ledger_, 9);
+    io::write_checkpoint(file_, capture(config_, *sim_, ledger_));
+    EXPECT_EQ(io::read_checkpoint(file_).simulation.steps_done, 9);
+    EXPECT_FALSE(fs::exists(file_.string() + ".tmp"));
+}
+
+}  // namespace
+}  // namespace tribosph

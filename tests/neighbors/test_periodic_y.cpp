@@ -1,0 +1,158 @@
+// Periodic boundary across y (model.periodic_y): neighbour lists use the minimum image, and the
+// SPH rates of a y-periodic block do not depend on where in y a particle sits.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "neighbors/verlet_list.hpp"
+#include "particles/particle_state.hpp"
+#include "sph/sph_model.hpp"
+#include "sph/sph_rates.hpp"
+
+namespace {
+
+using namespace tribosph;
+
+constexpr double a = 1e-6;
+constexpr int nx = 8, ny = 8, nz = 8;
+
+struct Block {
+    particles::ParticleState state;
+    particles::ParticleTags tags;
+};
+
+/// One body on a simple-cubic lattice, with a shear flow v_x = 0.01 c z / a.
+Block make_block() {
+    Block b;
+    const std::size_t n = nx * ny * nz;
+    b.state.resize(n);
+    b.tags.mass.assign(n, 7860.0 * a * a * a);
+    b.tags.body.assign(n, particles::Body::substrate);
+    b.tags.fixed.assign(n, 0);
+    std::size_t idx = 0;
+    for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i, ++idx) {
+                b.state.x[idx] = (i + 0.5) * a;
+                b.state.y[idx] = (j + 0.5) * a;
+                b.state.z[idx] = (k + 0.5) * a;
+                b.state.rho[idx] = 7860.0;
+                b.state.u[idx] = 1e4;
+                b.state.vx[idx] = 2.0 * (k + 0.5);
+            }
+    return b;
+}
+
+sph::SphModel model_with(double period) {
+    sph::SphParams p;
+    sph::SphModel m = sph::SphModel::from(p, 52.5, 7.86);
+    m.periodic.length = period;
+    return m;
+}
+
+TEST(PeriodicY, MinimumImageSeparation) {
+    const particles::PeriodicY p{10.0};
+    EXPECT_DOUBLE_EQ(p.separation(9.0), -1.0);
+    EXPECT_DOUBLE_EQ(p.separation(-9.5), 0.5);
+    EXPECT_DOUBLE_EQ(p.separation(3.0), 3.0);
+    EXPECT_DOUBLE_EQ(particles::PeriodicY{}.separation(9.0), 9.0);
+}
+
+TEST(PeriodicY, ListMatchesBruteForceMinimumImage) {
+    Block b = make_block();
+    const particles::PeriodicY periodic{ny * a};
+    const double radius = 2.5 * a;  // < L_y / 2
+    neighbors::VerletList list;
+    list.build(b.state, b.tags, radius - 0.1 * a, 0.1 * a, false, periodic);
+    for (std::size_t i = 0; i < b.state.size(); ++i) {
+        std::vector<std::uint32_t> expected;
+        for (std::size_t j = 0; j < b.state.size(); ++j) {
+            if (j == i) continue;
+            const double dx = b.state.x[i] - b.state.x[j], dz = b.state.z[i] - b.state.z[j];
+            const double dy = periodic.separation(b.state.y[i] - b.state.y[j]);
+            if (dx * dx + dy * dy + dz * dz < radius * radius) expected.push_back(static_cast<std::uint32_t>(j));
+        }
+        const std::vector<std::uint32_t> got(list.begin(i), list.end(i));
+        ASSERT_EQ(got, expected) << "particle " << i;
+    }
+}
+
+TEST(PeriodicY, RatesDoNotDependOnThePositionInY) {
+    Block b = make_block();
+    const sph::SphModel m = model_with(ny * a);
+    particles::DerivedFields d;
+    particles::Rates r;
+    d.resize(b.state.size());
+    r.resize(b.state.size());
+    sph::update_derived_fields(m, b.state, b.tags, d);
+    neighbors::VerletList list;
+    // h = 1.2 a (m/rho = a^3); cutoff 3h = 3.6 a < L_y / 2 = 4 a
+    const double h_max = *std::max_element(d.h.begin(), d.h.end());
+    list.build(b.state, b.tags, m.kappa * h_max, 0.05 * a, false, m.periodic);
+    sph::compute_sph_rates(m, b.state, b.tags, d, list, r);
+    // Every particle of one x-z column has the same rates, whatever its y (edge or middle).
+    double scale = 0, worst = 0;
+    for (int k = 0; k < nz; ++k)
+        for (int i = 0; i < nx; ++i) {
+            const std::size_t ref = static_cast<std::size_t>((k * ny + 0) * nx + i);
+            for (int j = 1; j < ny; ++j) {
+                const std::size_t p = static_cast<std::size_t>((k * ny + j) * nx + i);
+                for (const auto* f : {&r.ax, &r.az, &r.du, &r.dsxz, &r.drho}) {
+                    scale = std::max(scale, std::abs((*f)[ref]));
+                    worst = std::max(worst, std::abs((*f)[p] - (*f)[ref]));
+                }
+            }
+        }
+    EXPECT_GT(scale, 0.0);
+    EXPECT_LT(worst, 1e-10 * scale) << "worst difference " << worst << " of " << scale;
+    // Without the periodic image the edge particles differ from the middle ones.
+    const sph::SphModel open = model_with(0.0);
+    list.build(b.state, b.tags, open.kappa * h_max, 0.05 * a, false);
+    sph::compute_sph_rates(open, b.state, b.tags, d, list, r);
+    const std::size_t edge = static_cast<std::size_t>((4 * ny + 0) * nx + 4);
+    const std::size_t middle = static_cast<std::size_t>((4 * ny + 4) * nx + 4);
+    EXPECT_GT(std::abs(r.dsxz[edge] - r.dsxz[middle]), 1e-3 * std::abs(r.dsxz[middle]));
+}
+
+}  // namespace
+
+#include "config/config_error.hpp"
+#include "integrate/simulation.hpp"
+
+namespace {
+
+TEST(PeriodicY, SlidingBlockStaysInvariantAlongY) {
+    tribosph::config::Config c;
+    c.model.slider_um = {5.13, 6.84, 2.565};      // 6 x 8 x 3 cells of 0.855 um
+    c.model.substrate_um = {10.26, 6.84, 2.565};  // 12 x 8 x 3
+    c.model.periodic_y = true;
+    tribosph::integrate::Simulation sim(c);
+    for (int n = 0; n < 20; ++n) sim.step();
+    const auto& s = sim.state();
+    const auto& t = sim.tags();
+    // Particles of one x-z column differ only by their y: every field must agree along y.
+    double worst = 0, scale = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        for (std::size_t j = 0; j < s.size(); ++j) {
+            if (t.body[i] != t.body[j] || std::abs(t.x0[i] - t.x0[j]) > 1e-12 ||
+                std::abs(t.z0[i] - t.z0[j]) > 1e-12)
+                continue;
+            scale = std::max(scale, std::abs(s.vx[i] - 100.0 * (t.body[i] == particles::Body::slider)));
+            worst = std::max({worst, std::abs(s.vx[i] - s.vx[j]), std::abs(s.vz[i] - s.vz[j])});
+        }
+    EXPECT_GT(scale, 0.0);
+    EXPECT_LT(worst, 1e-6 * scale) << "largest difference along y " << worst << " m/s of " << scale;
+}
+
+TEST(PeriodicY, UnequalWidthsOrANarrowPeriodAreBadInput) {
+    tribosph::config::Config c;
+    c.model.periodic_y = true;
+    c.model.slider_um = {17.1, 8.55, 8.55};
+    EXPECT_THROW(tribosph::integrate::Simulation{c}, tribosph::config::ConfigError);
+    c.model.slider_um = {2.565, 2.565, 2.565};
+    c.model.substrate_um = {5.13, 2.565, 2.565};  // 3 cells wide: below twice the list radius
+    EXPECT_THROW(tribosph::integrate::Simulation{c}, tribosph::config::ConfigError);
+}
+
+}  // namespace
