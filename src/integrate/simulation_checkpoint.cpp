@@ -50,8 +50,7 @@ void SimulationCheckpoint::restore(Simulation& sim) const {
     sim.builds_restored_ = neighbour_builds;
     sim.builds_at_restore_ = sim.list_.builds();
 
-    // Not needed by the next step (it recomputes them first), but courant() and snapshots read
-    // them.
+    // Not needed by the next step (it recomputes them first), but courant() reads them.
     sph::update_derived_fields(sim.sph_, sim.state_, sim.tags_, sim.derived_);
 }
 
