@@ -7,7 +7,7 @@ namespace tribosph::analysis {
 /// Cumulative work of each external force since t = 0, integrated from the powers of successive
 /// observations with the trapezoidal rule (so the budget closes to O(dt²)). Read-only observer.
 class EnergyLedger {
-public:
+  public:
     void start(const Observables& o) { previous_ = o; }
     /// Adds the work done over the step of length dt that ends at observation `o`.
     void advance(const Observables& o, double dt);
@@ -26,7 +26,8 @@ public:
         double heat_viscosity = 0;
     };
     Saved save() const {
-        return {previous_, work_drive_, work_dissipation_, work_load_, work_interface_, heat_viscosity_};
+        return {previous_,  work_drive_,     work_dissipation_,
+                work_load_, work_interface_, heat_viscosity_};
     }
     void restore(const Saved& s) {
         previous_ = s.previous;
@@ -37,7 +38,7 @@ public:
         heat_viscosity_ = s.heat_viscosity;
     }
 
-private:
+  private:
     Observables previous_;
     double work_drive_ = 0, work_dissipation_ = 0, work_load_ = 0, work_interface_ = 0;
     double heat_viscosity_ = 0;

@@ -18,8 +18,8 @@ Observables observe(const forces::ForceModel& m, const particles::ParticleState&
         o.power_interface += r.fx_int[i] * s.vx[i] + r.fy_int[i] * s.vy[i] + r.fz_int[i] * s.vz[i];
         if (tags.fixed[i]) continue;
         const bool slider = tags.is_slider(i);
-        const auto f_dis = forces::dissipation_force(tags.mass[i], m.gamma_dis,
-                                                     slider ? m.velocity : 0.0, s.vx[i], s.vy[i], s.vz[i]);
+        const auto f_dis = forces::dissipation_force(
+            tags.mass[i], m.gamma_dis, slider ? m.velocity : 0.0, s.vx[i], s.vy[i], s.vz[i]);
         o.power_dissipation += f_dis[0] * s.vx[i] + f_dis[1] * s.vy[i] + f_dis[2] * s.vz[i];
         if (!slider) continue;
         const auto f = forces::pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i],

@@ -21,7 +21,8 @@ int analyze_command(const std::filesystem::path& dir) {
     try {
         old = nlohmann::json::parse(in);
     } catch (const nlohmann::json::parse_error& e) {
-        throw config::ConfigError(fmt::format("{}: not valid JSON: {}", summary_file.string(), e.what()));
+        throw config::ConfigError(
+            fmt::format("{}: not valid JSON: {}", summary_file.string(), e.what()));
     }
     const auto summary = io::write_summary(dir, io::RunInfo::from_json(old));
     fmt::print("{}\n", summary.dump(2));

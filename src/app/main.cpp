@@ -1,7 +1,7 @@
 // tribosph: coarse-grained SPH sliding friction of micron-scale iron.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <exception>
 
 #include "app/commands.hpp"
@@ -17,16 +17,20 @@ int main(int argc, char** argv) {
     ModelOptions model;
     auto* model_cmd = app.add_subcommand("model", "build the CG model and print its numbers");
     model_cmd->add_option("CONFIG", model.config, "configuration file (TOML)")->required();
-    model_cmd->add_option("--set", model.overrides, "override a key: section.key=value (TOML value)");
+    model_cmd->add_option("--set", model.overrides,
+                          "override a key: section.key=value (TOML value)");
     model_cmd->add_flag("--json", model.json, "print JSON");
 
     RunOptions run;
     auto* run_cmd = app.add_subcommand("run", "run a simulation");
     auto* run_config = run_cmd->add_option("CONFIG", run.config, "configuration file (TOML)");
-    auto* run_out = run_cmd->add_option("--out", run.out, "run directory (must be absent or empty)");
-    auto* run_force = run_cmd->add_flag("--force", run.force, "write into a non-empty run directory");
-    run_cmd->add_option("--restart", run.restart,
-                        "continue the run in DIR from DIR/checkpoint.h5 (instead of CONFIG --out)")
+    auto* run_out =
+        run_cmd->add_option("--out", run.out, "run directory (must be absent or empty)");
+    auto* run_force =
+        run_cmd->add_flag("--force", run.force, "write into a non-empty run directory");
+    run_cmd
+        ->add_option("--restart", run.restart,
+                     "continue the run in DIR from DIR/checkpoint.h5 (instead of CONFIG --out)")
         ->excludes(run_config)
         ->excludes(run_out)
         ->excludes(run_force);
@@ -34,7 +38,8 @@ int main(int argc, char** argv) {
     run_cmd->add_flag("--quiet", run.quiet, "no progress or messages on stderr");
 
     std::filesystem::path analyze_dir;
-    auto* analyze_cmd = app.add_subcommand("analyze", "recompute DIR/summary.json from DIR/timeseries.csv");
+    auto* analyze_cmd =
+        app.add_subcommand("analyze", "recompute DIR/summary.json from DIR/timeseries.csv");
     analyze_cmd->add_option("DIR", analyze_dir, "run directory")->required();
 
     SweepOptions sweep;

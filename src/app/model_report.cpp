@@ -47,7 +47,8 @@ std::string model_table(const model::CgModel& cg, const integrate::TimeStep& ts)
     s += fmt::format("h0                     {:.6g} um\n", cg.h0_m * 1e6);
     s += fmt::format("neighbours in cutoff   {}\n", cg.neighbours_in_cutoff);
     s += fmt::format("c_max                  {:.6g} m/s\n", ts.c_max);
-    s += fmt::format("dt                     {:.6g} ps (auto: {:.6g} ps)\n", ts.dt * 1e12, ts.auto_dt * 1e12);
+    s += fmt::format("dt                     {:.6g} ps (auto: {:.6g} ps)\n", ts.dt * 1e12,
+                     ts.auto_dt * 1e12);
     s += fmt::format("Courant number         {:.4g}\n", ts.courant);
     return s;
 }

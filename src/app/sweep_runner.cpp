@@ -30,11 +30,13 @@ constexpr auto poll_interval = std::chrono::milliseconds(50);
 /// The SIGINT or SIGTERM received while cases run (0: none), set by record_signal().
 volatile std::sig_atomic_t caught_signal = 0;
 
-void record_signal(int sig) { caught_signal = sig; }
+void record_signal(int sig) {
+    caught_signal = sig;
+}
 
 /// Records SIGINT and SIGTERM in `caught_signal` while alive; restores the previous handlers.
 class SignalCatcher {
-public:
+  public:
     SignalCatcher() {
         caught_signal = 0;
         struct sigaction sa {};
@@ -50,7 +52,7 @@ public:
     SignalCatcher(const SignalCatcher&) = delete;
     SignalCatcher& operator=(const SignalCatcher&) = delete;
 
-private:
+  private:
     using Action = struct sigaction;
     Action old_int_{}, old_term_{};
 };
@@ -59,7 +61,7 @@ private:
 /// process group (a terminal's Ctrl-C reaches only the sweep, which passes it on once), default
 /// SIGINT/SIGTERM handling and no blocked signals.
 class SpawnSetup {
-public:
+  public:
     explicit SpawnSetup(const std::string& log) {
         posix_spawn_file_actions_init(&actions);
         posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);

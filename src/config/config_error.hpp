@@ -8,7 +8,7 @@ namespace tribosph::config {
 /// Bad user input (configuration or command line). The message names the source (file or
 /// --set argument), the line, the key, the value and what is allowed. Exit status 2.
 class ConfigError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

@@ -1,12 +1,12 @@
 #include "config/config_loader.hpp"
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "config/config_error.hpp"
 #include "model/cg_model.hpp"
@@ -57,7 +57,7 @@ std::string show(const toml::node& node) {
 
 /// Reads one section's keys into its params struct, checking type and range of each.
 class SectionReader {
-public:
+  public:
     SectionReader(const toml::table* table, std::string section)
         : table_(table), section_(std::move(section)) {}
 
@@ -84,7 +84,8 @@ public:
         if (!node) return;
         const toml::array* arr = node->as_array();
         if (!arr || arr->size() != 3 ||
-            !std::all_of(arr->begin(), arr->end(), [](const toml::node& n) { return n.is_number(); }))
+            !std::all_of(arr->begin(), arr->end(),
+                         [](const toml::node& n) { return n.is_number(); }))
             fail(*node, key, "must be an array of 3 numbers [x, y, z]");
         for (std::size_t k = 0; k < 3; ++k) {
             value[k] = (*arr)[k].value<double>().value();
@@ -104,7 +105,8 @@ public:
         const toml::node* node = find(key);
         if (!node) return;
         std::string options;
-        for (const char* a : allowed) options += fmt::format("{}\"{}\"", options.empty() ? "" : ", ", a);
+        for (const char* a : allowed)
+            options += fmt::format("{}\"{}\"", options.empty() ? "" : ", ", a);
         if (!node->is_string()) fail(*node, key, "must be one of " + options);
         const std::string v = node->value<std::string>().value();
         if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return v == a; }))
@@ -137,7 +139,7 @@ public:
         }
     }
 
-private:
+  private:
     const toml::node* find(const char* key) {
         known_.emplace_back(key);
         return table_ ? table_->get(key) : nullptr;
@@ -151,7 +153,8 @@ private:
     }
 
     [[noreturn]] void fail(const toml::node& node, const char* key, const std::string& what) const {
-        throw ConfigError(fmt::format("{}: {}.{} = {}: {}", where(node), section_, key, show(node), what));
+        throw ConfigError(
+            fmt::format("{}: {}.{} = {}: {}", where(node), section_, key, show(node), what));
     }
 
     const toml::table* table_;
@@ -175,13 +178,14 @@ void apply_override(toml::table& root, const std::string& assignment,
     const auto eq = assignment.find('=');
     const std::string path = assignment.substr(0, eq);
     const auto dot = path.find('.');
-    if (eq == std::string::npos || dot == std::string::npos || path.find('.', dot + 1) != std::string::npos)
+    if (eq == std::string::npos || dot == std::string::npos ||
+        path.find('.', dot + 1) != std::string::npos)
         throw ConfigError(fmt::format("{}: expected section.key=value", source));
     const std::string section = path.substr(0, dot);
     const std::string key = path.substr(dot + 1);
     if (std::find(sections.begin(), sections.end(), section) == sections.end())
-        throw ConfigError(fmt::format("{}: unknown section '{}'; did you mean '{}'?", source, section,
-                                      nearest(section, sections)));
+        throw ConfigError(fmt::format("{}: unknown section '{}'; did you mean '{}'?", source,
+                                      section, nearest(section, sections)));
     toml::table snippet = parse_toml("value = " + assignment.substr(eq + 1), source);
     if (!root.contains(section)) root.insert(section, toml::table{});
     toml::table* target = root.get(section)->as_table();
@@ -202,7 +206,8 @@ Config parse_config(std::string_view toml_text, const std::string& source_name,
     config.visit_sections([&](const char* name, auto& params) {
         const toml::node* node = root.get(name);
         if (node && !node->is_table())
-            throw ConfigError(fmt::format("{}: '{}' must be a table [{}]", where(*node), name, name));
+            throw ConfigError(
+                fmt::format("{}: '{}' must be a table [{}]", where(*node), name, name));
         SectionReader reader(node ? node->as_table() : nullptr, name);
         params.visit(reader);
         reader.reject_unknown();
@@ -210,8 +215,8 @@ Config parse_config(std::string_view toml_text, const std::string& source_name,
     for (const auto& [k, node] : root) {
         const std::string name(k.str());
         if (std::find(sections.begin(), sections.end(), name) == sections.end())
-            throw ConfigError(fmt::format("{}: unknown section '{}'; did you mean '{}'?", where(node),
-                                          name, nearest(name, sections)));
+            throw ConfigError(fmt::format("{}: unknown section '{}'; did you mean '{}'?",
+                                          where(node), name, nearest(name, sections)));
     }
     if (auto err = model::geometry_error(config.material, config.model)) {
         // Point at the key named by the error, else at whichever geometry key the user set.
@@ -226,7 +231,8 @@ Config parse_config(std::string_view toml_text, const std::string& source_name,
 
 Config load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
     std::ifstream in(file, std::ios::binary);
-    if (!in || !std::filesystem::is_regular_file(file)) throw ConfigError(fmt::format("{}: cannot read configuration file", file.string()));
+    if (!in || !std::filesystem::is_regular_file(file))
+        throw ConfigError(fmt::format("{}: cannot read configuration file", file.string()));
     std::stringstream buffer;
     buffer << in.rdbuf();
     return parse_config(buffer.str(), file.string(), overrides);

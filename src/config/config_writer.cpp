@@ -13,11 +13,13 @@ std::string toml_float(double v) {
     return s;
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string quoted(const std::string& s) {
+    return "\"" + s + "\"";
+}
 
 /// Emits `key = value  # [unit] meaning` lines.
 class TomlWriter {
-public:
+  public:
     explicit TomlWriter(std::string& out) : out_(out) {}
 
     void number(const char* key, double v, Range, const char* unit, const char* doc) {
@@ -31,7 +33,9 @@ public:
         line(key, fmt::format("[{}, {}, {}]", toml_float(v[0]), toml_float(v[1]), toml_float(v[2])),
              unit, doc);
     }
-    void boolean(const char* key, bool v, const char* doc) { line(key, v ? "true" : "false", "", doc); }
+    void boolean(const char* key, bool v, const char* doc) {
+        line(key, v ? "true" : "false", "", doc);
+    }
     void choice(const char* key, const std::string& v, std::initializer_list<const char*>,
                 const char* doc) {
         line(key, quoted(v), "", doc);
@@ -40,9 +44,10 @@ public:
         line(key, v ? toml_float(*v) : quoted("auto"), unit, doc);
     }
 
-private:
+  private:
     void line(const char* key, const std::string& value, const char* unit, const char* doc) {
-        const std::string u = (unit && *unit && std::string(unit) != "1") ? fmt::format("[{}] ", unit) : "";
+        const std::string u =
+            (unit && *unit && std::string(unit) != "1") ? fmt::format("[{}] ", unit) : "";
         out_ += fmt::format("{:<25} = {:<22} # {}{}\n", key, value, u, doc);
     }
     std::string& out_;
@@ -50,7 +55,7 @@ private:
 
 /// Emits Markdown table rows `| section | key | unit | default | meaning |`.
 class ReferenceWriter {
-public:
+  public:
     ReferenceWriter(std::string& out, const char* section) : out_(out), section_(section) {}
 
     void number(const char* key, double v, Range r, const char* unit, const char* doc) {
@@ -61,10 +66,12 @@ public:
     }
     void vector3(const char* key, const std::array<double, 3>& v, Range, const char* unit,
                  const char* doc) {
-        row(key, unit, fmt::format("[{}, {}, {}]", toml_float(v[0]), toml_float(v[1]), toml_float(v[2])),
-            doc);
+        row(key, unit,
+            fmt::format("[{}, {}, {}]", toml_float(v[0]), toml_float(v[1]), toml_float(v[2])), doc);
     }
-    void boolean(const char* key, bool v, const char* doc) { row(key, "", v ? "true" : "false", doc); }
+    void boolean(const char* key, bool v, const char* doc) {
+        row(key, "", v ? "true" : "false", doc);
+    }
     void choice(const char* key, const std::string& v, std::initializer_list<const char*>,
                 const char* doc) {
         row(key, "", quoted(v), doc);
@@ -73,7 +80,7 @@ public:
         row(key, unit, v ? toml_float(*v) : quoted("auto"), doc);
     }
 
-private:
+  private:
     void row(const char* key, const char* unit, const std::string& def, const std::string& doc) {
         std::string d = doc;
         for (auto pos = d.find('|'); pos != std::string::npos; pos = d.find('|', pos + 2))

@@ -12,9 +12,12 @@ enum class Range {
 /// Human-readable statement of a range, used in error messages and the reference.
 constexpr const char* describe(Range r) {
     switch (r) {
-        case Range::any_finite: return "a finite number";
-        case Range::positive: return "a number > 0";
-        case Range::non_negative: return "a number >= 0";
+        case Range::any_finite:
+            return "a finite number";
+        case Range::positive:
+            return "a number > 0";
+        case Range::non_negative:
+            return "a number >= 0";
     }
     return "";
 }

@@ -1,7 +1,8 @@
 #include "forces/external_forces.hpp"
-#include "particles/parallel_threshold.hpp"
 
 #include <algorithm>
+
+#include "particles/parallel_threshold.hpp"
 
 namespace tribosph::forces {
 

@@ -16,8 +16,8 @@ struct ForceModel {
     double gamma_dis;  ///< [1/s]
     Vec3 k_interface;  ///< (k_x, k_y, k_z) [N/m]
     InterfaceRange range;
-    double a_cg;       ///< used when range = a_cg
-    double load;       ///< total normal load L [N], acting in −z
+    double a_cg;  ///< used when range = a_cg
+    double load;  ///< total normal load L [N], acting in −z
     bool load_on_top_layer;
     particles::PeriodicY periodic;  ///< set from the geometry when model.periodic_y
 

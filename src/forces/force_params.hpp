@@ -8,8 +8,8 @@ namespace tribosph::forces {
 
 /// [drive]: Prandtl–Tomlinson drive, eqs. (10)–(11).
 struct DriveParams {
-    double velocity_m_s = 100.0;   ///< V
-    double K_N_m = 0.051;          ///< PT spring constant K
+    double velocity_m_s = 100.0;      ///< V
+    double K_N_m = 0.051;             ///< PT spring constant K
     double gamma_dis_per_s = 1000.0;  ///< γ_dis of eq. (10)
     std::string slider_initial_velocity = "drive";
 
@@ -17,7 +17,8 @@ struct DriveParams {
     void visit(Visitor& v) {
         using config::Range;
         v.number("velocity_m_s", velocity_m_s, Range::any_finite, "m/s", "sliding velocity V");
-        v.number("K_N_m", K_N_m, Range::non_negative, "N/m", "Prandtl-Tomlinson spring constant K of eq. (11)");
+        v.number("K_N_m", K_N_m, Range::non_negative, "N/m",
+                 "Prandtl-Tomlinson spring constant K of eq. (11)");
         v.number("gamma_dis_per_s", gamma_dis_per_s, Range::non_negative, "1/s",
                  "dissipation rate gamma_dis of eq. (10)");
         v.choice("slider_initial_velocity", slider_initial_velocity, {"drive", "rest"},

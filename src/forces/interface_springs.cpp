@@ -22,7 +22,8 @@ std::size_t InterfaceSprings::apply(const ForceModel& m, const particles::Partic
     std::size_t contacts = 0;
     for (const std::uint32_t i : tags.slider_bottom) {
         grid_.for_each_candidate(s.x[i], s.y[i], s.z[i], [&](std::uint32_t j) {
-            const double range = m.range == InterfaceRange::pair_h ? 0.5 * (d.h[i] + d.h[j]) : m.a_cg;
+            const double range =
+                m.range == InterfaceRange::pair_h ? 0.5 * (d.h[i] + d.h[j]) : m.a_cg;
             const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
             const double dy = m.periodic.separation(s.y[i] - s.y[j]);
             if (dx * dx + dy * dy + dz * dz >= range * range) return;

@@ -10,14 +10,14 @@ namespace tribosph::forces {
 /// the substrate's highest layer within range. The substrate layer is re-binned each call
 /// (the slider slides, so these pairs change every step; the layers are small).
 class InterfaceSprings {
-public:
+  public:
     /// Overwrites rates.f*_int with the interface force on each particle; returns the number of
     /// interacting pairs (contacts). Serial, so the result is independent of the thread count.
     std::size_t apply(const ForceModel& model, const particles::ParticleState& state,
                       const particles::ParticleTags& tags, const particles::DerivedFields& derived,
                       particles::Rates& rates);
 
-private:
+  private:
     neighbors::CellGrid grid_;
 };
 

@@ -1,10 +1,11 @@
 #include "integrate/leapfrog.hpp"
+
 #include "particles/parallel_threshold.hpp"
 
 namespace tribosph::integrate {
 
-void kick(particles::ParticleState& s, const particles::Rates& r, const particles::ParticleTags& tags,
-          double tau, bool evolve_fixed) {
+void kick(particles::ParticleState& s, const particles::Rates& r,
+          const particles::ParticleTags& tags, double tau, bool evolve_fixed) {
     const std::size_t n = s.size();
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {

@@ -23,24 +23,30 @@ struct RunParams {
     template <class Visitor>
     void visit(Visitor& v) {
         using config::Range;
-        v.auto_or_number("dt_ps", dt_ps, "ps",
-                         "time step: \"auto\" (courant * min h / c_max) or a fixed value, e.g. 285.0");
-        v.number("courant", courant, Range::positive, "1", "Courant number used by dt_ps = \"auto\" [choice]");
+        v.auto_or_number(
+            "dt_ps", dt_ps, "ps",
+            "time step: \"auto\" (courant * min h / c_max) or a fixed value, e.g. 285.0");
+        v.number("courant", courant, Range::positive, "1",
+                 "Courant number used by dt_ps = \"auto\" [choice]");
         v.number("courant_warn", courant_warn, Range::positive, "1",
                  "warn at start when a numeric dt exceeds this Courant number");
-        v.number("sliding_um", sliding_um, Range::positive, "um", "drive travel V t: the run length");
+        v.number("sliding_um", sliding_um, Range::positive, "um",
+                 "drive travel V t: the run length");
         v.integer("steps", steps, 0, "1", "if > 0, the number of steps (overrides sliding_um)");
-        v.integer("output_every", output_every, 1, "steps", "time-series row every this many steps");
+        v.integer("output_every", output_every, 1, "steps",
+                  "time-series row every this many steps");
         v.integer("checkpoint_every", checkpoint_every, 0, "steps",
                   "DIR/checkpoint.h5 every this many steps; 0 = only at the end, on interruption "
                   "and on instability");
-        v.integer("snapshot_every", snapshot_every, 0, "steps",
-                  "ParaView snapshot (DIR/snapshots/) every this many steps, from step 0; 0 = none");
+        v.integer(
+            "snapshot_every", snapshot_every, 0, "steps",
+            "ParaView snapshot (DIR/snapshots/) every this many steps, from step 0; 0 = none");
         v.integer("threads", threads, 0, "1", "OpenMP threads; 0 = OMP_NUM_THREADS or all cores");
         v.number("max_speed_m_s", max_speed_m_s, Range::positive, "m/s",
                  "instability bound: particle speed relative to its drive velocity");
         v.number("max_displacement_a_cg", max_displacement_a_cg, Range::positive, "a_CG",
-                 "instability bound: displacement of a particle relative to its body's mean displacement");
+                 "instability bound: displacement of a particle relative to its body's mean "
+                 "displacement");
         v.number("max_density_ratio", max_density_ratio, Range::positive, "1",
                  "instability bound: rho/rho0 outside [1/r, r]");
     }

@@ -63,7 +63,9 @@ double Simulation::min_smoothing_length() const {
     return *std::min_element(derived_.h.begin(), derived_.h.end());
 }
 
-double Simulation::courant() const { return max_signal_speed() * dt_ / min_smoothing_length(); }
+double Simulation::courant() const {
+    return max_signal_speed() * dt_ / min_smoothing_length();
+}
 
 void Simulation::evaluate_rates() {
     sph::update_derived_fields(sph_, state_, tags_, derived_);
@@ -136,29 +138,36 @@ std::optional<std::string> Simulation::check_stability() const {
     for (int b = 0; b < 2; ++b)
         for (double& d : mean_disp[b]) d /= static_cast<double>(std::max<std::size_t>(count[b], 1));
     for (std::size_t i = 0; i < s.size(); ++i) {
-        const double fields[] = {s.x[i], s.y[i], s.z[i], s.vx[i], s.vy[i], s.vz[i], s.rho[i],
-                                 s.u[i], s.sxx[i], s.syy[i], s.szz[i], s.sxy[i], s.sxz[i], s.syz[i]};
-        if (!std::all_of(std::begin(fields), std::end(fields), [](double f) { return std::isfinite(f); }))
+        const double fields[] = {s.x[i],   s.y[i],   s.z[i],   s.vx[i],  s.vy[i],
+                                 s.vz[i],  s.rho[i], s.u[i],   s.sxx[i], s.syy[i],
+                                 s.szz[i], s.sxy[i], s.sxz[i], s.syz[i]};
+        if (!std::all_of(std::begin(fields), std::end(fields),
+                         [](double f) { return std::isfinite(f); }))
             return fmt::format("particle {} has a non-finite field (NaN or Inf)", i);
         const bool slider = tags_.is_slider(i);
         const double v_drive = slider ? forces_.velocity : 0.0;
         const double dvx = s.vx[i] - v_drive;
         const double speed = std::sqrt(dvx * dvx + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]);
         if (speed > run.max_speed_m_s)
-            return fmt::format("particle {} moves at {:.4g} m/s relative to its drive velocity "
-                               "(bound run.max_speed_m_s = {:.4g})", i, speed, run.max_speed_m_s);
+            return fmt::format(
+                "particle {} moves at {:.4g} m/s relative to its drive velocity "
+                "(bound run.max_speed_m_s = {:.4g})",
+                i, speed, run.max_speed_m_s);
         const double* d = mean_disp[static_cast<int>(tags_.body[i])];
         const double dx = s.x[i] - tags_.x0[i] - d[0], dy = s.y[i] - tags_.y0[i] - d[1],
                      dz = s.z[i] - tags_.z0[i] - d[2];
         const double disp = std::sqrt(dx * dx + dy * dy + dz * dz);
         if (disp > max_disp)
-            return fmt::format("particle {} has moved {:.4g} a_CG relative to its body (bound "
-                               "run.max_displacement_a_cg = {:.4g})", i, disp / cg_.a_cg_m,
-                               run.max_displacement_a_cg);
+            return fmt::format(
+                "particle {} has moved {:.4g} a_CG relative to its body (bound "
+                "run.max_displacement_a_cg = {:.4g})",
+                i, disp / cg_.a_cg_m, run.max_displacement_a_cg);
         const double ratio = s.rho[i] / cg_.rho0;
         if (ratio > run.max_density_ratio || ratio < 1.0 / run.max_density_ratio)
-            return fmt::format("particle {} has density {:.4g} rho0 (bound run.max_density_ratio = "
-                               "{:.4g})", i, ratio, run.max_density_ratio);
+            return fmt::format(
+                "particle {} has density {:.4g} rho0 (bound run.max_density_ratio = "
+                "{:.4g})",
+                i, ratio, run.max_density_ratio);
     }
     return std::nullopt;
 }

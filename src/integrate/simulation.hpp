@@ -19,7 +19,7 @@ namespace tribosph::integrate {
 /// half-kick v, ρ, u, S with the current rates; drift x; predict the full-step v, ρ, u, S;
 /// evaluate the rates there; second half-kick from the half-step values.
 class Simulation {
-public:
+  public:
     /// Builds the CG model and lattice, sets the initial state (SPEC §2, §4) and evaluates the
     /// rates at t = 0. Throws config::ConfigError for a geometry that does not fit.
     explicit Simulation(const config::Config& config);
@@ -59,7 +59,7 @@ public:
     }
     std::size_t neighbour_entries() const { return list_.total_entries(); }
 
-private:
+  private:
     friend struct SimulationCheckpoint;  // captures and restores the state below (exact restart)
 
     void evaluate_rates();

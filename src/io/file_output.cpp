@@ -41,11 +41,13 @@ void check_output_directory(const std::filesystem::path& dir, bool force) {
     std::error_code ec;
     if (!fs::exists(dir, ec)) return;
     if (!fs::is_directory(dir, ec))
-        throw config::ConfigError(fmt::format("--out {}: exists and is not a directory", dir.string()));
+        throw config::ConfigError(
+            fmt::format("--out {}: exists and is not a directory", dir.string()));
     if (!fs::is_empty(dir, ec) && !force)
         throw config::ConfigError(fmt::format(
             "--out {}: directory is not empty; choose another or pass --force to overwrite its run "
-            "files", dir.string()));
+            "files",
+            dir.string()));
 }
 
 }  // namespace tribosph::io

@@ -19,11 +19,12 @@ void Progress::update(long step, double time_s, double cof) {
     if (std::chrono::duration<double>(now - last_).count() < interval_s_ && step < total_) return;
     last_ = now;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const double eta = step > 0 ? elapsed * static_cast<double>(total_ - step) / static_cast<double>(step) : 0.0;
-    const std::string line =
-        fmt::format("step {}/{} ({:.1f}%)  t = {:.4g} ns  CoF = {:+.4f}  elapsed {:.0f} s  ETA {:.0f} s",
-                    step, total_, 100.0 * static_cast<double>(step) / static_cast<double>(total_),
-                    time_s * 1e9, cof, elapsed, eta);
+    const double eta =
+        step > 0 ? elapsed * static_cast<double>(total_ - step) / static_cast<double>(step) : 0.0;
+    const std::string line = fmt::format(
+        "step {}/{} ({:.1f}%)  t = {:.4g} ns  CoF = {:+.4f}  elapsed {:.0f} s  ETA {:.0f} s", step,
+        total_, 100.0 * static_cast<double>(step) / static_cast<double>(total_), time_s * 1e9, cof,
+        elapsed, eta);
     if (tty_)
         fmt::print(stderr, "\r\033[K{}", line);
     else

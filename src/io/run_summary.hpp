@@ -9,7 +9,7 @@ namespace tribosph::io {
 /// Facts about a run that the time series does not hold (SPEC §9 summary.json).
 struct RunInfo {
     long n_particles = 0;
-    long steps = 0;            ///< steps completed
+    long steps = 0;  ///< steps completed
     long steps_planned = 0;
     double dt_s = 0, auto_dt_s = 0, courant = 0;
     double a_cg_m = 0;

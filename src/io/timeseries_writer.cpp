@@ -20,17 +20,21 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& file, bool appen
     std::fflush(file_);
 }
 
-TimeseriesWriter::~TimeseriesWriter() { std::fclose(file_); }
+TimeseriesWriter::~TimeseriesWriter() {
+    std::fclose(file_);
+}
 
-void TimeseriesWriter::write(long step, double time, double velocity, const analysis::Observables& o,
-                             const analysis::EnergyLedger& e, std::size_t contacts) {
-    fmt::print(file_,
-               "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},"
-               "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
-               step, time, velocity * time, o.F_fri, o.F_nor, o.cof, o.F_fri_spring,
-               o.F_fri_interface, o.F_nor_spring, o.F_nor_interface, o.bottom_vx, contacts,
-               o.kinetic, o.internal, o.spring, e.work_drive(), e.work_dissipation(), e.work_load(),
-               e.work_interface(), e.heat_viscosity());
+void TimeseriesWriter::write(long step, double time, double velocity,
+                             const analysis::Observables& o, const analysis::EnergyLedger& e,
+                             std::size_t contacts) {
+    fmt::print(
+        file_,
+        "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},"
+        "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+        step, time, velocity * time, o.F_fri, o.F_nor, o.cof, o.F_fri_spring, o.F_fri_interface,
+        o.F_nor_spring, o.F_nor_interface, o.bottom_vx, contacts, o.kinetic, o.internal, o.spring,
+        e.work_drive(), e.work_dissipation(), e.work_load(), e.work_interface(),
+        e.heat_viscosity());
     std::fflush(file_);
 }
 

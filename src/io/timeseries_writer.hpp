@@ -11,7 +11,7 @@ namespace tribosph::io {
 /// Writes timeseries.csv: a header of column names that carry their units, then one row per
 /// output step, flushed at once so a crash loses at most the row being written.
 class TimeseriesWriter {
-public:
+  public:
     /// Starts `file` with the header, or with `append` adds rows to the file as it is (restart).
     explicit TimeseriesWriter(const std::filesystem::path& file, bool append = false);
     ~TimeseriesWriter();
@@ -24,7 +24,7 @@ public:
     /// The column names, in order (shared with the reader of `tribosph analyze`).
     static const char* header();
 
-private:
+  private:
     std::FILE* file_;
 };
 

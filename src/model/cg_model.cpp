@@ -59,15 +59,17 @@ std::optional<GeometryError> geometry_error(const MaterialParams& mat, const Mod
         if (whole_cells(d.length_m, a_bcc) < 0)
             return GeometryError{
                 fmt::format("model.{}_um", d.body),
-                fmt::format("the {} {} size {} um is {} bcc cells of {} angstrom, not a whole number",
-                            d.body, d.axis, d.length_m * 1e6, d.length_m / a_bcc,
-                            mat.a_bcc_angstrom)};
+                fmt::format(
+                    "the {} {} size {} um is {} bcc cells of {} angstrom, not a whole number",
+                    d.body, d.axis, d.length_m * 1e6, d.length_m / a_bcc, mat.a_bcc_angstrom)};
     }
-    if (m.periodic_y && std::abs(m.slider_um[1] - m.substrate_um[1]) > whole_tolerance * m.substrate_um[1])
-        return GeometryError{"model.periodic_y",
-                             fmt::format("periodic_y = true needs equal widths, but the slider is {} um "
-                                         "and the substrate {} um wide in y",
-                                         m.slider_um[1], m.substrate_um[1])};
+    if (m.periodic_y &&
+        std::abs(m.slider_um[1] - m.substrate_um[1]) > whole_tolerance * m.substrate_um[1])
+        return GeometryError{
+            "model.periodic_y",
+            fmt::format("periodic_y = true needs equal widths, but the slider is {} um "
+                        "and the substrate {} um wide in y",
+                        m.slider_um[1], m.substrate_um[1])};
     const double a = m.n_l * a_bcc;
     for (const auto& d : dimensions(m)) {
         if (whole_cells(d.length_m, a) < 0) {
@@ -76,14 +78,16 @@ std::optional<GeometryError> geometry_error(const MaterialParams& mat, const Mod
                 "model.n_l",
                 fmt::format("n_l = {} does not fit: the {} {} size {} um is {:.6g} CG cells of "
                             "a_CG = {:.6g} um, not a whole number; nearest valid n_l = {}",
-                            m.n_l, d.body, d.axis, d.length_m * 1e6, d.length_m / a, a * 1e6, best)};
+                            m.n_l, d.body, d.axis, d.length_m * 1e6, d.length_m / a, a * 1e6,
+                            best)};
         }
     }
     return std::nullopt;
 }
 
 CgModel build_cg_model(const MaterialParams& mat, const ModelParams& m, const sph::SphParams& sph) {
-    if (auto err = geometry_error(mat, m)) throw config::ConfigError(err->key + ": " + err->message);
+    if (auto err = geometry_error(mat, m))
+        throw config::ConfigError(err->key + ": " + err->message);
     CgModel cg;
     cg.n_l = m.n_l;
     cg.a_bcc_m = mat.a_bcc_angstrom * 1e-10;

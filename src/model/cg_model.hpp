@@ -18,18 +18,18 @@ struct BodyLattice {
 /// The numbers of the two-step coarse-graining bcc -> sc -> CG (SPEC §1; paper, "The CG model").
 struct CgModel {
     long n_l = 0;
-    double a_bcc_m = 0;      ///< bcc (and first sc) lattice constant
-    double atom_mass_kg = 0; ///< m
-    double n_atom = 0;       ///< atoms in slider + substrate, 2 per bcc cell
-    double m_cg_kg = 0;      ///< M_CG = 2 N_l³ m
-    double a_cg_m = 0;       ///< a_CG = N_l a_BCC
+    double a_bcc_m = 0;       ///< bcc (and first sc) lattice constant
+    double atom_mass_kg = 0;  ///< m
+    double n_atom = 0;        ///< atoms in slider + substrate, 2 per bcc cell
+    double m_cg_kg = 0;       ///< M_CG = 2 N_l³ m
+    double a_cg_m = 0;        ///< a_CG = N_l a_BCC
     BodyLattice slider, substrate;
-    long n_cg = 0;           ///< N_CG = N_atom / (2 N_l³)
-    long n_f = 0;            ///< particles of the slider's lowest layer
+    long n_cg = 0;  ///< N_CG = N_atom / (2 N_l³)
+    long n_f = 0;   ///< particles of the slider's lowest layer
     long n_substrate_top = 0;
     long n_fixed = 0;
-    double rho0 = 0;         ///< initial density [kg/m³]
-    double h0_m = 0;         ///< initial smoothing length η (M_CG/ρ0)^{1/3}
+    double rho0 = 0;                ///< initial density [kg/m³]
+    double h0_m = 0;                ///< initial smoothing length η (M_CG/ρ0)^{1/3}
     long neighbours_in_cutoff = 0;  ///< lattice neighbours of an interior particle within κ h0
 };
 
@@ -45,6 +45,7 @@ struct GeometryError {
 };
 
 /// Nullopt if every body dimension is a whole number of bcc cells and of CG cells at model.n_l.
-std::optional<GeometryError> geometry_error(const MaterialParams& material, const ModelParams& model);
+std::optional<GeometryError> geometry_error(const MaterialParams& material,
+                                            const ModelParams& model);
 
 }  // namespace tribosph::model

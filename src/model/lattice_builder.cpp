@@ -32,7 +32,8 @@ std::vector<std::array<long, 3>> cells_in_morton_order(const BodyLattice& lat) {
                                  spread_bits(static_cast<std::uint64_t>(k)) << 2;
                 keyed.push_back({key, {i, j, k}});
             }
-    std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::sort(keyed.begin(), keyed.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<std::array<long, 3>> cells;
     cells.reserve(keyed.size());
     for (const auto& kc : keyed) cells.push_back(kc.second);
@@ -52,7 +53,8 @@ void build_lattice(const CgModel& cg, const ModelParams& params, particles::Part
     tags.layer.resize(n);
     tags.fixed.assign(n, 0);
     const double a = cg.a_cg_m;
-    const double slider_z0 = (static_cast<double>(cg.substrate.cells[2]) - 0.5 + params.gap_a_cg) * a;
+    const double slider_z0 =
+        (static_cast<double>(cg.substrate.cells[2]) - 0.5 + params.gap_a_cg) * a;
     const double slider_x0 = params.slider_x_offset_um * 1e-6 + 0.5 * a;
 
     std::size_t idx = 0;

@@ -15,11 +15,11 @@ namespace tribosph::neighbors {
 /// (clamped) cell, also for queries outside the grid's bounding box. With a periodic y the
 /// cells tile [0, L_y) and the stencil wraps around in y.
 class CellGrid {
-public:
+  public:
     /// Bins the points `ids` (indices into x, y, z) into cells of edge `cell_size`.
     void build(const std::vector<double>& x, const std::vector<double>& y,
-               const std::vector<double>& z, const std::vector<std::uint32_t>& ids, double cell_size,
-               particles::PeriodicY periodic = {});
+               const std::vector<double>& z, const std::vector<std::uint32_t>& ids,
+               double cell_size, particles::PeriodicY periodic = {});
 
     /// Calls f(j) for every binned point j in the 27 cells around (px, py, pz), in a fixed order.
     template <class F>
@@ -29,15 +29,17 @@ public:
         const int ny = y_stencil(c[1], ys);
         for (long cz = std::max(c[2] - 1, 0L); cz <= std::min(c[2] + 1, dims_[2] - 1); ++cz)
             for (int iy = 0; iy < ny; ++iy)
-                for (long cx = std::max(c[0] - 1, 0L); cx <= std::min(c[0] + 1, dims_[0] - 1); ++cx) {
+                for (long cx = std::max(c[0] - 1, 0L); cx <= std::min(c[0] + 1, dims_[0] - 1);
+                     ++cx) {
                     const long cy = ys[iy];
-                    const std::size_t cell = static_cast<std::size_t>((cz * dims_[1] + cy) * dims_[0] + cx);
+                    const std::size_t cell =
+                        static_cast<std::size_t>((cz * dims_[1] + cy) * dims_[0] + cx);
                     for (std::size_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k)
                         f(sorted_[k]);
                 }
     }
 
-private:
+  private:
     std::array<long, 3> cell_of(double px, double py, double pz) const {
         if (periodic_.enabled()) py -= periodic_.length * std::floor(py / periodic_.length);
         const double p[3] = {px, py, pz};

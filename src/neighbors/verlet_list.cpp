@@ -1,10 +1,11 @@
 #include "neighbors/verlet_list.hpp"
-#include "particles/parallel_threshold.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
+
+#include "particles/parallel_threshold.hpp"
 
 namespace tribosph::neighbors {
 
@@ -51,8 +52,8 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
     ++builds_;
 }
 
-bool VerletList::needs_rebuild(const particles::ParticleState& s, const particles::ParticleTags& tags,
-                               double kappa_h_max) const {
+bool VerletList::needs_rebuild(const particles::ParticleState& s,
+                               const particles::ParticleTags& tags, double kappa_h_max) const {
     const std::size_t n = s.size();
     if (x_build_.size() != n) return true;
     // Mean displacement of each body since the build (zero shift if pairs cross bodies).
@@ -67,7 +68,8 @@ bool VerletList::needs_rebuild(const particles::ParticleState& s, const particle
             ++count[b];
         }
         for (int b = 0; b < 2; ++b)
-            for (int k = 0; k < 3; ++k) shift[b][k] /= static_cast<double>(std::max<std::size_t>(count[b], 1));
+            for (int k = 0; k < 3; ++k)
+                shift[b][k] /= static_cast<double>(std::max<std::size_t>(count[b], 1));
     }
     double d2_max = 0;
     for (std::size_t i = 0; i < n; ++i) {

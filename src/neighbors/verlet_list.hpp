@@ -15,12 +15,13 @@ namespace tribosph::neighbors {
 /// with d_max the largest displacement of a particle since the build relative to the mean
 /// displacement of its body (the sums never cross bodies, so a body's translation is harmless).
 class VerletList {
-public:
+  public:
     /// Lists, for every particle, the others of the same body (or of any body if `cross_body`)
     /// closer than `kappa_h_max + skin` (minimum image in y when `periodic`). Neighbour order
     /// is fixed (ascending index).
     void build(const particles::ParticleState& state, const particles::ParticleTags& tags,
-               double kappa_h_max, double skin, bool cross_body, particles::PeriodicY periodic = {});
+               double kappa_h_max, double skin, bool cross_body,
+               particles::PeriodicY periodic = {});
 
     /// True when some pair now within κ h_max might be missing from the list.
     bool needs_rebuild(const particles::ParticleState& state, const particles::ParticleTags& tags,
@@ -31,7 +32,7 @@ public:
     std::size_t total_entries() const { return indices_.size(); }
     std::size_t builds() const { return builds_; }
 
-private:
+  private:
     std::vector<std::size_t> offsets_;
     std::vector<std::uint32_t> indices_;
     std::vector<double> x_build_, y_build_, z_build_;

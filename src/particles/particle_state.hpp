@@ -26,11 +26,11 @@ struct ParticleState {
 
 /// Per-particle bookkeeping that does not change during a run (set by the model builder).
 struct ParticleTags {
-    std::vector<double> mass;       ///< [kg]
-    std::vector<double> x0, y0, z0; ///< initial position = spring anchor of eq. (11) at t = 0
+    std::vector<double> mass;        ///< [kg]
+    std::vector<double> x0, y0, z0;  ///< initial position = spring anchor of eq. (11) at t = 0
     std::vector<Body> body;
-    std::vector<std::int32_t> layer;  ///< lattice layer index k within its body
-    std::vector<std::uint8_t> fixed;  ///< 1: position and velocity held (substrate bottom)
+    std::vector<std::int32_t> layer;           ///< lattice layer index k within its body
+    std::vector<std::uint8_t> fixed;           ///< 1: position and velocity held (substrate bottom)
     std::vector<std::uint32_t> slider_bottom;  ///< indices of the slider's lowest layer (N_f)
     std::vector<std::uint32_t> substrate_top;  ///< indices of the substrate's highest layer
     std::vector<std::uint32_t> slider_top;     ///< indices of the slider's highest layer
@@ -40,9 +40,9 @@ struct ParticleTags {
 
 /// Quantities derived from the state at each rate evaluation (never integrated).
 struct DerivedFields {
-    std::vector<double> h;  ///< smoothing length η (m/ρ)^{1/3}
-    std::vector<double> p;  ///< pressure (EOS)
-    std::vector<double> c;  ///< sound speed (EOS)
+    std::vector<double> h;    ///< smoothing length η (m/ρ)^{1/3}
+    std::vector<double> p;    ///< pressure (EOS)
+    std::vector<double> c;    ///< sound speed (EOS)
     std::vector<double> vol;  ///< particle volume m/ρ (eqs. 8–9)
     /// σ/ρ² = (−p δ + S)/ρ², the per-particle factor of eqs. (2)–(3)
     std::vector<double> txx, tyy, tzz, txy, txz, tyz;
@@ -53,8 +53,8 @@ struct DerivedFields {
 /// Time derivatives of the evolved fields and the per-particle external forces.
 struct Rates {
     std::vector<double> drho, du;
-    std::vector<double> du_visc;       ///< artificial-viscosity part of du (energy budget)
-    std::vector<double> ax, ay, az;    ///< total acceleration (SPH + external / m)
+    std::vector<double> du_visc;     ///< artificial-viscosity part of du (energy budget)
+    std::vector<double> ax, ay, az;  ///< total acceleration (SPH + external / m)
     std::vector<double> dsxx, dsyy, dszz, dsxy, dsxz, dsyz;
     std::vector<double> fx_int, fy_int, fz_int;  ///< interface force of eq. (12) per particle
 

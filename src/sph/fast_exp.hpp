@@ -33,7 +33,8 @@ inline double fast_exp_nonpositive(double x) {
     p = p * r + 1.0;
     p = p * r + 1.0;
     // (bits + 1023) << 52 keeps the low 12 bits: the biased exponent k + 1023 of 2^k
-    const double two_k = std::bit_cast<double>((std::bit_cast<std::uint64_t>(shifted) + 1023) << 52);
+    const double two_k =
+        std::bit_cast<double>((std::bit_cast<std::uint64_t>(shifted) + 1023) << 52);
     return p * two_k;
 }
 

@@ -25,7 +25,8 @@ struct SuperGaussianKernel {
         const double inv_h = 1.0 / h;
         const double q = r * inv_h;
         const double q2 = q * q;
-        return -norm * q * (7.0 - 2.0 * q2) * fast_exp_nonpositive(-q2) * inv_h * inv_h * inv_h * inv_h;
+        return -norm * q * (7.0 - 2.0 * q2) * fast_exp_nonpositive(-q2) * inv_h * inv_h * inv_h *
+               inv_h;
     }
 
     /// dW/dr / r, the factor that multiplies r_ij in ∇_i W_ij (finite at r → 0).

@@ -14,7 +14,8 @@ SphModel SphModel::from(const SphParams& p, double shear_modulus_GPa, double den
     m.rho0 = density_g_cm3 * 1e3;
     m.bulk_modulus = p.bulk_modulus_GPa * 1e9;
     m.eos = p.eos == "linear" ? Eos::linear : Eos::ideal_gas;
-    m.smoothing = p.pair_smoothing == "mean_kernel" ? PairSmoothing::mean_kernel : PairSmoothing::mean_h;
+    m.smoothing =
+        p.pair_smoothing == "mean_kernel" ? PairSmoothing::mean_kernel : PairSmoothing::mean_h;
     m.continuity_sign = p.continuity_form == "as_printed" ? -1.0 : 1.0;
     m.viscosity_sign = p.viscosity_form == "as_printed" ? -1.0 : 1.0;
     m.cross_body = p.cross_body;

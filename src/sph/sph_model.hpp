@@ -15,12 +15,12 @@ struct SphModel {
     double kappa;          ///< truncation radius in h
     double av_A, av_B, av_eps;
     double h_cr;
-    double rho0;           ///< [kg/m³]
-    double bulk_modulus;   ///< [Pa], eos = linear
+    double rho0;          ///< [kg/m³]
+    double bulk_modulus;  ///< [Pa], eos = linear
     Eos eos;
     PairSmoothing smoothing;
     double continuity_sign;  ///< +1 standard (v_i − v_j)·∇W, −1 as printed
-    double viscosity_sign;   ///< +1: −Π in the bracket of (2)–(3) (standard), −1: +Π as printed
+    double viscosity_sign;  ///< +1: −Π in the bracket of (2)–(3) (standard), −1: +Π as printed
     bool cross_body;
     particles::PeriodicY periodic;  ///< set from the geometry when model.periodic_y
 

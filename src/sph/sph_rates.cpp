@@ -1,8 +1,8 @@
 #include "sph/sph_rates.hpp"
 
 #include <cmath>
-#include "particles/parallel_threshold.hpp"
 
+#include "particles/parallel_threshold.hpp"
 #include "sph/artificial_viscosity.hpp"
 #include "sph/deviatoric_stress.hpp"
 #include "sph/equation_of_state.hpp"
@@ -158,10 +158,10 @@ void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
                        const particles::ParticleTags& tags, const particles::DerivedFields& d,
                        const neighbors::VerletList& list, particles::Rates& r) {
     const std::size_t n = s.size();
-    const PairInputs in{s.x.data(),     s.y.data(),     s.z.data(),   s.vx.data(),  s.vy.data(),
-                        s.vz.data(),    s.rho.data(),   tags.mass.data(), d.h.data(), d.c.data(),
-                        d.vol.data(),   d.txx.data(),   d.tyy.data(), d.tzz.data(), d.txy.data(),
-                        d.txz.data(),   d.tyz.data()};
+    const PairInputs in{s.x.data(),   s.y.data(),   s.z.data(),       s.vx.data(),  s.vy.data(),
+                        s.vz.data(),  s.rho.data(), tags.mass.data(), d.h.data(),   d.c.data(),
+                        d.vol.data(), d.txx.data(), d.tyy.data(),     d.tzz.data(), d.txy.data(),
+                        d.txz.data(), d.tyz.data()};
     const PairSum sum_pairs_of = select_pair_sum(m);
 
 #pragma omp parallel for schedule(dynamic, 64) if (n >= particles::parallel_threshold)

@@ -12,11 +12,11 @@ namespace {
 
 using particles::Body;
 
-constexpr double kK = 0.051;    // N/m
-constexpr double kV = 100.0;    // m/s
-constexpr double kT = 1e-9;     // s: the anchors have moved by V t = 0.1 µm
-constexpr double kMs = 2e-15;   // slider particle mass [kg]
-constexpr double kMb = 3e-15;   // substrate particle mass [kg]
+constexpr double kK = 0.051;   // N/m
+constexpr double kV = 100.0;   // m/s
+constexpr double kT = 1e-9;    // s: the anchors have moved by V t = 0.1 µm
+constexpr double kMs = 2e-15;  // slider particle mass [kg]
+constexpr double kMb = 3e-15;  // substrate particle mass [kg]
 constexpr double kRel = 1e-10;
 
 void expect_rel(double got, double want) {
@@ -47,7 +47,8 @@ struct Crafted {
         t.z0 = {3.0e-6, 3.0e-6, 4.0e-6, 2.0e-6, 1.0e-6};
         s.time = kT;
         const double off = kV * kT;
-        const double d[3][3] = {{-0.05e-6, 0.02e-6, -0.01e-6}, {0.10e-6, 0.0, 0.03e-6}, {0.20e-6, 0.0, 0.0}};
+        const double d[3][3] = {
+            {-0.05e-6, 0.02e-6, -0.01e-6}, {0.10e-6, 0.0, 0.03e-6}, {0.20e-6, 0.0, 0.0}};
         for (int i = 0; i < 3; ++i) {
             s.x[i] = t.x0[i] + off + d[i][0];
             s.y[i] = t.y0[i] + d[i][1];

@@ -84,7 +84,8 @@ struct Result {
 /// Runs `tribosph ARGS` (ARGS already shell-quoted) with its output captured under `io`.
 Result run_tribosph(const std::string& args, const fs::path& io, const std::string& tag = "cmd") {
     const fs::path out = io / (tag + ".stdout"), err = io / (tag + ".stderr");
-    const std::string cmd = quote(TRIBOSPH_BINARY) + " " + args + " >" + quote(out) + " 2>" + quote(err);
+    const std::string cmd =
+        quote(TRIBOSPH_BINARY) + " " + args + " >" + quote(out) + " 2>" + quote(err);
     const int raw = std::system(cmd.c_str());
     Result r;
     r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
@@ -100,22 +101,49 @@ std::set<std::string> listing(const fs::path& dir) {
     return names;
 }
 
-nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_text(p)); }
+nlohmann::json read_json(const fs::path& p) {
+    return nlohmann::json::parse(read_text(p));
+}
 
 /// The summary.json keys that SPEC §9 requires.
-const char* const kSummaryKeys[] = {
-    "n_particles", "steps", "dt_s", "courant", "a_cg_m", "mean_cof", "ratio_of_means_cof",
-    "mean_abs_cof", "mean_F_fri_N", "mean_F_nor_N", "cof_amplitude", "stick_slip_period_m",
-    "stick_slip_period_spread_m", "bottom_vx_min_m_s", "bottom_vx_max_m_s", "energy_balance_error",
-    "wall_s", "particle_steps_per_s", "neighbour_rebuilds", "state"};
+const char* const kSummaryKeys[] = {"n_particles",
+                                    "steps",
+                                    "dt_s",
+                                    "courant",
+                                    "a_cg_m",
+                                    "mean_cof",
+                                    "ratio_of_means_cof",
+                                    "mean_abs_cof",
+                                    "mean_F_fri_N",
+                                    "mean_F_nor_N",
+                                    "cof_amplitude",
+                                    "stick_slip_period_m",
+                                    "stick_slip_period_spread_m",
+                                    "bottom_vx_min_m_s",
+                                    "bottom_vx_max_m_s",
+                                    "energy_balance_error",
+                                    "wall_s",
+                                    "particle_steps_per_s",
+                                    "neighbour_rebuilds",
+                                    "state"};
 
 /// The summary fields that `analyze` recomputes from the time series (everything except the
 /// facts of the run itself).
 std::vector<std::string> analysis_keys(const nlohmann::json& summary) {
-    static const std::set<std::string> run_facts = {
-        "n_particles", "steps", "steps_planned", "dt_s", "auto_dt_s", "courant", "a_cg_m",
-        "velocity_m_s", "wall_s", "particle_steps_per_s", "neighbour_rebuilds", "threads", "state",
-        "message"};
+    static const std::set<std::string> run_facts = {"n_particles",
+                                                    "steps",
+                                                    "steps_planned",
+                                                    "dt_s",
+                                                    "auto_dt_s",
+                                                    "courant",
+                                                    "a_cg_m",
+                                                    "velocity_m_s",
+                                                    "wall_s",
+                                                    "particle_steps_per_s",
+                                                    "neighbour_rebuilds",
+                                                    "threads",
+                                                    "state",
+                                                    "message"};
     std::vector<std::string> keys;
     for (const auto& [k, v] : summary.items())
         if (!run_facts.count(k)) keys.push_back(k);
@@ -127,7 +155,8 @@ std::vector<std::string> analysis_keys(const nlohmann::json& summary) {
                                     const nlohmann::json& b) {
     if (a.is_number() && b.is_number()) {
         const double x = a.get<double>(), y = b.get<double>();
-        if (std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y))) return ::testing::AssertionSuccess();
+        if (std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y)))
+            return ::testing::AssertionSuccess();
     } else if (a == b) {
         return ::testing::AssertionSuccess();
     }
@@ -149,7 +178,8 @@ void expect_same_series(const io::CsvTable& a, const io::CsvTable& b, double rel
             const double scale = std::max({std::abs(x[i]), std::abs(y[i]), 1e-9 * col_max});
             const double d = std::abs(x[i] - y[i]);
             if (scale > 0) worst = std::max(worst, d / scale);
-            EXPECT_LE(d, rel * scale) << a.names[c] << " row " << i << ": " << x[i] << " vs " << y[i];
+            EXPECT_LE(d, rel * scale)
+                << a.names[c] << " row " << i << ": " << x[i] << " vs " << y[i];
         }
         ::testing::Test::RecordProperty("max_rel_diff_" + a.names[c], std::to_string(worst));
     }
@@ -167,8 +197,11 @@ struct BadCase {
 TEST(CliBadInput, ExitTwoNamesKeyAndLineWritesNothing) {
     const BadCase cases[] = {
         {"unknown key", "[sph]\netaa = 1.3\n", {":2", "sph.etaa", "sph.eta'"}},
-        {"wrong type", "[material]\nshear_modulus_GPa = \"fifty\"\n", {":2", "material.shear_modulus_GPa", "fifty"}},
-        {"zero positive-required", "[material]\n\nshear_modulus_GPa = 0.0\n",
+        {"wrong type",
+         "[material]\nshear_modulus_GPa = \"fifty\"\n",
+         {":2", "material.shear_modulus_GPa", "fifty"}},
+        {"zero positive-required",
+         "[material]\n\nshear_modulus_GPa = 0.0\n",
          {":3", "material.shear_modulus_GPa", "0.0"}},
         {"negative eta", "[sph]\neta = -1\n", {":2", "sph.eta", "-1"}},
         {"negative dt", "[run]\ndt_ps = -5\n", {":2", "run.dt_ps", "-5"}},
@@ -206,13 +239,15 @@ TEST(CliBadInput, MissingFileAndBadSet) {
     EXPECT_TRUE(Contains(r.err, "no_such.toml"));
     EXPECT_FALSE(fs::exists(out));
 
-    r = run_tribosph("run " + quote(kReference16k) + " --out " + quote(out) + " --set sph.etaa=1.3", dir.io);
+    r = run_tribosph("run " + quote(kReference16k) + " --out " + quote(out) + " --set sph.etaa=1.3",
+                     dir.io);
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_TRUE(Contains(r.err, "--set sph.etaa=1.3"));
     EXPECT_TRUE(Contains(r.err, "sph.eta'"));
     EXPECT_FALSE(fs::exists(out));
 
-    r = run_tribosph("run " + quote(kReference16k) + " --out " + quote(out) + " --set model.n_l=1600", dir.io);
+    r = run_tribosph(
+        "run " + quote(kReference16k) + " --out " + quote(out) + " --set model.n_l=1600", dir.io);
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_TRUE(Contains(r.err, "model.n_l"));
     EXPECT_TRUE(Contains(r.err, "1500"));
@@ -229,7 +264,8 @@ TEST(CliOutDir, NonEmptyRefusedUnlessForce) {
     const fs::path out = dir.work / "out";
     fs::create_directories(out);
     write_text(out / "keep.txt", "precious");
-    const std::string args = "run " + quote(kReference16k) + " --out " + quote(out) + " --set run.steps=1 --quiet";
+    const std::string args =
+        "run " + quote(kReference16k) + " --out " + quote(out) + " --set run.steps=1 --quiet";
     Result r = run_tribosph(args, dir.io, "refused");
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_TRUE(Contains(r.err, out.string()));
@@ -247,8 +283,9 @@ TEST(CliOutDir, NonEmptyRefusedUnlessForce) {
     // An existing empty directory is accepted without --force.
     const fs::path empty = dir.work / "empty";
     fs::create_directories(empty);
-    r = run_tribosph("run " + quote(kReference16k) + " --out " + quote(empty) + " --set run.steps=1 --quiet",
-                     dir.io, "empty");
+    r = run_tribosph(
+        "run " + quote(kReference16k) + " --out " + quote(empty) + " --set run.steps=1 --quiet",
+        dir.io, "empty");
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(fs::exists(empty / "summary.json"));
 }
@@ -274,7 +311,8 @@ TEST(CliModel, JsonParticleCounts) {
     EXPECT_NEAR(j.at("a_cg_m").get<double>(), 0.285e-6, 1e-12 * 0.285e-6);
 
     // --set applies to `model` too; nothing is written.
-    r = run_tribosph("model " + quote(kReference16k) + " --json --set model.n_l=2000", dir.io, "m2000");
+    r = run_tribosph("model " + quote(kReference16k) + " --json --set model.n_l=2000", dir.io,
+                     "m2000");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(r.out).at("n_cg").get<long>(), 54000);
     EXPECT_TRUE(listing(dir.work).empty());
@@ -284,12 +322,12 @@ TEST(CliModel, JsonParticleCounts) {
 // One short real run shared by the tests of this suite: reference-16k, 20 steps, --quiet.
 
 class CliShortRun : public ::testing::Test {
-protected:
+  protected:
     static void SetUpTestSuite() {
         dir_ = new TempDir();
         run_dir_ = dir_->work / "run";
-        result_ = new Result(run_tribosph("run " + quote(kReference16k) + " --out " + quote(run_dir_) +
-                                              " --set run.steps=20 --quiet",
+        result_ = new Result(run_tribosph("run " + quote(kReference16k) + " --out " +
+                                              quote(run_dir_) + " --set run.steps=20 --quiet",
                                           dir_->io, "short"));
     }
     static void TearDownTestSuite() {
@@ -311,8 +349,8 @@ Result* CliShortRun::result_ = nullptr;
 
 TEST_F(CliShortRun, QuietPrintsNothingOnStderr) {
     EXPECT_EQ(result_->err, "");
-    EXPECT_EQ(listing(run_dir_), (std::set<std::string>{"checkpoint.h5", "config.toml", "summary.json",
-                                                         "timeseries.csv"}));
+    EXPECT_EQ(listing(run_dir_), (std::set<std::string>{"checkpoint.h5", "config.toml",
+                                                        "summary.json", "timeseries.csv"}));
 }
 
 TEST_F(CliShortRun, TimeseriesRowsAndColumns) {
@@ -367,7 +405,8 @@ TEST_F(CliShortRun, ConfigTomlRerunsToSameSeries) {
     EXPECT_FALSE(written.run.dt_ps.has_value());
 
     const fs::path again = dir_->work / "again";
-    const Result r = run_tribosph("run " + quote(config) + " --out " + quote(again) + " --quiet", dir_->io, "again");
+    const Result r = run_tribosph("run " + quote(config) + " --out " + quote(again) + " --quiet",
+                                  dir_->io, "again");
     ASSERT_EQ(r.status, 0) << r.err;
     expect_same_series(io::read_csv_table(run_dir_ / "timeseries.csv"),
                        io::read_csv_table(again / "timeseries.csv"), 1e-12);
@@ -420,14 +459,17 @@ TEST_F(CliShortRun, AnalyzeMeansOverWindow) {
     const io::CsvTable t = io::read_csv_table(copy / "timeseries.csv");
     const auto& nor = t.column("F_nor_N");
     const auto& vx = t.column("bottom_vx_m_s");
-    const double fri_mean = s.at("mean_F_fri_N").get<double>(), nor_mean = s.at("mean_F_nor_N").get<double>();
-    EXPECT_NEAR(s.at("ratio_of_means_cof").get<double>(), fri_mean / nor_mean, 1e-12 * std::abs(fri_mean / nor_mean));
+    const double fri_mean = s.at("mean_F_fri_N").get<double>(),
+                 nor_mean = s.at("mean_F_nor_N").get<double>();
+    EXPECT_NEAR(s.at("ratio_of_means_cof").get<double>(), fri_mean / nor_mean,
+                1e-12 * std::abs(fri_mean / nor_mean));
     EXPECT_GE(nor_mean, *std::min_element(nor.begin(), nor.end()));
     EXPECT_LE(nor_mean, *std::max_element(nor.begin(), nor.end()));
     EXPECT_GE(s.at("bottom_vx_min_m_s").get<double>(), *std::min_element(vx.begin(), vx.end()));
     EXPECT_LE(s.at("bottom_vx_max_m_s").get<double>(), *std::max_element(vx.begin(), vx.end()));
     EXPECT_LE(s.at("bottom_vx_min_m_s").get<double>(), s.at("bottom_vx_max_m_s").get<double>());
-    EXPECT_GE(s.at("mean_abs_cof").get<double>(), std::abs(s.at("mean_cof").get<double>()) * (1 - 1e-12));
+    EXPECT_GE(s.at("mean_abs_cof").get<double>(),
+              std::abs(s.at("mean_cof").get<double>()) * (1 - 1e-12));
 }
 
 TEST(CliAnalyze, NotARunDirectoryIsBadInput) {
@@ -468,8 +510,8 @@ TEST(CliThreads, OneAndTwoThreadsGiveSameSeries) {
 TEST(CliCourant, PaperDtWarns) {
     TempDir dir;
     const fs::path out = dir.work / "paper";
-    const Result r = run_tribosph("run " + quote(kPaperDt16k) + " --out " + quote(out) + " --set run.steps=30",
-                                  dir.io);
+    const Result r = run_tribosph(
+        "run " + quote(kPaperDt16k) + " --out " + quote(out) + " --set run.steps=30", dir.io);
     // Whether 285 ps stays stable is the code's to report; either way it must warn at start.
     EXPECT_TRUE(r.status == 0 || r.status == 3) << r.status << "\n" << r.err;
     EXPECT_TRUE(Contains(r.err, "warning"));
@@ -482,9 +524,9 @@ TEST(CliCourant, PaperDtWarns) {
     EXPECT_NEAR(s.at("dt_s").get<double>(), 285e-12, 1e-9 * 285e-12);
 
     // The reference (auto dt) does not warn.
-    const Result q = run_tribosph("run " + quote(kReference16k) + " --out " + quote(dir.work / "auto") +
-                                      " --set run.steps=1",
-                                  dir.io, "auto");
+    const Result q = run_tribosph(
+        "run " + quote(kReference16k) + " --out " + quote(dir.work / "auto") + " --set run.steps=1",
+        dir.io, "auto");
     EXPECT_EQ(q.status, 0) << q.err;
     EXPECT_FALSE(Contains(q.err, "warning"));
     EXPECT_FALSE(q.err.empty());  // without --quiet it reports dt and progress

@@ -55,16 +55,17 @@ base = "reference-16k.toml"
 [grid]
 "interface.kz_over_kx" = [1.0, 0.5, 0.1]
 "load.normal_load_uN" = [0.05, 0.2]
-)", kVirtualSweep);
+)",
+                                       kVirtualSweep);
     EXPECT_EQ(spec.base, kSource / "configs/paper/reference-16k.toml");
     EXPECT_EQ(spec.swept_keys, (Strings{"interface.kz_over_kx", "load.normal_load_uN"}));
-    EXPECT_EQ(names(spec), (std::vector<std::string>{
-                               "case-001_kz_over_kx=1.0_normal_load_uN=0.05",
-                               "case-002_kz_over_kx=1.0_normal_load_uN=0.2",
-                               "case-003_kz_over_kx=0.5_normal_load_uN=0.05",
-                               "case-004_kz_over_kx=0.5_normal_load_uN=0.2",
-                               "case-005_kz_over_kx=0.1_normal_load_uN=0.05",
-                               "case-006_kz_over_kx=0.1_normal_load_uN=0.2"}));
+    EXPECT_EQ(names(spec),
+              (std::vector<std::string>{"case-001_kz_over_kx=1.0_normal_load_uN=0.05",
+                                        "case-002_kz_over_kx=1.0_normal_load_uN=0.2",
+                                        "case-003_kz_over_kx=0.5_normal_load_uN=0.05",
+                                        "case-004_kz_over_kx=0.5_normal_load_uN=0.2",
+                                        "case-005_kz_over_kx=0.1_normal_load_uN=0.05",
+                                        "case-006_kz_over_kx=0.1_normal_load_uN=0.2"}));
     EXPECT_EQ(spec.cases[3].index, 4u);
     EXPECT_EQ(spec.overrides(spec.cases[3]),
               (std::vector<std::string>{"run.sliding_um=17.1", "interface.kz_over_kx=0.5",
@@ -80,7 +81,8 @@ base = "reference-16k.toml"
 normal_load_uN = [0.05, 0.2]
 [grid.interface]
 kz_over_kx = [1.0, 0.5]
-)", kVirtualSweep);
+)",
+                                       kVirtualSweep);
     EXPECT_EQ(spec.swept_keys, (Strings{"load.normal_load_uN", "interface.kz_over_kx"}));
     EXPECT_EQ(spec.cases[1].name, "case-002_normal_load_uN=0.05_kz_over_kx=0.5");
 }
@@ -92,7 +94,8 @@ base = "reference-16k.toml"
 "interface.kz_over_kx" = [1.0, 0.1]
 [tie]
 "interface.ky_over_kx" = "interface.kz_over_kx"
-)", kVirtualSweep);
+)",
+                                       kVirtualSweep);
     EXPECT_EQ(spec.swept_keys, (Strings{"interface.kz_over_kx", "interface.ky_over_kx"}));
     ASSERT_EQ(spec.cases.size(), 2u);
     EXPECT_EQ(spec.cases[1].name, "case-002_kz_over_kx=0.1");
@@ -111,13 +114,13 @@ base = "reference-16k.toml"
 [[case]]
 "model.slider_um" = [17.1, 17.1, 8.55]
 [[case]]
-)", kVirtualSweep);
+)",
+                                       kVirtualSweep);
     EXPECT_EQ(spec.swept_keys,
               (std::vector<std::string>{"interface.kx_over_K", "run.dt_ps", "model.slider_um"}));
-    EXPECT_EQ(names(spec), (std::vector<std::string>{"case-001_kx_over_K=1.0",
-                                                     "case-002_kx_over_K=0.1_dt_ps=auto",
-                                                     "case-003_slider_um=_17.1_17.1_8.55_",
-                                                     "case-004"}));
+    EXPECT_EQ(names(spec), (std::vector<std::string>{
+                               "case-001_kx_over_K=1.0", "case-002_kx_over_K=0.1_dt_ps=auto",
+                               "case-003_slider_um=_17.1_17.1_8.55_", "case-004"}));
     EXPECT_EQ(spec.overrides(spec.cases[1]),
               (std::vector<std::string>{"interface.kx_over_K=0.1", "run.dt_ps=\"auto\""}));
     EXPECT_EQ(spec.overrides(spec.cases[2]),
@@ -136,8 +139,9 @@ TEST(SweepSpec, DirectoryNamesAreSanitizedPaddedAndBounded) {
 }
 
 TEST(SweepSpec, BaseIsResolvedAgainstTheSweepFileInTheCopy) {
-    const std::string text = "# my sweep\nbase = \"reference-16k.toml\"   # relative\n"
-                             "[grid]\n\"load.normal_load_uN\" = [0.05, 0.2]\n";
+    const std::string text =
+        "# my sweep\nbase = \"reference-16k.toml\"   # relative\n"
+        "[grid]\n\"load.normal_load_uN\" = [0.05, 0.2]\n";
     const SweepSpec spec = parse_sweep(text, kVirtualSweep);
     EXPECT_TRUE(Contains(spec.resolved_toml, "# my sweep\n"));
     EXPECT_TRUE(Contains(spec.resolved_toml, spec.base.string()));
@@ -160,17 +164,23 @@ TEST(SweepSpec, BadSpecsNameFileLineAndKey) {
         {"no base", grid, {"base"}},
         {"base not a string", "base = 3\n" + grid, {":1", "base"}},
         {"nothing swept", base, {"[grid]", "[[case]]"}},
-        {"grid and case", base + grid + "[[case]]\n\"load.normal_load_uN\" = 0.2\n",
+        {"grid and case",
+         base + grid + "[[case]]\n\"load.normal_load_uN\" = 0.2\n",
          {":4", "[grid]", "[[case]]"}},
-        {"grid value not an array", base + "[grid]\n\"load.normal_load_uN\" = 0.1\n",
+        {"grid value not an array",
+         base + "[grid]\n\"load.normal_load_uN\" = 0.1\n",
          {":3", "load.normal_load_uN", "array"}},
-        {"empty grid array", base + "[grid]\n\n\"load.normal_load_uN\" = []\n",
+        {"empty grid array",
+         base + "[grid]\n\n\"load.normal_load_uN\" = []\n",
          {":4", "load.normal_load_uN", "non-empty"}},
-        {"key without section", base + "[grid]\nnormal_load_uN = [0.1]\n",
+        {"key without section",
+         base + "[grid]\nnormal_load_uN = [0.1]\n",
          {":3", "normal_load_uN", "section.key"}},
-        {"key given twice", base + grid + "load.normal_load_uN = [0.2]\n",
+        {"key given twice",
+         base + grid + "load.normal_load_uN = [0.2]\n",
          {":4", "load.normal_load_uN", "twice"}},
-        {"tie to an unswept key", base + grid + tie,
+        {"tie to an unswept key",
+         base + grid + tie,
          {":5", "interface.ky_over_kx", "interface.kz_over_kx", "swept key"}},
         {"tied key also swept",
          base + "[grid]\n\"interface.kz_over_kx\" = [0.1]\n" +
@@ -179,11 +189,13 @@ TEST(SweepSpec, BadSpecsNameFileLineAndKey) {
         {"tie target missing in a case",
          base + "[[case]]\n\"interface.kz_over_kx\" = 0.1\n[[case]]\n" + tie,
          {":6", "case 2", "interface.kz_over_kx"}},
-        {"set key also swept", base + "[set]\n\"load.normal_load_uN\" = 0.1\n" + grid,
+        {"set key also swept",
+         base + "[set]\n\"load.normal_load_uN\" = 0.1\n" + grid,
          {":3", "load.normal_load_uN", "[set]"}},
         {"unknown top-level key", base + "bse = 1\n" + grid, {":2", "bse"}},
         {"case not a table list", base + "case = 1\n", {":2", "case"}},
-        {"malformed TOML", base + "[grid]\n\"load.normal_load_uN\" = [0.1,,]\n",
+        {"malformed TOML",
+         base + "[grid]\n\"load.normal_load_uN\" = [0.1,,]\n",
          {":3", "malformed"}},
     };
     for (const auto& c : cases) {
@@ -208,14 +220,17 @@ TEST(SweepSpec, ValidationNamesTheSweepLineTheKeyAndTheCase) {
         {"unknown key",
          base + "[grid]\n\"load.normal_load_uN\" = [0.1]\n\"interface.kz_overkx\" = [0.1]\n",
          {"sweep.toml:4", "interface.kz_overkx", "interface.kz_over_kx", "case 1 of 1"}},
-        {"bad value in the second case", base + "[grid]\n\"sph.eta\" = [1.2,\n  -1.0]\n",
+        {"bad value in the second case",
+         base + "[grid]\n\"sph.eta\" = [1.2,\n  -1.0]\n",
          {"sweep.toml:4", "sph.eta", "-1", "case 2 of 2"}},
         {"bad [set] value",
          base + "[set]\n\"run.steps\" = 2.5\n[grid]\n\"load.normal_load_uN\" = [0.1]\n",
          {"sweep.toml:3", "run.steps", "2.5"}},
-        {"geometry", base + "[grid]\n\"model.n_l\" = [3000, 1600]\n",
+        {"geometry",
+         base + "[grid]\n\"model.n_l\" = [3000, 1600]\n",
          {"sweep.toml:3", "model.n_l", "1600", "case 2 of 2"}},
-        {"missing base", "base = \"no-such.toml\"\n[grid]\n\"load.normal_load_uN\" = [0.1]\n",
+        {"missing base",
+         "base = \"no-such.toml\"\n[grid]\n\"load.normal_load_uN\" = [0.1]\n",
          {"sweep.toml:1", "no-such.toml"}},
     };
     for (const auto& c : cases) {
@@ -237,7 +252,8 @@ base = "reference-16k.toml"
 "run.dt_ps" = 100.0
 [grid]
 "load.normal_load_uN" = [0.05, 0.2]
-)", kVirtualSweep);
+)",
+                                       kVirtualSweep);
     const auto configs = validate_sweep(spec);
     ASSERT_EQ(configs.size(), 2u);
     const auto second = config::parse_config(configs[1], "config.toml", {});
@@ -256,7 +272,8 @@ base = "reference-16k.toml"
 [[case]]
 "model.slider_um" = [17.1, 17.1, 8.55]
 [[case]]
-)", kVirtualSweep);
+)",
+                                       kVirtualSweep);
     const std::vector<nlohmann::json> summaries = {
         {{"state", "completed"}, {"mean_cof", 0.25}, {"stick_slip", true}, {"peaks", {1, 2}}},
         {{"state", "unstable"}, {"mean_cof", nullptr}, {"message", "step 9, particle 2: \"bad\""}},

@@ -40,7 +40,7 @@ struct KeyInfo {
 };
 
 class Collector {
-public:
+  public:
     Collector(std::map<std::string, KeyInfo>& out, std::string section)
         : out_(out), section_(std::move(section)) {}
     void number(const char* k, double v, Range r, const char*, const char*) {
@@ -61,7 +61,7 @@ public:
         out_[name(k)] = {Kind::auto_or_number, v};
     }
 
-private:
+  private:
     std::string name(const char* k) const { return section_ + "." + k; }
     std::map<std::string, KeyInfo>& out_;
     std::string section_;
@@ -79,10 +79,13 @@ std::map<std::string, KeyInfo> keys_of(const Config& config) {
 
 /// Values equal: doubles within 4 ULP-ish (1e-15 relative), everything else exactly.
 ::testing::AssertionResult SameValue(const std::string& key, const Value& a, const Value& b) {
-    auto close = [](double x, double y) { return std::abs(x - y) <= 1e-15 * std::max(std::abs(x), std::abs(y)); };
+    auto close = [](double x, double y) {
+        return std::abs(x - y) <= 1e-15 * std::max(std::abs(x), std::abs(y));
+    };
     bool same = a.index() == b.index();
     if (same) {
-        if (const auto* x = std::get_if<double>(&a)) same = close(*x, std::get<double>(b));
+        if (const auto* x = std::get_if<double>(&a))
+            same = close(*x, std::get<double>(b));
         else if (const auto* v = std::get_if<std::array<double, 3>>(&a)) {
             const auto& w = std::get<std::array<double, 3>>(b);
             for (int k = 0; k < 3; ++k) same = same && close((*v)[k], w[k]);
@@ -224,7 +227,8 @@ std::string fmt_double(double v) {
 /// the value it should parse to. Geometry keys get values that keep the lattice whole.
 std::pair<std::string, Value> other_value(const std::string& key, const KeyInfo& info) {
     if (key == "model.n_l") return {"1000", 1000L};
-    if (key == "model.slider_um") return {"[8.55, 17.10, 8.55]", std::array<double, 3>{8.55, 17.10, 8.55}};
+    if (key == "model.slider_um")
+        return {"[8.55, 17.10, 8.55]", std::array<double, 3>{8.55, 17.10, 8.55}};
     if (key == "model.substrate_um")
         return {"[51.30, 34.20, 4.275]", std::array<double, 3>{51.30, 34.20, 4.275}};
     if (key == "material.a_bcc_angstrom") return {"5.7", 5.7};  // a_CG = 1.71 µm still fits
@@ -251,7 +255,9 @@ std::pair<std::string, Value> other_value(const std::string& key, const KeyInfo&
         case Kind::vector3: {
             auto v = std::get<std::array<double, 3>>(info.value);
             for (double& c : v) c = 2.0 * c + 1.0;
-            return {"[" + fmt_double(v[0]) + ", " + fmt_double(v[1]) + ", " + fmt_double(v[2]) + "]", v};
+            return {
+                "[" + fmt_double(v[0]) + ", " + fmt_double(v[1]) + ", " + fmt_double(v[2]) + "]",
+                v};
         }
     }
     ADD_FAILURE() << "no other value for " << key;
@@ -285,7 +291,8 @@ TEST(ConfigOverride, EveryKeyIsOverridable) {
 }
 
 TEST(ConfigOverride, SetWinsOverFileAndIsValidated) {
-    const Config c = parse_config("[sph]\neta = 1.5\n", "f.toml", {"sph.eta=1.3", "run.dt_ps=285.0"});
+    const Config c =
+        parse_config("[sph]\neta = 1.5\n", "f.toml", {"sph.eta=1.3", "run.dt_ps=285.0"});
     EXPECT_DOUBLE_EQ(c.sph.eta, 1.3);
     ASSERT_TRUE(c.run.dt_ps.has_value());
     EXPECT_DOUBLE_EQ(*c.run.dt_ps, 285.0);
@@ -315,27 +322,44 @@ struct ErrorCase {
 
 TEST(ConfigErrors, MessagesNameSourceLineKeyAndValue) {
     const ErrorCase cases[] = {
-        {"unknown key", "[sph]\neta = 1.2\netaa = 1.3\n",
+        {"unknown key",
+         "[sph]\neta = 1.2\netaa = 1.3\n",
          {"case.toml", ":3", "sph.etaa", "1.3", "did you mean 'sph.eta'"}},
-        {"unknown section", "[run]\nsteps = 3\n\n[sphh]\neta = 1.2\n",
+        {"unknown section",
+         "[run]\nsteps = 3\n\n[sphh]\neta = 1.2\n",
          {"case.toml", ":4", "sphh", "'sph'"}},
-        {"wrong type", "[material]\nshear_modulus_GPa = \"fifty\"\n",
+        {"wrong type",
+         "[material]\nshear_modulus_GPa = \"fifty\"\n",
          {"case.toml", ":2", "material.shear_modulus_GPa", "fifty", "number"}},
-        {"zero shear modulus", "[material]\n\nshear_modulus_GPa = 0.0\n",
+        {"zero shear modulus",
+         "[material]\n\nshear_modulus_GPa = 0.0\n",
          {"case.toml", ":3", "material.shear_modulus_GPa", "0.0", "> 0"}},
         {"negative eta", "[sph]\neta = -1\n", {"case.toml", ":2", "sph.eta", "-1", "> 0"}},
-        {"negative dt", "# comment\n[run]\ndt_ps = -5\n", {"case.toml", ":3", "run.dt_ps", "-5", "auto"}},
+        {"negative dt",
+         "# comment\n[run]\ndt_ps = -5\n",
+         {"case.toml", ":3", "run.dt_ps", "-5", "auto"}},
         {"zero dt", "[run]\ndt_ps = 0\n", {"case.toml", ":2", "run.dt_ps"}},
-        {"n_l does not fit", "[model]\n# CG level\nn_l = 1600\n",
+        {"n_l does not fit",
+         "[model]\n# CG level\nn_l = 1600\n",
          {"case.toml", ":3", "model.n_l", "1600", "1500", "slider"}},
         {"malformed TOML", "[sph]\neta = 1.2\nav_A = = 0.1\n", {"case.toml", ":3"}},
         {"unclosed table header", "[sph\neta = 1.2\n", {"case.toml", ":1"}},
-        {"non-integer for integer key", "[run]\nsteps = 2.5\n", {"case.toml", ":2", "run.steps", "2.5", "integer"}},
-        {"integer below minimum", "[run]\noutput_every = 0\n", {"case.toml", ":2", "run.output_every", "0"}},
-        {"unknown choice", "[sph]\neos = \"stiff\"\n", {"case.toml", ":2", "sph.eos", "stiff", "ideal_gas"}},
-        {"vector of wrong length", "[model]\nslider_um = [17.1, 17.1]\n", {"case.toml", ":2", "model.slider_um"}},
+        {"non-integer for integer key",
+         "[run]\nsteps = 2.5\n",
+         {"case.toml", ":2", "run.steps", "2.5", "integer"}},
+        {"integer below minimum",
+         "[run]\noutput_every = 0\n",
+         {"case.toml", ":2", "run.output_every", "0"}},
+        {"unknown choice",
+         "[sph]\neos = \"stiff\"\n",
+         {"case.toml", ":2", "sph.eos", "stiff", "ideal_gas"}},
+        {"vector of wrong length",
+         "[model]\nslider_um = [17.1, 17.1]\n",
+         {"case.toml", ":2", "model.slider_um"}},
         {"section is not a table", "sph = 3\n", {"case.toml", ":1", "sph"}},
-        {"negative gamma", "[drive]\ngamma_dis_per_s = -1.0\n", {"case.toml", ":2", "drive.gamma_dis_per_s", "-1.0"}},
+        {"negative gamma",
+         "[drive]\ngamma_dis_per_s = -1.0\n",
+         {"case.toml", ":2", "drive.gamma_dis_per_s", "-1.0"}},
         {"nan", "[sph]\neta = nan\n", {"case.toml", ":2", "sph.eta", "nan"}},
     };
     for (const ErrorCase& c : cases) {
@@ -355,7 +379,8 @@ TEST(ConfigErrors, GeometryErrorNamesTheOffendingKey) {
     EXPECT_TRUE(Contains(msg, "model.slider_um"));
     EXPECT_TRUE(Contains(msg, "case.toml:2"));
     // Same from a --set: the --set is the source.
-    const std::string set = error_of("[model]\nn_l = 3000\n", {"model.slider_um=[17.0, 17.10, 8.55]"});
+    const std::string set =
+        error_of("[model]\nn_l = 3000\n", {"model.slider_um=[17.0, 17.10, 8.55]"});
     EXPECT_TRUE(Contains(set, "--set model.slider_um="));
 }
 

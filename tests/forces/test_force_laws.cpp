@@ -41,7 +41,7 @@ TEST(InterfaceSpringLaw, ReferenceStiffnessSiUnits) {
     // r_ij = (0.3, 0, 0.4) µm -> r = 0.5 µm; h = 1 µm: −(r − h)/r = 1, F = k ⊙ r_ij.
     const Vec3 k{0.0102, 0.00102, 0.00102};
     const Vec3 f = interface_spring_force(k, 1e-6, 0.3e-6, 0.0, 0.4e-6);
-    expect_close(f[0], 0.0102 * 0.3e-6);   // 3.06e-9 N
+    expect_close(f[0], 0.0102 * 0.3e-6);  // 3.06e-9 N
     EXPECT_DOUBLE_EQ(f[1], 0.0);
     expect_close(f[2], 0.00102 * 0.4e-6);  // 4.08e-10 N
 }
@@ -201,11 +201,11 @@ constexpr double kA = 1e-6;  // lattice spacing of the hand-built layers [m]
 /// particle far away (4): which pairs are in range is decided by hand below.
 TinySystem four_plus_one() {
     TinySystem t(5);
-    t.place(0, 0.1 * kA, 0.05 * kA, 0.9 * kA);   // slider bottom, above particle 2
-    t.place(1, 1.3 * kA, -0.1 * kA, 1.0 * kA);   // slider bottom, above particle 3
-    t.place(2, 0.0, 0.0, 0.0);                   // substrate top
-    t.place(3, 1.0 * kA, 0.0, 0.0);              // substrate top
-    t.place(4, 5.0 * kA, 5.0 * kA, 1.0 * kA);    // slider bottom, nothing within range
+    t.place(0, 0.1 * kA, 0.05 * kA, 0.9 * kA);  // slider bottom, above particle 2
+    t.place(1, 1.3 * kA, -0.1 * kA, 1.0 * kA);  // slider bottom, above particle 3
+    t.place(2, 0.0, 0.0, 0.0);                  // substrate top
+    t.place(3, 1.0 * kA, 0.0, 0.0);             // substrate top
+    t.place(4, 5.0 * kA, 5.0 * kA, 1.0 * kA);   // slider bottom, nothing within range
     for (std::size_t i : {0u, 1u, 4u}) t.tags.body[i] = Body::slider;
     t.tags.slider_bottom = {0, 1, 4};
     t.tags.substrate_top = {2, 3};
@@ -223,7 +223,8 @@ TEST(InterfaceSprings, NewtonThirdLawAndContacts) {
     t.rates.fz_int.assign(5, 7.0);
     const Vec3 k{0.0102, 0.00102, 0.00204};
     InterfaceSprings springs;
-    const std::size_t contacts = springs.apply(interface_model(k), t.state, t.tags, t.derived, t.rates);
+    const std::size_t contacts =
+        springs.apply(interface_model(k), t.state, t.tags, t.derived, t.rates);
 
     // By hand: r(0,2) = |(0.1, 0.05, 0.9)| = 0.9069 < h_02 = 1.15;
     //          r(0,3) = |(−0.9, 0.05, 0.9)| = 1.2738 > h_03 = 1.25 -> out;
@@ -232,8 +233,8 @@ TEST(InterfaceSprings, NewtonThirdLawAndContacts) {
     EXPECT_EQ(contacts, 2u);
 
     auto pair = [&](int i, int j, double h) {
-        return interface_spring_force(k, h, t.state.x[i] - t.state.x[j], t.state.y[i] - t.state.y[j],
-                                      t.state.z[i] - t.state.z[j]);
+        return interface_spring_force(k, h, t.state.x[i] - t.state.x[j],
+                                      t.state.y[i] - t.state.y[j], t.state.z[i] - t.state.z[j]);
     };
     const Vec3 f02 = pair(0, 2, 1.15 * kA);
     const Vec3 f13 = pair(1, 3, 1.275 * kA);
@@ -261,10 +262,10 @@ TEST(InterfaceSprings, NewtonThirdLawAndContacts) {
 TEST(InterfaceSprings, ACgRangeAndManyToOne) {
     // Three slider-bottom particles around one substrate-top particle; range a_CG = 1 µm.
     TinySystem t(4);
-    t.place(0, 0.0, 0.0, 0.0);                       // substrate top
-    t.place(1, 0.0, 0.0, 0.8 * kA);                  // r = 0.8
-    t.place(2, 1.0 * kA, 0.0, 0.0);                  // r = a_CG exactly -> out of range
-    t.place(3, -0.3 * kA, 0.4 * kA, 0.0);            // r = 0.5
+    t.place(0, 0.0, 0.0, 0.0);             // substrate top
+    t.place(1, 0.0, 0.0, 0.8 * kA);        // r = 0.8
+    t.place(2, 1.0 * kA, 0.0, 0.0);        // r = a_CG exactly -> out of range
+    t.place(3, -0.3 * kA, 0.4 * kA, 0.0);  // r = 0.5
     for (std::size_t i : {1u, 2u, 3u}) t.tags.body[i] = Body::slider;
     t.tags.slider_bottom = {1, 2, 3};
     t.tags.substrate_top = {0};
@@ -301,9 +302,11 @@ TEST(InterfaceSprings, IndependentOfParticleOrder) {
         b.tags.body[perm[i]] = a.tags.body[i];
         b.derived.h[perm[i]] = a.derived.h[i];
     }
-    b.tags.slider_bottom = {static_cast<std::uint32_t>(perm[4]), static_cast<std::uint32_t>(perm[1]),
+    b.tags.slider_bottom = {static_cast<std::uint32_t>(perm[4]),
+                            static_cast<std::uint32_t>(perm[1]),
                             static_cast<std::uint32_t>(perm[0])};
-    b.tags.substrate_top = {static_cast<std::uint32_t>(perm[3]), static_cast<std::uint32_t>(perm[2])};
+    b.tags.substrate_top = {static_cast<std::uint32_t>(perm[3]),
+                            static_cast<std::uint32_t>(perm[2])};
     b.tags.slider_top = b.tags.slider_bottom;
     const Vec3 k{0.0102, 0.00102, 0.00102};
     InterfaceSprings sa, sb;

@@ -24,11 +24,11 @@ namespace tribosph::forces {
 namespace {
 
 struct Oscillator {
-    double mass;    ///< [kg]
-    double K;       ///< [N/m]
-    double gamma;   ///< [1/s]
-    double V;       ///< drive velocity [m/s]
-    double xi0;     ///< initial stretch x − x0 [m]
+    double mass;   ///< [kg]
+    double K;      ///< [N/m]
+    double gamma;  ///< [1/s]
+    double V;      ///< drive velocity [m/s]
+    double xi0;    ///< initial stretch x − x0 [m]
 
     double omega0() const { return std::sqrt(K / mass); }
     double omega_d() const { return std::sqrt(K / mass - 0.25 * gamma * gamma); }
@@ -52,12 +52,16 @@ constexpr double kX0 = 3e-6, kY0 = 1e-6, kZ0 = 2e-6;  // anchor at t = 0 [m]
 /// parallel regions over a single particle would otherwise be dominated by thread barriers
 /// (seconds per test on a loaded machine). Restores the previous setting.
 class SingleThread {
-public:
+  public:
 #ifdef _OPENMP
-    SingleThread() : saved_(omp_get_max_threads()) { omp_set_num_threads(1); }
-    ~SingleThread() { omp_set_num_threads(saved_); }
+    SingleThread() : saved_(omp_get_max_threads()) {
+        omp_set_num_threads(1);
+    }
+    ~SingleThread() {
+        omp_set_num_threads(saved_);
+    }
 
-private:
+  private:
     int saved_;
 #endif
 };
@@ -141,7 +145,8 @@ TEST(PtOscillator, UnderdampedMatchesAnalyticSolution) {
     RecordProperty("max_rel_error", sci(err));
     // Not vacuous: half a period on, ξ ≈ −ξ0 e^{−γT/4} ≈ −0.73 ξ0, after 5 periods ≈ 0.043 ξ0.
     EXPECT_LT(o.xi(0.5 * o.period()), -0.5 * o.xi0);
-    EXPECT_NEAR(o.xi(5.0 * o.period()), o.xi0 * std::exp(-2.5 * o.gamma * o.period()), 1e-12 * o.xi0);
+    EXPECT_NEAR(o.xi(5.0 * o.period()), o.xi0 * std::exp(-2.5 * o.gamma * o.period()),
+                1e-12 * o.xi0);
 }
 
 TEST(PtOscillator, ZeroDriveVelocity) {

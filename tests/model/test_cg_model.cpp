@@ -101,14 +101,16 @@ TEST(CgModel, NL1600IsRejectedWithNearestValid) {
         const std::string msg = e.what();
         EXPECT_TRUE(Contains(msg, "slider x"));  // the body and the dimension
         EXPECT_TRUE(Contains(msg, "n_l"));
-        EXPECT_TRUE(Contains(msg, "1500"));      // the nearest valid N_l
+        EXPECT_TRUE(Contains(msg, "1500"));  // the nearest valid N_l
         EXPECT_FALSE(Contains(msg, "1875"));
     }
-    EXPECT_TRUE(geometry_error(MaterialParams{}, [] {
-                    ModelParams p;
-                    p.n_l = 1600;
-                    return p;
-                }()).has_value());
+    EXPECT_TRUE(geometry_error(MaterialParams{},
+                               [] {
+                                   ModelParams p;
+                                   p.n_l = 1600;
+                                   return p;
+                               }())
+                    .has_value());
     EXPECT_FALSE(geometry_error(MaterialParams{}, ModelParams{}).has_value());
 }
 

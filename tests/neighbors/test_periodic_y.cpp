@@ -71,7 +71,8 @@ TEST(PeriodicY, ListMatchesBruteForceMinimumImage) {
             if (j == i) continue;
             const double dx = b.state.x[i] - b.state.x[j], dz = b.state.z[i] - b.state.z[j];
             const double dy = periodic.separation(b.state.y[i] - b.state.y[j]);
-            if (dx * dx + dy * dy + dz * dz < radius * radius) expected.push_back(static_cast<std::uint32_t>(j));
+            if (dx * dx + dy * dy + dz * dz < radius * radius)
+                expected.push_back(static_cast<std::uint32_t>(j));
         }
         const std::vector<std::uint32_t> got(list.begin(i), list.end(i));
         ASSERT_EQ(got, expected) << "particle " << i;
@@ -138,7 +139,8 @@ TEST(PeriodicY, SlidingBlockStaysInvariantAlongY) {
             if (t.body[i] != t.body[j] || std::abs(t.x0[i] - t.x0[j]) > 1e-12 ||
                 std::abs(t.z0[i] - t.z0[j]) > 1e-12)
                 continue;
-            scale = std::max(scale, std::abs(s.vx[i] - 100.0 * (t.body[i] == particles::Body::slider)));
+            scale =
+                std::max(scale, std::abs(s.vx[i] - 100.0 * (t.body[i] == particles::Body::slider)));
             worst = std::max({worst, std::abs(s.vx[i] - s.vx[j]), std::abs(s.vz[i] - s.vz[j])});
         }
     EXPECT_GT(scale, 0.0);

@@ -32,7 +32,8 @@ TEST(ReferenceSeries, First200StepsOfTheReferenceCaseAreUnchanged) {
         double scale = 0, worst = 0;
         for (double v : b) scale = std::max(scale, std::abs(v));
         for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
-        EXPECT_LE(worst, 1e-6 * scale) << name << ": max deviation " << worst << " of scale " << scale;
+        EXPECT_LE(worst, 1e-6 * scale)
+            << name << ": max deviation " << worst << " of scale " << scale;
         RecordProperty(std::string(name) + "_max_rel_dev", std::to_string(worst / scale));
     }
     std::filesystem::remove_all(dir);
