@@ -181,8 +181,7 @@ class Reader {
 }  // namespace
 
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint) {
-    const std::filesystem::path tmp = file.string() + ".tmp";
-    try {
+    replace_file_atomically(file, [&](const std::filesystem::path& tmp) {
         Hdf5File h5 = Hdf5File::create(tmp);
         h5.write_attribute<std::string>("/", "format", kFormat);
         h5.write_attribute("/", "format_version", kFormatVersion);
@@ -195,13 +194,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& check
         visit_fields(checkpoint, writer);
         h5.write_attribute("/", "checksum_fnv1a64", hash.value());
         h5.close();
-        sync_file(tmp);
-        std::filesystem::rename(tmp, file);
-    } catch (...) {
-        std::error_code ec;
-        std::filesystem::remove(tmp, ec);
-        throw;
-    }
+    });
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& file) {

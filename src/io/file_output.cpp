@@ -11,15 +11,11 @@
 
 namespace tribosph::io {
 
-void write_file_atomically(const std::filesystem::path& file, const std::string& content) {
+void replace_file_atomically(const std::filesystem::path& file,
+                             const std::function<void(const std::filesystem::path& tmp)>& write) {
     const std::filesystem::path tmp = file.string() + ".tmp";
     try {
-        {
-            std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-            out << content;
-            out.flush();
-            if (!out) throw std::runtime_error("cannot write " + tmp.string());
-        }
+        write(tmp);
         sync_file(tmp);
         std::filesystem::rename(tmp, file);
     } catch (...) {
@@ -27,6 +23,15 @@ void write_file_atomically(const std::filesystem::path& file, const std::string&
         std::filesystem::remove(tmp, ec);
         throw;
     }
+}
+
+void write_file_atomically(const std::filesystem::path& file, const std::string& content) {
+    replace_file_atomically(file, [&](const std::filesystem::path& tmp) {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        out << content;
+        out.flush();
+        if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    });
 }
 
 void sync_file(const std::filesystem::path& file) {

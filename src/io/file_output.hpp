@@ -1,9 +1,15 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace tribosph::io {
+
+/// Replaces `file` whole or not at all: `write` fills FILE.tmp, which is then synced to disk and
+/// renamed over `file`; if anything throws, the temporary is removed and `file` is untouched.
+void replace_file_atomically(const std::filesystem::path& file,
+                             const std::function<void(const std::filesystem::path& tmp)>& write);
 
 /// Writes `content` to `file` whole or not at all (FILE.tmp, synced to disk, then renamed over
 /// `file`; the temporary is removed if writing fails).

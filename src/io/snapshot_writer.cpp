@@ -91,16 +91,8 @@ std::string SnapshotWriter::file_name(long step) {
 
 void SnapshotWriter::write(const integrate::Simulation& sim) {
     const std::string name = file_name(sim.steps_done());
-    const fs::path file = dir_ / name, tmp = dir_ / (name + ".tmp");
-    try {
-        write_snapshot_file(tmp, sim);
-        sync_file(tmp);
-        fs::rename(tmp, file);
-    } catch (...) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw;
-    }
+    replace_file_atomically(dir_ / name,
+                            [&](const fs::path& tmp) { write_snapshot_file(tmp, sim); });
     std::erase_if(entries_, [&](const SnapshotEntry& e) { return e.step == sim.steps_done(); });
     entries_.push_back({sim.steps_done(), sim.state().time, sim.state().size(), name});
     write_index();
