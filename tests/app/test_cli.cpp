@@ -18,6 +18,7 @@
 
 #include "config/config_loader.hpp"
 #include "io/csv_table.hpp"
+#include "run_dir_helpers.hpp"
 
 namespace tribosph {
 namespace {
@@ -34,22 +35,9 @@ const fs::path kPaperDt16k = kSource / "configs/paper/paper-dt-16k.toml";
     return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
 }
 
-std::string quote(const fs::path& p) {
-    std::string s = "'";
-    for (char c : p.string()) s += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return s + "'";
-}
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-    std::ofstream(p, std::ios::binary) << text;
-}
+using e2e::quote;
+using e2e::read_text;
+using e2e::write_text;
 
 /// A fresh directory per test, removed at the end. `work` is where configs and --out go;
 /// the captured stdout/stderr live in `io`, outside `work`, so `work` can be listed.
