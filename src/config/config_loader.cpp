@@ -45,6 +45,13 @@ std::string where(const toml::node& node) {
     return fmt::format("{}:{}", path, src.begin.line);
 }
 
+/// The value of a number node. toml++'s value<double>() refuses integers that a double cannot
+/// hold exactly (e.g. -9223372036854775808); those are rounded like any other decimal input.
+double number_value(const toml::node& node) {
+    if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
+    return node.as_floating_point()->get();
+}
+
 std::string show(const toml::node& node) {
     std::ostringstream os;
     node.visit([&](const auto& n) { os << toml::toml_formatter{n}; });
@@ -65,7 +72,7 @@ class SectionReader {
         const toml::node* node = find(key);
         if (!node) return;
         if (!node->is_number()) fail(*node, key, "must be a number");
-        value = node->value<double>().value();
+        value = number_value(*node);
         check_range(*node, key, value, range);
     }
 
@@ -88,7 +95,7 @@ class SectionReader {
                          [](const toml::node& n) { return n.is_number(); }))
             fail(*node, key, "must be an array of 3 numbers [x, y, z]");
         for (std::size_t k = 0; k < 3; ++k) {
-            value[k] = (*arr)[k].value<double>().value();
+            value[k] = number_value((*arr)[k]);
             check_range(*node, key, value[k], range);
         }
     }
@@ -122,7 +129,7 @@ class SectionReader {
             return;
         }
         if (!node->is_number()) fail(*node, key, "must be \"auto\" or a number > 0");
-        const double v = node->value<double>().value();
+        const double v = number_value(*node);
         if (!(std::isfinite(v) && v > 0)) fail(*node, key, "must be \"auto\" or a number > 0");
         value = v;
     }

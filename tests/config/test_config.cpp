@@ -414,6 +414,19 @@ TEST(ConfigErrors, ValidNonDefaultGeometryAccepted) {
     EXPECT_DOUBLE_EQ(parse_config("[sph]\neta = 2\n", "ok.toml", {}).sph.eta, 2.0);
 }
 
+TEST(ConfigErrors, IntegersBeyondDoublePrecisionAreNumbers) {
+    // Found by scripts/fuzz-config.sh: toml++ gives no double for integers above 2^53, which
+    // once escaped as std::bad_optional_access. They are numbers like any other.
+    EXPECT_DOUBLE_EQ(
+        parse_config("[sph]\nu0_J_kg = -9223372036854775808\n", "big.toml", {}).sph.u0_J_kg,
+        -9223372036854775808.0);
+    EXPECT_DOUBLE_EQ(*parse_config("[run]\ndt_ps = 9007199254740993\n", "big.toml", {}).run.dt_ps,
+                     9007199254740992.0);
+    EXPECT_TRUE(Contains(error_of("[model]\nslider_um = [17.1, 9223372036854775807, 8.55]\n"),
+                         "model.slider_um"));
+    EXPECT_TRUE(Contains(error_of("[sph]\neta = -9223372036854775808\n"), "sph.eta"));
+}
+
 // ---------------------------------------------------------------------------------------------
 
 TEST(ConfigRoundTrip, ToTomlReparsesToSameValues) {
