@@ -1,16 +1,19 @@
 #include "analysis/observables.hpp"
 
+#include <vector>
+
 #include "forces/external_forces.hpp"
 
 namespace tribosph::analysis {
 
 Observables observe(const forces::ForceModel& m, const particles::ParticleState& s,
-                    const particles::ParticleTags& tags, const particles::Rates& r) {
+                    const particles::ParticleTags& tags, const particles::Rates& r,
+                    const parallel::Communicator& comm) {
     Observables o;
     const double drive_offset = m.velocity * s.time;
-    const std::size_t n_loaded = forces::loaded_particle_count(m, tags);
-    const double load_each = n_loaded > 0 ? m.load / static_cast<double>(n_loaded) : 0.0;
+    const double load_each = forces::load_per_particle(m);
     for (std::size_t i = 0; i < s.size(); ++i) {
+        if (!tags.owned[i]) continue;
         const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
         o.kinetic += 0.5 * tags.mass[i] * v2;
         o.internal += tags.mass[i] * s.u[i];
@@ -30,7 +33,7 @@ Observables observe(const forces::ForceModel& m, const particles::ParticleState&
         o.power_drive += m.velocity * f[0];
         if (forces::carries_load(m, tags, i)) o.power_load -= load_each * s.vz[i];
     }
-    for (const std::uint32_t i : tags.slider_bottom) {
+    for (const std::uint32_t i : tags.slider_bottom) {  // owned particles only
         const auto f = forces::pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i],
                                                tags.z0[i], s.x[i], s.y[i], s.z[i]);
         o.F_fri_spring += f[0];
@@ -39,10 +42,24 @@ Observables observe(const forces::ForceModel& m, const particles::ParticleState&
         o.F_nor_interface += r.fz_int[i];
         o.bottom_vx += s.vx[i];
     }
+    // Sums over the ranks (each held its owned particles).
+    std::vector<double> sums = {
+        o.F_fri_spring,    o.F_nor_spring,      o.F_fri_interface,
+        o.F_nor_interface, o.bottom_vx,         static_cast<double>(tags.slider_bottom.size()),
+        o.kinetic,         o.internal,          o.spring,
+        o.power_drive,     o.power_dissipation, o.power_load,
+        o.power_interface, o.power_viscosity};
+    comm.sum(sums);
+    o.F_fri_spring = sums[0], o.F_nor_spring = sums[1];
+    o.F_fri_interface = sums[2], o.F_nor_interface = sums[3];
+    const double bottom_count = sums[5];
+    o.bottom_vx = bottom_count > 0 ? sums[4] / bottom_count : 0.0;
+    o.kinetic = sums[6], o.internal = sums[7], o.spring = sums[8];
+    o.power_drive = sums[9], o.power_dissipation = sums[10], o.power_load = sums[11];
+    o.power_interface = sums[12], o.power_viscosity = sums[13];
     o.F_fri = o.F_fri_spring + o.F_fri_interface;
     o.F_nor = o.F_nor_spring + o.F_nor_interface;
     o.cof = o.F_fri / o.F_nor;
-    if (!tags.slider_bottom.empty()) o.bottom_vx /= static_cast<double>(tags.slider_bottom.size());
     return o;
 }
 

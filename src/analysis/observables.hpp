@@ -3,6 +3,7 @@
 #include <cstddef>
 
 #include "forces/force_model.hpp"
+#include "parallel/communicator.hpp"
 #include "particles/particle_state.hpp"
 
 namespace tribosph::analysis {
@@ -29,8 +30,10 @@ struct Observables {
 };
 
 /// Evaluates the observables of the current state (interface forces and du_visc from `rates`,
-/// as evaluated for this state). Serial sums: independent of the thread count.
+/// as evaluated for this state) over the owned particles, summed over the ranks of `comm`
+/// (collective). Serial sums: independent of the thread count.
 Observables observe(const forces::ForceModel& model, const particles::ParticleState& state,
-                    const particles::ParticleTags& tags, const particles::Rates& rates);
+                    const particles::ParticleTags& tags, const particles::Rates& rates,
+                    const parallel::Communicator& comm = parallel::Communicator::serial());
 
 }  // namespace tribosph::analysis

@@ -3,13 +3,35 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "config/config_error.hpp"
 #include "config/config_writer.hpp"
+#include "parallel/communicator.hpp"
+
+namespace {
+
+/// Prints an error: once (on the root rank) for bad input, which every rank finds alike.
+void print_error(const char* what, bool every_rank) {
+    const auto comm = tribosph::parallel::Communicator::world();
+    if (comm.size() == 1)
+        fmt::print(stderr, "error: {}\n", what);
+    else if (every_rank || comm.is_root())
+        fmt::print(stderr, "error (rank {} of {}): {}\n", comm.rank(), comm.size(), what);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace tribosph::app;
+    std::optional<tribosph::parallel::MpiSession> mpi;
+    try {
+        mpi.emplace(argc, argv);
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return exit_failure;
+    }
     CLI::App app{"tribosph: coarse-grained SPH sliding friction of micron-scale iron"};
     app.set_version_flag("--version", TRIBOSPH_VERSION);
     app.require_subcommand(1);
@@ -64,17 +86,25 @@ int main(int argc, char** argv) {
         if (*model_cmd) return model_command(model);
         if (*run_cmd) return run_command(run);
         if (*analyze_cmd) return analyze_command(analyze_dir);
-        if (*sweep_cmd) return sweep_command(sweep);
+        if (*sweep_cmd) {
+            if (tribosph::parallel::MpiSession::launched())
+                throw tribosph::config::ConfigError(
+                    "sweep: start it without mpirun (its cases are separate processes; run one "
+                    "case under MPI with mpirun -np N tribosph run)");
+            return sweep_command(sweep);
+        }
         if (*config_cmd) {
             fmt::print("{}", markdown ? tribosph::config::reference_markdown()
                                       : tribosph::config::to_toml(tribosph::config::Config{}));
             return exit_completed;
         }
     } catch (const tribosph::config::ConfigError& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
+        print_error(e.what(), false);
         return exit_bad_input;
     } catch (const std::exception& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
+        // May be one rank's alone: the others would wait for it in a collective.
+        print_error(e.what(), true);
+        tribosph::parallel::abort_all(exit_failure);
         return exit_failure;
     }
     return exit_failure;

@@ -12,6 +12,7 @@
 #include "io/snapshot_writer.hpp"
 #include "io/timeseries_resume.hpp"
 #include "model/cg_model.hpp"
+#include "model/lattice_builder.hpp"
 
 namespace tribosph::app {
 namespace {
@@ -38,7 +39,7 @@ std::string first_tag_difference(const particles::ParticleTags& a,
 /// the model that `sim` was built from with `config`.
 void check_same_model(const io::Checkpoint& c, const fs::path& file, const fs::path& config_file,
                       const config::Config& config, const integrate::Simulation& sim) {
-    const std::size_t n = sim.state().size();
+    const auto n = static_cast<std::size_t>(sim.cg().n_cg);
     if (c.simulation.state.size() != n)
         throw io::InputError(
             fmt::format("{} holds {} particles, but the model of {} has {}: the checkpoint is of a "
@@ -60,7 +61,10 @@ void check_same_model(const io::Checkpoint& c, const fs::path& file, const fs::p
             "length, the output cadences, the threads and the bounds may change on restart",
             file.string(), config_file.string(), list));
     }
-    const std::string tag = first_tag_difference(c.tags, sim.tags());
+    particles::ParticleState lattice;
+    particles::ParticleTags model_tags;  // of the whole model (sim holds this rank's part)
+    model::build_lattice(sim.cg(), config.model, lattice, model_tags);
+    const std::string tag = first_tag_difference(c.tags, model_tags);
     if (!tag.empty())
         throw io::InputError(fmt::format(
             "{}: its particles differ from the model built from {} ({}): written by a different "
@@ -70,7 +74,7 @@ void check_same_model(const io::Checkpoint& c, const fs::path& file, const fs::p
 
 }  // namespace
 
-RunSetup prepare_restart(const RunOptions& options) {
+RunSetup prepare_restart(const RunOptions& options, const parallel::Communicator& comm) {
     if (!options.config.empty() || !options.out.empty() || options.force)
         throw config::ConfigError(
             "run --restart DIR: give no CONFIG, --out or --force (DIR has them)");
@@ -84,7 +88,7 @@ RunSetup prepare_restart(const RunOptions& options) {
     s.config = config::load_config(config_file, options.overrides);
     const io::Checkpoint c = io::read_checkpoint(checkpoint_file);
 
-    s.sim = std::make_unique<integrate::Simulation>(s.config);
+    s.sim = std::make_unique<integrate::Simulation>(s.config, comm);
     check_same_model(c, checkpoint_file, config_file, s.config, *s.sim);
     try {
         c.simulation.restore(*s.sim);

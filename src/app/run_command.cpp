@@ -33,8 +33,10 @@ void print_start(const RunSetup& setup, long threads) {
     const auto& config = setup.config;
     const auto& cg = setup.sim->cg();
     const auto& ts = setup.time_step;
-    fmt::print(stderr, "tribosph {}: N_l = {}, {} particles, a_CG = {:.6g} um, {} threads\n",
-               TRIBOSPH_VERSION, cg.n_l, cg.n_cg, cg.a_cg_m * 1e6, threads);
+    const int ranks = setup.sim->comm().size();
+    fmt::print(stderr, "tribosph {}: N_l = {}, {} particles, a_CG = {:.6g} um, {}{} threads\n",
+               TRIBOSPH_VERSION, cg.n_l, cg.n_cg, cg.a_cg_m * 1e6,
+               ranks > 1 ? fmt::format("{} MPI ranks x ", ranks) : "", threads);
     fmt::print(stderr,
                "dt = {:.6g} ps ({}), Courant number {:.3g}; {} steps for {:.6g} um of sliding\n",
                ts.dt * 1e12, config.run.dt_ps ? "fixed" : "auto", ts.courant, setup.steps,
@@ -61,6 +63,7 @@ io::RunInfo run_info(const RunSetup& setup, long threads) {
     info.a_cg_m = setup.sim->cg().a_cg_m;
     info.velocity_m_s = setup.config.drive.velocity_m_s;
     info.threads = threads;
+    info.ranks = setup.sim->comm().size();
     return info;
 }
 
@@ -71,17 +74,22 @@ double number_or_nan(const nlohmann::json& j, const char* key) {
 }  // namespace
 
 int run_command(const RunOptions& options) {
-    // Everything that can be wrong with the input is checked before anything is written.
-    RunSetup setup = options.restart.empty() ? prepare_new_run(options) : prepare_restart(options);
+    // Everything that can be wrong with the input is checked before anything is written (by
+    // every rank: they read the same files and reach the same verdict).
+    const auto comm = parallel::Communicator::world();
+    RunSetup setup =
+        options.restart.empty() ? prepare_new_run(options, comm) : prepare_restart(options, comm);
+    comm.barrier();  // no rank writes before every rank has checked the directory
     auto& sim = *setup.sim;
     const long threads = configure_threads(setup.config.run.threads);
-    if (!options.quiet) print_start(setup, threads);
+    const bool quiet = options.quiet || !comm.is_root();  // only the root rank speaks
+    if (!quiet) print_start(setup, threads);
 
     SignalGuard signals;  // from here on SIGINT/SIGTERM end the run with its state saved
     RunOutputs outputs(setup);
     io::RunInfo info = run_info(setup, threads);
     const long first_step = sim.steps_done();
-    io::Progress progress(setup.steps, options.quiet);
+    io::Progress progress(setup.steps, quiet);
     const auto start = std::chrono::steady_clock::now();
     const LoopEnd end = run_loop(setup, outputs, signals, progress);
     progress.finish();
@@ -91,13 +99,19 @@ int run_command(const RunOptions& options) {
     info.neighbour_rebuilds = static_cast<long>(sim.neighbour_rebuilds());
     if (end.state == "unstable") {
         // Keep the last good state: as CSV, and (rates re-evaluated there) as the checkpoint.
-        io::write_state_csv(setup.dir / "last_good_state.csv", sim.last_good_state(), sim.tags());
+        const auto last_good = sim.gathered_last_good_state();
+        const auto tags = sim.gathered_tags();
+        if (comm.is_root()) io::write_state_csv(setup.dir / "last_good_state.csv", last_good, tags);
         integrate::SimulationCheckpoint::rewind_to_last_good(sim);
     }
     outputs.write_checkpoint();
     info.steps = sim.steps_done();
     info.state = end.state;
     info.message = end.message;
+    if (!comm.is_root())
+        return end.state == "unstable"      ? exit_unstable
+               : end.state == "interrupted" ? 128 + end.signal
+                                            : exit_completed;
 
     const auto summary = io::write_summary(setup.dir, info);
     if (end.state == "unstable") {
@@ -111,7 +125,7 @@ int run_command(const RunOptions& options) {
                    (setup.dir / "checkpoint.h5").string());
         return 128 + end.signal;
     }
-    if (!options.quiet)
+    if (!quiet)
         fmt::print(
             stderr,
             "done: {} steps in {:.1f} s ({:.3g} particle-steps/s), {} neighbour-list builds\n"

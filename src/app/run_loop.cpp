@@ -18,7 +18,8 @@ LoopEnd run_loop(RunSetup& setup, RunOutputs& outputs, const SignalGuard& signal
         setup.ledger.advance(o, sim.dt());
         outputs.after_step(n, o);
         progress.update(n, sim.state().time, o.cof);
-        if (const int sig = signals.received())
+        // A signal may reach the ranks at different steps: they stop together.
+        if (const int sig = sim.comm().max(signals.received()))
             return {"interrupted",
                     fmt::format(
                         "interrupted by {} after step {}; continue with: tribosph run --restart {}",

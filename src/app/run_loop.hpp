@@ -17,7 +17,7 @@ struct LoopEnd {
 };
 
 /// Steps the simulation from where it is to setup.steps, checking stability and writing the
-/// outputs after each step; stops after the step during which a signal came. After an
+/// outputs after each step; stops after the step during which a signal came (to any rank). After an
 /// instability the simulation holds the failed step (its last good state is kept).
 LoopEnd run_loop(RunSetup& setup, RunOutputs& outputs, const SignalGuard& signals,
                  io::Progress& progress);

@@ -30,13 +30,16 @@ const fs::path& prepare_directory(const RunSetup& s, const std::string& config_t
 
 RunOutputs::RunOutputs(RunSetup& setup)
     : setup_(setup),
-      config_toml_(config::to_toml(setup.config)),
-      series_(prepare_directory(setup, config_toml_) / "timeseries.csv", setup.restart) {
+      root_(setup.sim->comm().is_root()),
+      config_toml_(config::to_toml(setup.config)) {
+    if (root_)
+        series_.emplace(prepare_directory(setup, config_toml_) / "timeseries.csv", setup.restart);
     const bool any_snapshots = !setup.snapshots.empty() || !setup.later_snapshots.empty();
     if (setup.config.run.snapshot_every > 0 || any_snapshots)
         snapshots_.emplace(setup.dir / "snapshots", setup.snapshots);
     if (setup.restart) {
-        if (any_snapshots) snapshots_->write_index();  // drops the snapshots after the checkpoint
+        // Drops the snapshots after the checkpoint from the series.
+        if (any_snapshots && root_) snapshots_->write_index();
         return;
     }
     const auto& sim = *setup.sim;
@@ -55,15 +58,17 @@ void RunOutputs::after_step(long n, const analysis::Observables& o) {
 }
 
 void RunOutputs::write_row(long n, const analysis::Observables& o) {
+    if (!root_) return;
     const auto& sim = *setup_.sim;
-    series_.write(n, sim.state().time, setup_.config.drive.velocity_m_s, o, setup_.ledger,
-                  sim.contacts());
+    series_->write(n, sim.state().time, setup_.config.drive.velocity_m_s, o, setup_.ledger,
+                   sim.contacts());
 }
 
 void RunOutputs::write_checkpoint() {
-    io::Checkpoint c{config_toml_, integrate::SimulationCheckpoint::capture(*setup_.sim),
-                     setup_.sim->tags(), setup_.ledger.save()};
-    io::write_checkpoint(setup_.dir / "checkpoint.h5", c);
+    const auto& sim = *setup_.sim;
+    io::Checkpoint c{config_toml_, integrate::SimulationCheckpoint::capture(sim),
+                     sim.gathered_tags(), setup_.ledger.save()};
+    if (root_) io::write_checkpoint(setup_.dir / "checkpoint.h5", c);
 }
 
 }  // namespace tribosph::app

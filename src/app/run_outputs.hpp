@@ -12,7 +12,8 @@ namespace tribosph::app {
 
 /// The files of a run directory while it runs: config.toml, timeseries.csv, checkpoint.h5 and
 /// the snapshot series. Every file but the time series (appended and flushed row by row) is
-/// written whole or not at all.
+/// written whole or not at all. Every rank has one (snapshots and checkpoints gather the whole
+/// model: the calls are collective); only the root rank writes.
 class RunOutputs {
   public:
     /// Writes DIR/config.toml and starts the outputs. A new run removes the run files of an
@@ -33,8 +34,9 @@ class RunOutputs {
     void write_row(long n, const analysis::Observables& o);
 
     RunSetup& setup_;
+    bool root_;
     std::string config_toml_;
-    io::TimeseriesWriter series_;
+    std::optional<io::TimeseriesWriter> series_;  ///< on the root rank
     std::optional<io::SnapshotWriter> snapshots_;
 };
 

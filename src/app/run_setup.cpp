@@ -7,7 +7,7 @@
 
 namespace tribosph::app {
 
-RunSetup prepare_new_run(const RunOptions& options) {
+RunSetup prepare_new_run(const RunOptions& options, const parallel::Communicator& comm) {
     if (options.config.empty() || options.out.empty())
         throw config::ConfigError("run: give CONFIG and --out DIR (or --restart DIR)");
     RunSetup s;
@@ -19,7 +19,7 @@ RunSetup prepare_new_run(const RunOptions& options) {
     s.steps = integrate::total_steps(s.config, s.time_step.dt);
     if (s.steps <= 0)
         throw config::ConfigError("run.steps = 0 and drive.velocity_m_s = 0: set run.steps > 0");
-    s.sim = std::make_unique<integrate::Simulation>(s.config);
+    s.sim = std::make_unique<integrate::Simulation>(s.config, comm);
     return s;
 }
 

@@ -32,13 +32,13 @@ struct RunSetup {
 };
 
 /// `tribosph run CONFIG --out DIR`: loads and checks the configuration and the directory and
-/// builds the model.
-RunSetup prepare_new_run(const RunOptions& options);
+/// builds the model (this rank's part of it). Every rank reads and checks the same inputs.
+RunSetup prepare_new_run(const RunOptions& options, const parallel::Communicator& comm);
 
 /// `tribosph run --restart DIR`: reads DIR/config.toml (with --set overrides) and
 /// DIR/checkpoint.h5, checks that they belong together (same particles, same configuration but
 /// for the keys of kRestartMayChange, same tags and dt) and that DIR/timeseries.csv reaches the
 /// checkpoint, and restores the simulation and the energy ledger.
-RunSetup prepare_restart(const RunOptions& options);
+RunSetup prepare_restart(const RunOptions& options, const parallel::Communicator& comm);
 
 }  // namespace tribosph::app

@@ -6,17 +6,19 @@
 
 namespace tribosph::forces {
 
-std::size_t loaded_particle_count(const ForceModel& m, const particles::ParticleTags& tags) {
-    return m.load_on_top_layer ? tags.slider_top.size()
-                               : static_cast<std::size_t>(std::count(
-                                     tags.body.begin(), tags.body.end(), particles::Body::slider));
+void distribute_load(ForceModel& m, const particles::ParticleTags& whole_model) {
+    const auto& t = whole_model;
+    m.slider_top_layer = -1;
+    for (std::size_t i = 0; i < t.body.size(); ++i)
+        if (t.is_slider(i)) m.slider_top_layer = std::max(m.slider_top_layer, t.layer[i]);
+    m.loaded_count = 0;
+    for (std::size_t i = 0; i < t.body.size(); ++i) m.loaded_count += carries_load(m, t, i);
 }
 
 void add_external_accelerations(const ForceModel& m, const particles::ParticleState& s,
                                 const particles::ParticleTags& tags, particles::Rates& r) {
     const std::size_t n = s.size();
-    const std::size_t n_loaded = loaded_particle_count(m, tags);
-    const double load_each = n_loaded > 0 ? m.load / static_cast<double>(n_loaded) : 0.0;
+    const double load_each = load_per_particle(m);
     const double drive_offset = m.velocity * s.time;
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {

@@ -12,13 +12,18 @@ namespace tribosph::forces {
 void add_external_accelerations(const ForceModel& model, const particles::ParticleState& state,
                                 const particles::ParticleTags& tags, particles::Rates& rates);
 
-/// Number of particles that carry the normal load.
-std::size_t loaded_particle_count(const ForceModel& model, const particles::ParticleTags& tags);
+/// Sets which particles carry the normal load and how many they are (model.loaded_count) from
+/// the tags of the whole model (every particle, before any decomposition).
+void distribute_load(ForceModel& model, const particles::ParticleTags& whole_model);
 
-/// Whether particle i carries a share of the load.
+/// Whether particle i carries a share of the load (after distribute_load).
 inline bool carries_load(const ForceModel& m, const particles::ParticleTags& tags, std::size_t i) {
-    return tags.is_slider(i) &&
-           (!m.load_on_top_layer || tags.layer[i] == tags.layer[tags.slider_top.front()]);
+    return tags.is_slider(i) && (!m.load_on_top_layer || tags.layer[i] == m.slider_top_layer);
+}
+
+/// The load on each loaded particle [N].
+inline double load_per_particle(const ForceModel& m) {
+    return m.loaded_count > 0 ? m.load / static_cast<double>(m.loaded_count) : 0.0;
 }
 
 }  // namespace tribosph::forces

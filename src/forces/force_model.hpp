@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+
 #include "forces/force_laws.hpp"
 #include "forces/force_params.hpp"
 #include "particles/periodic_y.hpp"
@@ -19,7 +22,9 @@ struct ForceModel {
     double a_cg;  ///< used when range = a_cg
     double load;  ///< total normal load L [N], acting in −z
     bool load_on_top_layer;
-    particles::PeriodicY periodic;  ///< set from the geometry when model.periodic_y
+    std::int32_t slider_top_layer = -1;  ///< set by distribute_load
+    std::size_t loaded_count = 0;        ///< particles that carry the load (distribute_load)
+    particles::PeriodicY periodic;       ///< set from the geometry when model.periodic_y
 
     static ForceModel from(const DriveParams& d, const InterfaceParams& i, const LoadParams& l,
                            double a_cg_m);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "config/config_error.hpp"
@@ -11,33 +12,65 @@
 #include "integrate/leapfrog.hpp"
 #include "integrate/time_step.hpp"
 #include "model/lattice_builder.hpp"
+#include "particles/particle_fields.hpp"
 #include "sph/sph_rates.hpp"
 
 namespace tribosph::integrate {
 
-Simulation::Simulation(const config::Config& config)
+Simulation::Simulation(const config::Config& config, parallel::Communicator comm)
     : config_(config),
       cg_(model::build_cg_model(config.material, config.model, config.sph)),
       sph_(sph::SphModel::from(config.sph, config.material.shear_modulus_GPa,
                                config.material.density_g_cm3)),
       forces_(forces::ForceModel::from(config.drive, config.interface, config.load, cg_.a_cg_m)) {
+    // Every rank builds the whole model, then keeps its part.
     model::build_lattice(cg_, config.model, state_, tags_);
     const std::size_t n = state_.size();
-    derived_.resize(n);
-    rates_.resize(n);
     const bool moving = config.drive.slider_initial_velocity == "drive";
     for (std::size_t i = 0; i < n; ++i) {
         state_.rho[i] = cg_.rho0;
         state_.u[i] = config.sph.u0_J_kg;
         if (tags_.is_slider(i) && moving) state_.vx[i] = forces_.velocity;
     }
+    forces::distribute_load(forces_, tags_);
     skin_ = config.neighbors.skin_h * cg_.h0_m;
     if (config.model.periodic_y) configure_periodic_y();
+    decomposition_ = parallel::Decomposition(
+        comm, parallel::SlabCuts::balanced(state_.x, tags_.body, comm.size()), sph_.cross_body,
+        sph_.periodic);
+    last_good_ = state_;
+    particles::for_each_kicked_field(half_, [n](auto& v) { v.assign(n, 0.0); });
+    list_origin_ = {state_.x, state_.y, state_.z, 0.0};
+    rates_.resize(n);
+    auto local = local_particles();
+    decomposition_.keep_owned(local);
+    adopt_local_particles();
     evaluate_rates();
     const TimeStep ts = choose_time_step(config, cg_);
     auto_dt_ = ts.auto_dt;
     dt_ = ts.dt;
     last_good_ = state_;
+}
+
+parallel::LocalParticles Simulation::local_particles() {
+    parallel::LocalParticles p;
+    auto add = [&](auto& v) { p.fields.add(v); };
+    particles::for_each_field(state_, add);
+    particles::for_each_kicked_field(half_, add);
+    particles::for_each_field(last_good_, add);
+    particles::for_each_field(tags_, add);
+    particles::for_each_field(rates_, add);
+    add(list_origin_.x), add(list_origin_.y), add(list_origin_.z);
+    p.gid = &tags_.gid;
+    p.owned = &tags_.owned;
+    p.body = &tags_.body;
+    p.x = &list_origin_.x, p.y = &list_origin_.y, p.z = &list_origin_.z;
+    return p;
+}
+
+void Simulation::adopt_local_particles() {
+    model::list_layers(cg_, tags_);
+    derived_.resize(state_.size());
 }
 
 void Simulation::configure_periodic_y() {
@@ -55,28 +88,39 @@ void Simulation::configure_periodic_y() {
 
 double Simulation::max_signal_speed() const {
     double c = std::sqrt(sph_.shear_modulus / cg_.rho0);
-    for (const double ci : derived_.c) c = std::max(c, ci);
-    return c;
+    for (std::size_t i = 0; i < derived_.c.size(); ++i)
+        if (tags_.owned[i]) c = std::max(c, derived_.c[i]);
+    return comm().max(c);
 }
 
 double Simulation::min_smoothing_length() const {
-    return *std::min_element(derived_.h.begin(), derived_.h.end());
+    double h = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < derived_.h.size(); ++i)
+        if (tags_.owned[i]) h = std::min(h, derived_.h[i]);
+    return comm().min(h);
+}
+
+double Simulation::kappa_h_max() const {
+    double h = 0;
+    for (std::size_t i = 0; i < derived_.h.size(); ++i)
+        if (tags_.owned[i]) h = std::max(h, derived_.h[i]);
+    return sph_.kappa * comm().max(h);
 }
 
 double Simulation::courant() const {
     return max_signal_speed() * dt_ / min_smoothing_length();
 }
 
-void Simulation::evaluate_rates() {
-    sph::update_derived_fields(sph_, state_, tags_, derived_);
-    const double kappa_h_max = sph_.kappa * *std::max_element(derived_.h.begin(), derived_.h.end());
-    if (list_.needs_rebuild(state_, tags_, kappa_h_max)) {
-        list_.build(state_, tags_, kappa_h_max, skin_, sph_.cross_body, sph_.periodic);
-        list_origin_.x = state_.x;
-        list_origin_.y = state_.y;
-        list_origin_.z = state_.z;
-        list_origin_.kappa_h_max = kappa_h_max;
+void Simulation::evaluate_rates(bool force_rebuild) {
+    {
+        parallel::FieldSet current;
+        particles::for_each_field(state_, [&](auto& v) { current.add(v); });
+        decomposition_.update_ghosts(current);
     }
+    sph::update_derived_fields(sph_, state_, tags_, derived_);
+    const double kappa_h = kappa_h_max();
+    if (force_rebuild || list_.needs_rebuild(state_, tags_, kappa_h, comm()))
+        rebuild_neighbourhood(kappa_h);
     sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_);
     if (!config_.model.fixed_layers_evolve_state) {
         for (std::size_t i = 0; i < state_.size(); ++i) {
@@ -86,8 +130,17 @@ void Simulation::evaluate_rates() {
             rates_.dsxy[i] = rates_.dsxz[i] = rates_.dsyz[i] = 0.0;
         }
     }
-    contacts_ = interface_.apply(forces_, state_, tags_, derived_, rates_);
+    contacts_ = interface_.apply(forces_, state_, tags_, derived_, rates_, comm());
     forces::add_external_accelerations(forces_, state_, tags_, rates_);
+}
+
+void Simulation::rebuild_neighbourhood(double kappa_h) {
+    list_origin_ = {state_.x, state_.y, state_.z, kappa_h};
+    auto local = local_particles();
+    decomposition_.redistribute(local, kappa_h + skin_);
+    adopt_local_particles();
+    sph::update_derived_fields(sph_, state_, tags_, derived_);
+    list_.build(state_, tags_, kappa_h, skin_, sph_.cross_body, sph_.periodic);
 }
 
 void Simulation::step() {
@@ -106,18 +159,24 @@ void Simulation::step() {
     ++steps_done_;
 }
 
-void Simulation::restore(const particles::ParticleState& state, long steps_done) {
-    if (state.size() != state_.size())
-        throw std::invalid_argument(fmt::format("restore: {} particles given, the model has {}",
-                                                state.size(), state_.size()));
-    state_ = state;
-    last_good_ = state;
+void Simulation::restore(const particles::ParticleState& whole, long steps_done) {
+    if (whole.size() != static_cast<std::size_t>(cg_.n_cg))
+        throw std::invalid_argument(
+            fmt::format("restore: {} particles given, the model has {}", whole.size(), cg_.n_cg));
+    std::vector<const std::vector<double>*> from;
+    std::vector<std::vector<double>*> to;
+    particles::for_each_field(whole, [&](const auto& v) { from.push_back(&v); });
+    particles::for_each_field(state_, [&](auto& v) { to.push_back(&v); });
+    for (std::size_t k = 0; k < to.size(); ++k)
+        for (std::size_t i = 0; i < state_.size(); ++i) (*to[k])[i] = (*from[k])[tags_.gid[i]];
+    state_.time = whole.time;
+    last_good_ = state_;
     steps_done_ = steps_done;
     evaluate_rates();
 }
 
 analysis::Observables Simulation::observe() const {
-    return analysis::observe(forces_, state_, tags_, rates_);
+    return analysis::observe(forces_, state_, tags_, rates_, comm());
 }
 
 std::optional<std::string> Simulation::check_stability() const {
@@ -126,50 +185,113 @@ std::optional<std::string> Simulation::check_stability() const {
     const double max_disp = run.max_displacement_a_cg * cg_.a_cg_m;
     // Mean displacement of each body since t = 0: the bound is on deformation, not on the
     // body's rigid motion (a slider started at rest lags its anchors by V t).
-    double mean_disp[2][3] = {{0, 0, 0}, {0, 0, 0}};
-    std::size_t count[2] = {0, 0};
+    std::vector<double> mean(8, 0.0);  // Σ dx, Σ dy, Σ dz, count per body
     for (std::size_t i = 0; i < s.size(); ++i) {
-        const int b = static_cast<int>(tags_.body[i]);
-        mean_disp[b][0] += s.x[i] - tags_.x0[i];
-        mean_disp[b][1] += s.y[i] - tags_.y0[i];
-        mean_disp[b][2] += s.z[i] - tags_.z0[i];
-        ++count[b];
+        if (!tags_.owned[i]) continue;
+        double* d = mean.data() + 4 * static_cast<std::size_t>(tags_.body[i]);
+        d[0] += s.x[i] - tags_.x0[i];
+        d[1] += s.y[i] - tags_.y0[i];
+        d[2] += s.z[i] - tags_.z0[i];
+        d[3] += 1.0;
     }
-    for (int b = 0; b < 2; ++b)
-        for (double& d : mean_disp[b]) d /= static_cast<double>(std::max<std::size_t>(count[b], 1));
-    for (std::size_t i = 0; i < s.size(); ++i) {
+    comm().sum(mean);
+    for (std::size_t b = 0; b < 2; ++b)
+        for (std::size_t k = 0; k < 3; ++k) mean[4 * b + k] /= std::max(mean[4 * b + 3], 1.0);
+
+    // The first owned particle at fault here (particles are in ascending global id).
+    std::string problem;
+    std::uint64_t at_fault = std::numeric_limits<std::uint64_t>::max();
+    for (std::size_t i = 0; i < s.size() && problem.empty(); ++i) {
+        if (!tags_.owned[i]) continue;
+        const std::uint32_t id = tags_.gid[i];
         const double fields[] = {s.x[i],   s.y[i],   s.z[i],   s.vx[i],  s.vy[i],
                                  s.vz[i],  s.rho[i], s.u[i],   s.sxx[i], s.syy[i],
                                  s.szz[i], s.sxy[i], s.sxz[i], s.syz[i]};
-        if (!std::all_of(std::begin(fields), std::end(fields),
-                         [](double f) { return std::isfinite(f); }))
-            return fmt::format("particle {} has a non-finite field (NaN or Inf)", i);
         const bool slider = tags_.is_slider(i);
         const double v_drive = slider ? forces_.velocity : 0.0;
         const double dvx = s.vx[i] - v_drive;
         const double speed = std::sqrt(dvx * dvx + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]);
-        if (speed > run.max_speed_m_s)
-            return fmt::format(
-                "particle {} moves at {:.4g} m/s relative to its drive velocity "
-                "(bound run.max_speed_m_s = {:.4g})",
-                i, speed, run.max_speed_m_s);
-        const double* d = mean_disp[static_cast<int>(tags_.body[i])];
+        const double* d = mean.data() + 4 * static_cast<std::size_t>(tags_.body[i]);
         const double dx = s.x[i] - tags_.x0[i] - d[0], dy = s.y[i] - tags_.y0[i] - d[1],
                      dz = s.z[i] - tags_.z0[i] - d[2];
         const double disp = std::sqrt(dx * dx + dy * dy + dz * dz);
-        if (disp > max_disp)
-            return fmt::format(
+        const double ratio = s.rho[i] / cg_.rho0;
+        if (!std::all_of(std::begin(fields), std::end(fields),
+                         [](double f) { return std::isfinite(f); }))
+            problem = fmt::format("particle {} has a non-finite field (NaN or Inf)", id);
+        else if (speed > run.max_speed_m_s)
+            problem = fmt::format(
+                "particle {} moves at {:.4g} m/s relative to its drive velocity "
+                "(bound run.max_speed_m_s = {:.4g})",
+                id, speed, run.max_speed_m_s);
+        else if (disp > max_disp)
+            problem = fmt::format(
                 "particle {} has moved {:.4g} a_CG relative to its body (bound "
                 "run.max_displacement_a_cg = {:.4g})",
-                i, disp / cg_.a_cg_m, run.max_displacement_a_cg);
-        const double ratio = s.rho[i] / cg_.rho0;
-        if (ratio > run.max_density_ratio || ratio < 1.0 / run.max_density_ratio)
-            return fmt::format(
+                id, disp / cg_.a_cg_m, run.max_displacement_a_cg);
+        else if (ratio > run.max_density_ratio || ratio < 1.0 / run.max_density_ratio)
+            problem = fmt::format(
                 "particle {} has density {:.4g} rho0 (bound run.max_density_ratio = "
                 "{:.4g})",
-                i, ratio, run.max_density_ratio);
+                id, ratio, run.max_density_ratio);
+        if (!problem.empty()) at_fault = id;
     }
-    return std::nullopt;
+    const std::uint64_t first = comm().min(at_fault);
+    if (first == std::numeric_limits<std::uint64_t>::max()) return std::nullopt;
+    return comm().broadcast_from(problem, at_fault == first);
+}
+
+template <class Fields>
+void Simulation::gather_fields(const Fields& local, Fields& whole) const {
+    parallel::FieldSet from, to;
+    particles::for_each_field(local, [&](const auto& v) { from.add_read_only(v); });
+    particles::for_each_field(whole, [&](auto& v) { to.add(v); });
+    parallel::gather_to_root(comm(), from, tags_.gid, tags_.owned, to,
+                             static_cast<std::size_t>(cg_.n_cg));
+}
+
+std::array<std::vector<double>, 3> Simulation::gathered_list_origin() const {
+    std::array<std::vector<double>, 3> whole;
+    parallel::FieldSet from, to;
+    from.add_read_only(list_origin_.x), from.add_read_only(list_origin_.y);
+    from.add_read_only(list_origin_.z);
+    for (auto& v : whole) to.add(v);
+    parallel::gather_to_root(comm(), from, tags_.gid, tags_.owned, to,
+                             static_cast<std::size_t>(cg_.n_cg));
+    return whole;
+}
+
+particles::ParticleState Simulation::gathered_state() const {
+    particles::ParticleState whole;
+    gather_fields(state_, whole);
+    whole.time = state_.time;
+    return whole;
+}
+
+particles::ParticleState Simulation::gathered_last_good_state() const {
+    particles::ParticleState whole;
+    gather_fields(last_good_, whole);
+    whole.time = last_good_.time;
+    return whole;
+}
+
+particles::ParticleTags Simulation::gathered_tags() const {
+    particles::ParticleTags whole;
+    gather_fields(tags_, whole);
+    if (comm().is_root()) model::list_layers(cg_, whole);
+    return whole;
+}
+
+particles::DerivedFields Simulation::gathered_derived() const {
+    particles::DerivedFields whole;
+    gather_fields(derived_, whole);
+    return whole;
+}
+
+particles::Rates Simulation::gathered_rates() const {
+    particles::Rates whole;
+    gather_fields(rates_, whole);
+    return whole;
 }
 
 }  // namespace tribosph::integrate

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -10,6 +11,8 @@
 #include "forces/interface_springs.hpp"
 #include "model/cg_model.hpp"
 #include "neighbors/verlet_list.hpp"
+#include "parallel/communicator.hpp"
+#include "parallel/decomposition.hpp"
 #include "particles/particle_state.hpp"
 #include "sph/sph_model.hpp"
 
@@ -18,38 +21,57 @@ namespace tribosph::integrate {
 /// Owns the particle state and advances it with the kick–drift–kick leapfrog (SPEC §5):
 /// half-kick v, ρ, u, S with the current rates; drift x; predict the full-step v, ρ, u, S;
 /// evaluate the rates there; second half-kick from the half-step values.
+///
+/// With a communicator of several ranks, each Simulation holds its rank's part of the model
+/// (parallel::Decomposition: owned particles and ghosts, sorted by global id); state(), tags(),
+/// derived() and rates() are then that part, while observe(), check_stability(), courant() and
+/// the gathered_*() views are of the whole model and collective (every rank must call them).
 class Simulation {
   public:
-    /// Builds the CG model and lattice, sets the initial state (SPEC §2, §4) and evaluates the
-    /// rates at t = 0. Throws config::ConfigError for a geometry that does not fit.
-    explicit Simulation(const config::Config& config);
+    /// Builds the CG model and lattice, sets the initial state (SPEC §2, §4), keeps this rank's
+    /// part and evaluates the rates at t = 0. Throws config::ConfigError for a geometry that
+    /// does not fit.
+    explicit Simulation(const config::Config& config,
+                        parallel::Communicator comm = parallel::Communicator::serial());
 
     /// One time step. The state before it is kept as the last good state.
     void step();
 
-    /// Replaces the evolved state (same particles) and re-evaluates the rates there, e.g. to
-    /// impose an initial condition or to continue from a saved state after `steps_done` steps.
-    void restore(const particles::ParticleState& state, long steps_done);
+    /// Replaces the evolved state with `whole` (every particle of the model, by global id) and
+    /// re-evaluates the rates there, e.g. to impose an initial condition or to continue from a
+    /// saved state after `steps_done` steps.
+    void restore(const particles::ParticleState& whole, long steps_done);
 
-    /// Empty if the state is sound; otherwise what went wrong (SPEC §5 instability bounds).
+    /// Empty if the state is sound; otherwise what went wrong (SPEC §5 instability bounds),
+    /// naming the particle of lowest global id at fault. Collective.
     std::optional<std::string> check_stability() const;
 
-    /// Current observables (eqs. 13–15, energies, powers).
+    /// Current observables (eqs. 13–15, energies, powers) of the whole model. Collective.
     analysis::Observables observe() const;
 
     const model::CgModel& cg() const { return cg_; }
+    const parallel::Communicator& comm() const { return decomposition_.comm(); }
+    const parallel::Decomposition& decomposition() const { return decomposition_; }
+    // This rank's particles (owned and ghosts):
     const particles::ParticleState& state() const { return state_; }
     const particles::ParticleState& last_good_state() const { return last_good_; }
     const particles::ParticleTags& tags() const { return tags_; }
     const particles::DerivedFields& derived() const { return derived_; }
     const particles::Rates& rates() const { return rates_; }
+    // The whole model by global id, assembled on the root rank (empty elsewhere). Collective.
+    particles::ParticleState gathered_state() const;
+    particles::ParticleState gathered_last_good_state() const;
+    particles::ParticleTags gathered_tags() const;
+    particles::DerivedFields gathered_derived() const;
+    particles::Rates gathered_rates() const;
+
     const sph::SphModel& sph_model() const { return sph_; }
     const forces::ForceModel& force_model() const { return forces_; }
 
     double dt() const { return dt_; }
     /// dt that run.dt_ps = "auto" gives: courant · min h / c_max.
     double auto_dt() const { return auto_dt_; }
-    /// Courant number of dt: c_max dt / min h, c_max = max(c_shear, max c_i).
+    /// Courant number of dt: c_max dt / min h, c_max = max(c_shear, max c_i). Collective.
     double courant() const;
     long steps_done() const { return steps_done_; }
     std::size_t contacts() const { return contacts_; }
@@ -57,16 +79,31 @@ class Simulation {
     std::size_t neighbour_rebuilds() const {
         return builds_restored_ + (list_.builds() - builds_at_restore_);
     }
+    /// Entries of this rank's neighbour lists.
     std::size_t neighbour_entries() const { return list_.total_entries(); }
 
   private:
     friend struct SimulationCheckpoint;  // captures and restores the state below (exact restart)
 
-    void evaluate_rates();
+    /// Brings the ghosts up to date, then evaluates the rates (rebuilding the neighbour list,
+    /// and with it the decomposition, when needed or when `force_rebuild`).
+    void evaluate_rates(bool force_rebuild = false);
+    /// Redistributes the particles at the current positions and rebuilds the Verlet list.
+    void rebuild_neighbourhood(double kappa_h_max);
+    /// After the decomposition changed this rank's particles: the layer lists and array sizes.
+    void adopt_local_particles();
+    /// Every per-particle array this Simulation holds, for the decomposition.
+    parallel::LocalParticles local_particles();
     /// Sets the y period (model.periodic_y) in the SPH and force models; checks it is wide enough.
     void configure_periodic_y();
     double max_signal_speed() const;
     double min_smoothing_length() const;
+    double kappa_h_max() const;
+    /// Gathers this rank's owned values of `local` into `whole` (by gid) on the root.
+    template <class Fields>
+    void gather_fields(const Fields& local, Fields& whole) const;
+    /// list_origin_ positions of the whole model (x, y, z) on the root. Collective.
+    std::array<std::vector<double>, 3> gathered_list_origin() const;
 
     config::Config config_;
     model::CgModel cg_;
@@ -78,11 +115,13 @@ class Simulation {
     particles::Rates rates_;
     neighbors::VerletList list_;
     forces::InterfaceSprings interface_;
+    parallel::Decomposition decomposition_;
     double dt_ = 0, auto_dt_ = 0, skin_ = 0;
     long steps_done_ = 0;
     std::size_t contacts_ = 0;
-    /// Positions and κ h_max at the last Verlet-list build: the list (its pairs and their
-    /// order) and the rebuild criterion depend on these alone, so a checkpoint stores them.
+    /// Positions (per particle) and κ h_max at the last Verlet-list build: the list (its pairs
+    /// and their order), the decomposition and the rebuild criterion depend on these alone, so
+    /// a checkpoint stores them.
     struct ListOrigin {
         std::vector<double> x, y, z;
         double kappa_h_max = 0;

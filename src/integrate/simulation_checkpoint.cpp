@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "integrate/simulation.hpp"
+#include "model/lattice_builder.hpp"
+#include "particles/particle_fields.hpp"
 #include "sph/sph_rates.hpp"
 
 namespace tribosph::integrate {
@@ -14,19 +16,20 @@ SimulationCheckpoint SimulationCheckpoint::capture(const Simulation& sim) {
     SimulationCheckpoint c;
     c.steps_done = sim.steps_done_;
     c.dt = sim.dt_;
-    c.state = sim.state_;
-    c.rates = sim.rates_;
+    c.state = sim.gathered_state();
+    c.rates = sim.gathered_rates();
     c.contacts = sim.contacts_;
-    c.list_x = sim.list_origin_.x;
-    c.list_y = sim.list_origin_.y;
-    c.list_z = sim.list_origin_.z;
+    auto origin = sim.gathered_list_origin();
+    c.list_x = std::move(origin[0]);
+    c.list_y = std::move(origin[1]);
+    c.list_z = std::move(origin[2]);
     c.list_kappa_h_max = sim.list_origin_.kappa_h_max;
     c.neighbour_builds = sim.neighbour_rebuilds();
     return c;
 }
 
 void SimulationCheckpoint::restore(Simulation& sim) const {
-    const std::size_t n = sim.state_.size();
+    const auto n = static_cast<std::size_t>(sim.cg_.n_cg);
     if (state.size() != n || rates.ax.size() != n || list_x.size() != n)
         throw std::invalid_argument(
             fmt::format("the checkpoint holds {} particles, the model has {}", state.size(), n));
@@ -34,19 +37,28 @@ void SimulationCheckpoint::restore(Simulation& sim) const {
         throw std::invalid_argument(fmt::format(
             "the checkpoint's time step is {:.17g} s, the configuration gives {:.17g} s", dt,
             sim.dt_));
+    // Every rank holds the whole checkpoint: rebuild the whole model's arrays from it, then keep
+    // this rank's part as decomposed at the last list build (the positions there decide it).
+    particles::ParticleState lattice;
+    model::build_lattice(sim.cg_, sim.config_.model, lattice, sim.tags_);
     sim.state_ = state;
     sim.last_good_ = state;
+    particles::for_each_kicked_field(sim.half_, [n](auto& v) { v.assign(n, 0.0); });
     sim.rates_ = rates;
+    sim.list_origin_ = {list_x, list_y, list_z, list_kappa_h_max};
     sim.steps_done_ = steps_done;
     sim.contacts_ = contacts;
+    auto local = sim.local_particles();
+    sim.decomposition_.keep_owned(local);
+    sim.decomposition_.build_halo(local, list_kappa_h_max + sim.skin_);
+    sim.adopt_local_particles();
 
     particles::ParticleState at_build;  // VerletList::build reads the positions only
-    at_build.x = list_x;
-    at_build.y = list_y;
-    at_build.z = list_z;
+    at_build.x = sim.list_origin_.x;
+    at_build.y = sim.list_origin_.y;
+    at_build.z = sim.list_origin_.z;
     sim.list_.build(at_build, sim.tags_, list_kappa_h_max, sim.skin_, sim.sph_.cross_body,
                     sim.sph_.periodic);
-    sim.list_origin_ = {list_x, list_y, list_z, list_kappa_h_max};
     sim.builds_restored_ = neighbour_builds;
     sim.builds_at_restore_ = sim.list_.builds();
 
@@ -57,13 +69,8 @@ void SimulationCheckpoint::restore(Simulation& sim) const {
 void SimulationCheckpoint::rewind_to_last_good(Simulation& sim) {
     sim.state_ = sim.last_good_;
     sim.steps_done_ -= 1;
-    sph::update_derived_fields(sim.sph_, sim.state_, sim.tags_, sim.derived_);
-    const auto& h = sim.derived_.h;
-    const double kappa_h_max = sim.sph_.kappa * *std::max_element(h.begin(), h.end());
-    sim.list_.build(sim.state_, sim.tags_, kappa_h_max, sim.skin_, sim.sph_.cross_body,
-                    sim.sph_.periodic);
-    sim.list_origin_ = {sim.state_.x, sim.state_.y, sim.state_.z, kappa_h_max};
-    sim.evaluate_rates();
+    // The failed step may have built the list from non-finite positions: rebuild it here.
+    sim.evaluate_rates(true);
 }
 
 }  // namespace tribosph::integrate

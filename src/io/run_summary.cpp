@@ -19,6 +19,7 @@ nlohmann::json RunInfo::to_json() const {
             {"particle_steps_per_s", particle_steps_per_s},
             {"neighbour_rebuilds", neighbour_rebuilds},
             {"threads", threads},
+            {"ranks", ranks},
             {"state", state},
             {"message", message}};
 }
@@ -37,6 +38,7 @@ RunInfo RunInfo::from_json(const nlohmann::json& j) {
     r.particle_steps_per_s = j.value("particle_steps_per_s", 0.0);
     r.neighbour_rebuilds = j.value("neighbour_rebuilds", 0L);
     r.threads = j.value("threads", 1L);
+    r.ranks = j.value("ranks", 1L);
     r.state = j.value("state", std::string("completed"));
     r.message = j.value("message", std::string());
     return r;

@@ -17,7 +17,8 @@ struct RunInfo {
     double wall_s = 0;
     double particle_steps_per_s = 0;
     long neighbour_rebuilds = 0;
-    long threads = 1;
+    long threads = 1;                 ///< OpenMP threads per rank
+    long ranks = 1;                   ///< MPI ranks
     std::string state = "completed";  ///< "completed", "unstable", "interrupted"
     std::string message;              ///< why a run stopped early
 

@@ -39,21 +39,29 @@ std::vector<std::int32_t> as_int32(const std::vector<T>& v) {
     return out;
 }
 
-void write_snapshot_file(const fs::path& file, const integrate::Simulation& sim) {
-    const auto& s = sim.state();
-    const auto& t = sim.tags();
-    const auto& r = sim.rates();
+/// The whole model at one step, gathered from the ranks.
+struct Whole {
+    long step;
+    particles::ParticleState state;
+    particles::ParticleTags tags;
+    particles::Rates rates;
+};
+
+void write_snapshot_file(const fs::path& file, const Whole& whole, const sph::SphModel& sph) {
+    const auto& s = whole.state;
+    const auto& t = whole.tags;
+    const auto& r = whole.rates;
     const std::size_t n = s.size();
     std::vector<double> pressure(n), von_mises(n);
     for (std::size_t i = 0; i < n; ++i) {
-        pressure[i] = sph::equation_of_state(sim.sph_model(), s.rho[i], s.u[i]).p;
+        pressure[i] = sph::equation_of_state(sph, s.rho[i], s.u[i]).p;
         const double normal = s.sxx[i] * s.sxx[i] + s.syy[i] * s.syy[i] + s.szz[i] * s.szz[i];
         const double shear = s.sxy[i] * s.sxy[i] + s.sxz[i] * s.sxz[i] + s.syz[i] * s.syz[i];
         von_mises[i] = std::sqrt(1.5 * (normal + 2.0 * shear));
     }
     Hdf5File h5 = Hdf5File::create(file);
     h5.write_attribute<std::string>("/", "format", "tribosph snapshot");
-    h5.write_attribute("/", "step", static_cast<std::int64_t>(sim.steps_done()));
+    h5.write_attribute("/", "step", static_cast<std::int64_t>(whole.step));
     h5.write_attribute("/", "time_s", s.time);
     h5.write_attribute("/", "n_particles", static_cast<std::uint64_t>(n));
     const auto position = interleave(s.x, s.y, s.z);
@@ -81,20 +89,23 @@ void write_snapshot_file(const fs::path& file, const integrate::Simulation& sim)
 }  // namespace
 
 SnapshotWriter::SnapshotWriter(fs::path dir, std::vector<SnapshotEntry> existing)
-    : dir_(std::move(dir)), entries_(std::move(existing)) {
-    fs::create_directories(dir_);
-}
+    : dir_(std::move(dir)), entries_(std::move(existing)) {}
 
 std::string SnapshotWriter::file_name(long step) {
     return fmt::format("snapshot_{:06}.h5", step);
 }
 
 void SnapshotWriter::write(const integrate::Simulation& sim) {
-    const std::string name = file_name(sim.steps_done());
-    replace_file_atomically(dir_ / name,
-                            [&](const fs::path& tmp) { write_snapshot_file(tmp, sim); });
-    std::erase_if(entries_, [&](const SnapshotEntry& e) { return e.step == sim.steps_done(); });
-    entries_.push_back({sim.steps_done(), sim.state().time, sim.state().size(), name});
+    const Whole whole{sim.steps_done(), sim.gathered_state(), sim.gathered_tags(),
+                      sim.gathered_rates()};
+    if (!sim.comm().is_root()) return;
+    fs::create_directories(dir_);
+    const std::string name = file_name(whole.step);
+    replace_file_atomically(dir_ / name, [&](const fs::path& tmp) {
+        write_snapshot_file(tmp, whole, sim.sph_model());
+    });
+    std::erase_if(entries_, [&](const SnapshotEntry& e) { return e.step == whole.step; });
+    entries_.push_back({whole.step, whole.state.time, whole.state.size(), name});
     write_index();
 }
 

@@ -17,10 +17,12 @@ namespace tribosph::io {
 /// rewritten after each snapshot. Every file is written whole or not at all (temporary + rename).
 class SnapshotWriter {
   public:
-    /// Writes into `dir` (created if absent), continuing the series `existing` (see scan()).
+    /// Writes into `dir` (created at the first snapshot), continuing the series `existing`
+    /// (see scan()).
     explicit SnapshotWriter(std::filesystem::path dir, std::vector<SnapshotEntry> existing = {});
 
-    /// Writes the snapshot of `sim`'s current state and rewrites the XDMF file.
+    /// Writes the snapshot of `sim`'s current state (the whole model: collective, the root
+    /// rank writes) and rewrites the XDMF file.
     void write(const integrate::Simulation& sim);
 
     /// Rewrites the XDMF file from the entries (after a restart has dropped later snapshots).

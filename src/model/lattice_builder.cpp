@@ -65,14 +65,7 @@ void build_lattice(const CgModel& cg, const ModelParams& params, particles::Part
             state.z[idx] = z_start + static_cast<double>(k) * a;
             tags.body[idx] = body;
             tags.layer[idx] = static_cast<std::int32_t>(k);
-            const auto id = static_cast<std::uint32_t>(idx);
-            if (body == Body::substrate) {
-                if (k < params.fixed_substrate_layers) tags.fixed[idx] = 1;
-                if (k == lat.cells[2] - 1) tags.substrate_top.push_back(id);
-            } else {
-                if (k == 0) tags.slider_bottom.push_back(id);
-                if (k == lat.cells[2] - 1) tags.slider_top.push_back(id);
-            }
+            if (body == Body::substrate && k < params.fixed_substrate_layers) tags.fixed[idx] = 1;
             ++idx;
         }
     };
@@ -81,6 +74,25 @@ void build_lattice(const CgModel& cg, const ModelParams& params, particles::Part
     tags.x0 = state.x;
     tags.y0 = state.y;
     tags.z0 = state.z;
+    tags.own_all();
+    list_layers(cg, tags);
+}
+
+void list_layers(const CgModel& cg, particles::ParticleTags& tags) {
+    tags.slider_bottom.clear();
+    tags.substrate_top.clear();
+    tags.slider_top.clear();
+    const long substrate_top = cg.substrate.cells[2] - 1, slider_top = cg.slider.cells[2] - 1;
+    for (std::size_t i = 0; i < tags.body.size(); ++i) {
+        if (!tags.owned[i]) continue;
+        const auto id = static_cast<std::uint32_t>(i);
+        if (!tags.is_slider(i)) {
+            if (tags.layer[i] == substrate_top) tags.substrate_top.push_back(id);
+            continue;
+        }
+        if (tags.layer[i] == 0) tags.slider_bottom.push_back(id);
+        if (tags.layer[i] == slider_top) tags.slider_top.push_back(id);
+    }
 }
 
 }  // namespace tribosph::model

@@ -13,4 +13,8 @@ namespace tribosph::model {
 void build_lattice(const CgModel& cg, const ModelParams& params, particles::ParticleState& state,
                    particles::ParticleTags& tags);
 
+/// Sets the layer index lists of `tags` (slider_bottom, substrate_top, slider_top) to its owned
+/// particles of those layers, in ascending index order.
+void list_layers(const CgModel& cg, particles::ParticleTags& tags);
+
 }  // namespace tribosph::model

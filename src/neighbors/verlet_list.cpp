@@ -1,9 +1,9 @@
 #include "neighbors/verlet_list.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <numeric>
+#include <vector>
 
 #include "particles/parallel_threshold.hpp"
 
@@ -31,7 +31,7 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
 #pragma omp parallel for schedule(dynamic, 256) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         std::size_t count = 0;
-        visit(i, [&](std::uint32_t) { ++count; });
+        if (tags.owned[i]) visit(i, [&](std::uint32_t) { ++count; });
         offsets_[i + 1] = count;
     }
     for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
@@ -39,7 +39,7 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
 #pragma omp parallel for schedule(dynamic, 256) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         std::size_t k = offsets_[i];
-        visit(i, [&](std::uint32_t j) { indices_[k++] = j; });
+        if (tags.owned[i]) visit(i, [&](std::uint32_t j) { indices_[k++] = j; });
         std::sort(indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
                   indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]));
     }
@@ -53,32 +53,36 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
 }
 
 bool VerletList::needs_rebuild(const particles::ParticleState& s,
-                               const particles::ParticleTags& tags, double kappa_h_max) const {
+                               const particles::ParticleTags& tags, double kappa_h_max,
+                               const parallel::Communicator& comm) const {
     const std::size_t n = s.size();
-    if (x_build_.size() != n) return true;
-    // Mean displacement of each body since the build (zero shift if pairs cross bodies).
-    std::array<double, 3> shift[2] = {{0, 0, 0}, {0, 0, 0}};
+    if (comm.max(x_build_.size() != n ? 1 : 0) != 0) return true;
+    // Mean displacement of each body since the build (zero shift if pairs cross bodies):
+    // Σ dx, Σ dy, Σ dz and the count per body over the owned particles of every rank.
+    std::vector<double> shift(8, 0.0);
     if (!cross_body_) {
-        std::size_t count[2] = {0, 0};
         for (std::size_t i = 0; i < n; ++i) {
-            const int b = static_cast<int>(tags.body[i]);
-            shift[b][0] += s.x[i] - x_build_[i];
-            shift[b][1] += s.y[i] - y_build_[i];
-            shift[b][2] += s.z[i] - z_build_[i];
-            ++count[b];
+            if (!tags.owned[i]) continue;
+            double* d = shift.data() + 4 * static_cast<std::size_t>(tags.body[i]);
+            d[0] += s.x[i] - x_build_[i];
+            d[1] += s.y[i] - y_build_[i];
+            d[2] += s.z[i] - z_build_[i];
+            d[3] += 1.0;
         }
-        for (int b = 0; b < 2; ++b)
-            for (int k = 0; k < 3; ++k)
-                shift[b][k] /= static_cast<double>(std::max<std::size_t>(count[b], 1));
+        comm.sum(shift);
+        for (std::size_t b = 0; b < 2; ++b)
+            for (std::size_t k = 0; k < 3; ++k) shift[4 * b + k] /= std::max(shift[4 * b + 3], 1.0);
     }
     double d2_max = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        const auto& d = shift[static_cast<int>(tags.body[i])];
+        if (!tags.owned[i]) continue;
+        const double* d = shift.data() + 4 * static_cast<std::size_t>(tags.body[i]);
         const double dx = s.x[i] - x_build_[i] - d[0];
         const double dy = s.y[i] - y_build_[i] - d[1];
         const double dz = s.z[i] - z_build_[i] - d[2];
         d2_max = std::max(d2_max, dx * dx + dy * dy + dz * dz);
     }
+    d2_max = comm.max(d2_max);
     return 2.0 * std::sqrt(d2_max) + (kappa_h_max - kappa_h_max_build_) >= skin_;
 }
 

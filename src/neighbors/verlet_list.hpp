@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "neighbors/cell_grid.hpp"
+#include "parallel/communicator.hpp"
 #include "particles/particle_state.hpp"
 
 namespace tribosph::neighbors {
@@ -16,16 +17,19 @@ namespace tribosph::neighbors {
 /// displacement of its body (the sums never cross bodies, so a body's translation is harmless).
 class VerletList {
   public:
-    /// Lists, for every particle, the others of the same body (or of any body if `cross_body`)
-    /// closer than `kappa_h_max + skin` (minimum image in y when `periodic`). Neighbour order
-    /// is fixed (ascending index).
+    /// Lists, for every owned particle (tags.owned), the others of the same body (or of any
+    /// body if `cross_body`), owned or ghosts, closer than `kappa_h_max + skin` (minimum image
+    /// in y when `periodic`). Ghosts get empty lists. Neighbour order is fixed (ascending
+    /// index, which is ascending global id).
     void build(const particles::ParticleState& state, const particles::ParticleTags& tags,
                double kappa_h_max, double skin, bool cross_body,
                particles::PeriodicY periodic = {});
 
-    /// True when some pair now within κ h_max might be missing from the list.
+    /// True when some pair now within κ h_max might be missing from the list of any rank
+    /// (collective: the same answer on every rank; `kappa_h_max` must be the global one).
     bool needs_rebuild(const particles::ParticleState& state, const particles::ParticleTags& tags,
-                       double kappa_h_max) const;
+                       double kappa_h_max,
+                       const parallel::Communicator& comm = parallel::Communicator::serial()) const;
 
     const std::uint32_t* begin(std::size_t i) const { return indices_.data() + offsets_[i]; }
     const std::uint32_t* end(std::size_t i) const { return indices_.data() + offsets_[i + 1]; }

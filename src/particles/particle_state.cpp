@@ -1,20 +1,27 @@
 #include "particles/particle_state.hpp"
 
+#include <numeric>
+
+#include "particles/particle_fields.hpp"
+
 namespace tribosph::particles {
 
 void ParticleState::resize(std::size_t n) {
-    for (auto* f : {&x, &y, &z, &vx, &vy, &vz, &rho, &u, &sxx, &syy, &szz, &sxy, &sxz, &syz})
-        f->assign(n, 0.0);
+    for_each_field(*this, [n](auto& f) { f.assign(n, 0.0); });
+}
+
+void ParticleTags::own_all() {
+    gid.resize(mass.size());
+    std::iota(gid.begin(), gid.end(), std::uint32_t{0});
+    owned.assign(mass.size(), 1);
 }
 
 void DerivedFields::resize(std::size_t n) {
-    for (auto* f : {&h, &p, &c, &vol, &txx, &tyy, &tzz, &txy, &txz, &tyz}) f->assign(n, 0.0);
+    for_each_field(*this, [n](auto& f) { f.assign(n, 0.0); });
 }
 
 void Rates::resize(std::size_t n) {
-    for (auto* f : {&drho, &du, &du_visc, &ax, &ay, &az, &dsxx, &dsyy, &dszz, &dsxy, &dsxz, &dsyz,
-                    &fx_int, &fy_int, &fz_int})
-        f->assign(n, 0.0);
+    for_each_field(*this, [n](auto& f) { f.assign(n, 0.0); });
 }
 
 }  // namespace tribosph::particles

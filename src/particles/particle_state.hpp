@@ -24,18 +24,24 @@ struct ParticleState {
     void resize(std::size_t n);
 };
 
-/// Per-particle bookkeeping that does not change during a run (set by the model builder).
+/// Per-particle bookkeeping set by the model builder; it does not change during a run, except
+/// which rank holds a particle (gid, owned: set by parallel::Decomposition).
 struct ParticleTags {
-    std::vector<double> mass;        ///< [kg]
-    std::vector<double> x0, y0, z0;  ///< initial position = spring anchor of eq. (11) at t = 0
+    std::vector<std::uint32_t> gid;   ///< global id: the particle's index in the whole model
+    std::vector<std::uint8_t> owned;  ///< 1: this rank integrates it; 0: a ghost (a copy)
+    std::vector<double> mass;         ///< [kg]
+    std::vector<double> x0, y0, z0;   ///< initial position = spring anchor of eq. (11) at t = 0
     std::vector<Body> body;
-    std::vector<std::int32_t> layer;           ///< lattice layer index k within its body
-    std::vector<std::uint8_t> fixed;           ///< 1: position and velocity held (substrate bottom)
-    std::vector<std::uint32_t> slider_bottom;  ///< indices of the slider's lowest layer (N_f)
-    std::vector<std::uint32_t> substrate_top;  ///< indices of the substrate's highest layer
-    std::vector<std::uint32_t> slider_top;     ///< indices of the slider's highest layer
+    std::vector<std::int32_t> layer;  ///< lattice layer index k within its body
+    std::vector<std::uint8_t> fixed;  ///< 1: position and velocity held (substrate bottom)
+    // Indices of the owned particles of three layers (model::list_layers):
+    std::vector<std::uint32_t> slider_bottom;  ///< the slider's lowest layer (N_f)
+    std::vector<std::uint32_t> substrate_top;  ///< the substrate's highest layer
+    std::vector<std::uint32_t> slider_top;     ///< the slider's highest layer
 
     bool is_slider(std::size_t i) const { return body[i] == Body::slider; }
+    /// One rank holds the whole model: gid = index, every particle owned.
+    void own_all();
 };
 
 /// Quantities derived from the state at each rate evaluation (never integrated).

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analysis/observables.hpp"
+#include "forces/external_forces.hpp"
 #include "forces/force_model.hpp"
 #include "particles/particle_state.hpp"
 
@@ -73,6 +74,8 @@ struct Crafted {
         m.a_cg = 0.855e-6;
         m.load = 1e-7;  // over the 3 slider particles
         m.load_on_top_layer = false;
+        t.own_all();
+        forces::distribute_load(m, t);
     }
 };
 
@@ -126,6 +129,7 @@ TEST(Observables, Powers) {
 TEST(Observables, LoadOnTopLayerPower) {
     Crafted c;
     c.m.load_on_top_layer = true;  // only particle 2 carries L
+    forces::distribute_load(c.m, c.t);
     c.s.vz[2] = -0.5;
     const Observables o = observe(c.m, c.s, c.t, c.r);
     expect_rel(o.power_load, 1e-7 * 0.5);

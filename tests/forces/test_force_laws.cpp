@@ -174,6 +174,7 @@ struct TinySystem {
         tags.body.assign(n, Body::substrate);
         tags.layer.assign(n, 0);
         tags.fixed.assign(n, 0);
+        tags.own_all();
     }
     void place(std::size_t i, double x, double y, double z) {
         state.x[i] = tags.x0[i] = x;
@@ -343,6 +344,7 @@ TEST(ExternalAccelerations, SumOfDissipationSpringLoadAndInterface) {
     t.rates.ax = {1.0, 2.0, 3.0, 4.0};  // SPH part already there: must be added to
     ForceModel m = interface_model({0, 0, 0});
     m.load = 1e-7;  // 0.1 µN over the two slider particles
+    distribute_load(m, t.tags);
     add_external_accelerations(m, t.state, t.tags, t.rates);
 
     // Particle 0, by hand:
@@ -361,7 +363,7 @@ TEST(ExternalAccelerations, SumOfDissipationSpringLoadAndInterface) {
     // Particle 3: fixed.
     EXPECT_EQ(t.rates.ax[3], 0.0);
     EXPECT_EQ(t.rates.az[3], 0.0);
-    EXPECT_EQ(loaded_particle_count(m, t.tags), 2u);
+    EXPECT_EQ(m.loaded_count, 2u);
 }
 
 TEST(ExternalAccelerations, LoadOnTopLayerOnly) {
@@ -377,8 +379,9 @@ TEST(ExternalAccelerations, LoadOnTopLayerOnly) {
     ForceModel m = interface_model({0, 0, 0});
     m.load = 1e-7;
     m.load_on_top_layer = true;
+    distribute_load(m, t.tags);
     add_external_accelerations(m, t.state, t.tags, t.rates);
-    EXPECT_EQ(loaded_particle_count(m, t.tags), 1u);
+    EXPECT_EQ(m.loaded_count, 1u);
     EXPECT_NEAR(t.rates.az[0], 0.0, 1e-30);
     expect_close(t.rates.az[1], -1e-7 / 1.0);
 }

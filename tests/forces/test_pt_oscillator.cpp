@@ -98,6 +98,8 @@ double max_relative_error(const Oscillator& o, double dt, long steps) {
     m.range = InterfaceRange::pair_h;
     m.load = 0.0;
     m.load_on_top_layer = false;
+    tags.own_all();
+    distribute_load(m, tags);
 
     auto evaluate = [&] {
         r.ax = {0.0};

@@ -30,6 +30,7 @@ Block make_block() {
     b.tags.mass.assign(n, 7860.0 * a * a * a);
     b.tags.body.assign(n, particles::Body::substrate);
     b.tags.fixed.assign(n, 0);
+    b.tags.own_all();
     std::size_t idx = 0;
     for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j)

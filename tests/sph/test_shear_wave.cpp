@@ -81,6 +81,7 @@ static Block make_block() {
     b.t.body.assign(n, particles::Body::substrate);
     b.t.fixed.assign(n, 0);
     b.t.layer.assign(n, 0);
+    b.t.own_all();
     for (int k = 0; k < kNz; ++k)
         for (int j = 0; j < kNy; ++j)
             for (int i = 0; i < kNx; ++i) {

@@ -77,6 +77,7 @@ struct System {
         const std::size_t n = size();
         d.resize(n);
         r.resize(n);
+        t.own_all();
         sph::update_derived_fields(m, s, t, d);
         const double h_max = *std::max_element(d.h.begin(), d.h.end());
         list.build(s, t, m.kappa * h_max, 0.1 * h_max, m.cross_body);

@@ -1,0 +1,186 @@
+#include "parallel/decomposition.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+namespace tribosph::parallel {
+namespace {
+
+/// Keeps the particles for which keep(i) holds.
+template <class Keep>
+void keep_if(const FieldSet& fields, Keep&& keep) {
+    std::vector<std::size_t> kept;
+    for (std::size_t i = 0; i < fields.size(); ++i)
+        if (keep(i)) kept.push_back(i);
+    fields.select(kept);
+}
+
+/// Appends the rows (FieldSet rows, width `w`) of `from` to the particles of `fields`;
+/// returns the index of the first appended particle.
+std::size_t append_rows(const FieldSet& fields, const std::vector<std::vector<double>>& from) {
+    const std::size_t first = fields.size(), w = fields.width();
+    std::size_t rows = 0;
+    for (const auto& buffer : from) rows += buffer.size() / w;
+    fields.resize(first + rows);
+    std::size_t i = first;
+    for (const auto& buffer : from)
+        for (std::size_t k = 0; k < buffer.size(); k += w) fields.unpack(i++, buffer.data() + k);
+    return first;
+}
+
+std::size_t index_of_gid(const std::vector<std::uint32_t>& sorted_gid, std::uint32_t gid) {
+    const auto it = std::lower_bound(sorted_gid.begin(), sorted_gid.end(), gid);
+    if (it == sorted_gid.end() || *it != gid)
+        throw std::logic_error("decomposition: a particle's global id is missing on its rank");
+    return static_cast<std::size_t>(it - sorted_gid.begin());
+}
+
+}  // namespace
+
+std::vector<int> Decomposition::owners(const LocalParticles& p, bool global) const {
+    const std::size_t n = p.fields.size();
+    std::vector<double> mean(4, 0.0);  // Σx and count per body
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!global && !(*p.owned)[i]) continue;
+        const auto b = static_cast<std::size_t>((*p.body)[i]);
+        mean[b] += (*p.x)[i];
+        mean[2 + b] += 1.0;
+    }
+    if (!global) comm_.sum(mean);
+    std::vector<int> owner(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto b = static_cast<std::size_t>((*p.body)[i]);
+        owner[i] = cuts_.owner((*p.body)[i], (*p.x)[i] - mean[b] / std::max(mean[2 + b], 1.0));
+    }
+    return owner;
+}
+
+void Decomposition::keep_owned(LocalParticles& p) {
+    const std::vector<int> owner = owners(p, true);
+    keep_if(p.fields, [&](std::size_t i) { return owner[i] == comm_.rank(); });
+    std::fill(p.owned->begin(), p.owned->end(), std::uint8_t{1});
+    const auto ranks = static_cast<std::size_t>(comm_.size());
+    send_.assign(ranks, {});  // no ghosts yet
+    ghost_.assign(ranks, {});
+    owned_count_ = p.fields.size();
+    ghost_count_ = 0;
+}
+
+void Decomposition::redistribute(LocalParticles& p, double halo_radius) {
+    keep_if(p.fields, [&](std::size_t i) { return (*p.owned)[i] != 0; });
+    const std::vector<int> owner = owners(p, false);
+    std::vector<std::vector<double>> to(static_cast<std::size_t>(comm_.size()));
+    for (std::size_t i = 0; i < owner.size(); ++i)
+        if (owner[i] != comm_.rank()) p.fields.pack(i, to[static_cast<std::size_t>(owner[i])]);
+    keep_if(p.fields, [&](std::size_t i) { return owner[i] == comm_.rank(); });
+    const std::size_t before = p.fields.size();
+    append_rows(p.fields, comm_.exchange(to));
+    arrivals_ = p.fields.size() - before;
+    build_halo(p, halo_radius);
+}
+
+void Decomposition::build_halo(LocalParticles& p, double halo_radius) {
+    keep_if(p.fields, [&](std::size_t i) { return (*p.owned)[i] != 0; });
+    const std::size_t n = p.fields.size();
+    const auto ranks = static_cast<std::size_t>(comm_.size());
+
+    // Bounding box of this rank's particles of each body at the decomposition positions.
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> box(12);
+    for (int b = 0; b < 2; ++b)
+        for (int k = 0; k < 3; ++k) box[6 * b + k] = inf, box[6 * b + 3 + k] = -inf;
+    for (std::size_t i = 0; i < n; ++i) {
+        double* bb = box.data() + 6 * static_cast<std::size_t>((*p.body)[i]);
+        const double r[3] = {(*p.x)[i], (*p.y)[i], (*p.z)[i]};
+        for (int k = 0; k < 3; ++k)
+            bb[k] = std::min(bb[k], r[k]), bb[3 + k] = std::max(bb[3 + k], r[k]);
+    }
+    const std::vector<double> boxes = comm_.all_gather(box);
+
+    const double r2 = halo_radius * halo_radius;
+    auto near = [&](const double* bb, std::size_t i) {
+        if (bb[0] > bb[3]) return false;  // that rank holds none of the body
+        const double r[3] = {(*p.x)[i], (*p.y)[i], (*p.z)[i]};
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) {
+            if (k == 1 && periodic_.enabled()) continue;  // any y may be a minimum image
+            const double d = std::max({bb[k] - r[k], 0.0, r[k] - bb[3 + k]});
+            d2 += d * d;
+        }
+        return d2 <= r2;
+    };
+    std::vector<std::vector<double>> to(ranks);
+    std::vector<std::vector<std::uint32_t>> sent(ranks);
+    for (std::size_t r = 0; r < ranks; ++r) {
+        if (static_cast<int>(r) == comm_.rank()) continue;
+        const double* rank_boxes = boxes.data() + 12 * r;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t b = static_cast<std::size_t>((*p.body)[i]);
+            const bool needed = cross_body_ ? near(rank_boxes, i) || near(rank_boxes + 6, i)
+                                            : near(rank_boxes + 6 * b, i);
+            if (!needed) continue;
+            p.fields.pack(i, to[r]);
+            sent[r].push_back((*p.gid)[i]);
+        }
+    }
+    const auto from = comm_.exchange(to);
+    std::size_t next = append_rows(p.fields, from);
+    std::vector<std::vector<std::uint32_t>> received(ranks);
+    for (std::size_t r = 0; r < ranks; ++r)
+        for (std::size_t k = 0; k < from[r].size() / p.fields.width(); ++k, ++next) {
+            (*p.owned)[next] = 0;
+            received[r].push_back((*p.gid)[next]);
+        }
+    owned_count_ = n;
+    ghost_count_ = p.fields.size() - n;
+
+    std::vector<std::size_t> order(p.fields.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return (*p.gid)[a] < (*p.gid)[b]; });
+    p.fields.select(order);
+
+    send_.assign(ranks, {});
+    ghost_.assign(ranks, {});
+    for (std::size_t r = 0; r < ranks; ++r) {
+        for (const std::uint32_t g : sent[r]) send_[r].push_back(index_of_gid(*p.gid, g));
+        for (const std::uint32_t g : received[r]) ghost_[r].push_back(index_of_gid(*p.gid, g));
+    }
+}
+
+void Decomposition::update_ghosts(const FieldSet& fields) const {
+    if (comm_.size() == 1) return;
+    std::vector<std::vector<double>> to(send_.size());
+    for (std::size_t r = 0; r < send_.size(); ++r) {
+        to[r].reserve(send_[r].size() * fields.width());
+        for (const std::size_t i : send_[r]) fields.pack(i, to[r]);
+    }
+    const auto from = comm_.exchange(to);
+    const std::size_t w = fields.width();
+    for (std::size_t r = 0; r < ghost_.size(); ++r)
+        for (std::size_t k = 0; k < ghost_[r].size(); ++k)
+            fields.unpack(ghost_[r][k], from[r].data() + k * w);
+}
+
+void gather_to_root(const Communicator& comm, const FieldSet& local,
+                    const std::vector<std::uint32_t>& gid, const std::vector<std::uint8_t>& owned,
+                    const FieldSet& global, std::size_t n) {
+    std::vector<double> rows;
+    rows.reserve(local.size() * (local.width() + 1));
+    for (std::size_t i = 0; i < local.size(); ++i) {
+        if (!owned[i]) continue;
+        rows.push_back(static_cast<double>(gid[i]));
+        local.pack(i, rows);
+    }
+    const std::vector<double> all = comm.gather_to_root(rows);
+    if (!comm.is_root()) return;
+    global.resize(n);
+    const std::size_t w = local.width() + 1;
+    if (all.size() != n * w)
+        throw std::logic_error("gather_to_root: the ranks do not own every particle exactly once");
+    for (std::size_t k = 0; k < all.size(); k += w)
+        global.unpack(static_cast<std::size_t>(all[k]), all.data() + k + 1);
+}
+
+}  // namespace tribosph::parallel

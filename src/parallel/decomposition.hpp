@@ -1,0 +1,78 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "parallel/communicator.hpp"
+#include "parallel/field_set.hpp"
+#include "parallel/slab_cuts.hpp"
+#include "particles/periodic_y.hpp"
+
+namespace tribosph::parallel {
+
+/// The particles a rank holds, as views into their owner's arrays (integrate::Simulation):
+/// every per-particle array in `fields` (gid, owned and body among them), and the positions by
+/// which the particles are decomposed (those of the last neighbour-list build).
+struct LocalParticles {
+    FieldSet fields;
+    std::vector<std::uint32_t>* gid = nullptr;
+    std::vector<std::uint8_t>* owned = nullptr;
+    const std::vector<particles::Body>* body = nullptr;
+    const std::vector<double>*x = nullptr, *y = nullptr, *z = nullptr;
+};
+
+/// Domain decomposition (README: Running with MPI). Each rank owns the particles of its slabs
+/// (SlabCuts) and holds ghost copies of the particles of other ranks that lie within the halo
+/// radius (the neighbour-list radius κ h_max + skin) of the bounding box of its own particles of
+/// the same body (of any body when SPH crosses bodies). A rank's particles, owned and ghosts,
+/// are kept sorted by global id, so that every neighbour list, and with it every per-particle
+/// sum, has the same order on any number of ranks. Ownership and ghosts change only when the
+/// neighbour list is rebuilt (redistribute); in between, update_ghosts copies the owners'
+/// current fields to the ghosts.
+class Decomposition {
+  public:
+    Decomposition() = default;
+    Decomposition(Communicator comm, SlabCuts cuts, bool cross_body, particles::PeriodicY periodic)
+        : comm_(comm), cuts_(std::move(cuts)), cross_body_(cross_body), periodic_(periodic) {}
+
+    const Communicator& comm() const { return comm_; }
+
+    /// `p` holds every particle of the model (each rank the same): keeps the ones this rank owns.
+    void keep_owned(LocalParticles& p);
+    /// Drops the ghosts, sends every particle whose owner changed to its new owner, and builds
+    /// the halo of `halo_radius`. Collective.
+    void redistribute(LocalParticles& p, double halo_radius);
+    /// Receives the ghosts (all fields of `p`) for a halo of `halo_radius` around this rank's
+    /// owned particles, sorts the particles by gid and records which ghosts to update from
+    /// where. Collective.
+    void build_halo(LocalParticles& p, double halo_radius);
+    /// Copies the owners' values of `fields` (a subset of the LocalParticles arrays, in the
+    /// same order of particles) to the ghosts. Collective.
+    void update_ghosts(const FieldSet& fields) const;
+
+    std::size_t owned_count() const { return owned_count_; }
+    std::size_t ghost_count() const { return ghost_count_; }
+    /// Particles that changed rank in the last redistribute (this rank's arrivals).
+    std::size_t arrivals() const { return arrivals_; }
+
+  private:
+    /// Owner of each held particle at the decomposition positions.
+    std::vector<int> owners(const LocalParticles& p, bool global) const;
+
+    Communicator comm_ = Communicator::serial();
+    SlabCuts cuts_;
+    bool cross_body_ = false;
+    particles::PeriodicY periodic_;
+    std::vector<std::vector<std::size_t>> send_;   ///< per rank: local indices of its ghosts here
+    std::vector<std::vector<std::size_t>> ghost_;  ///< per rank: local indices of ghosts it owns
+    std::size_t owned_count_ = 0, ghost_count_ = 0, arrivals_ = 0;
+};
+
+/// Assembles the owned particles of every rank, by gid, into `global` (n particles) on the
+/// root; `local` and `global` hold the same arrays in the same order. Collective.
+void gather_to_root(const Communicator& comm, const FieldSet& local,
+                    const std::vector<std::uint32_t>& gid, const std::vector<std::uint8_t>& owned,
+                    const FieldSet& global, std::size_t n);
+
+}  // namespace tribosph::parallel

@@ -1,0 +1,100 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+namespace tribosph::parallel {
+
+/// A set of per-particle arrays of one owner (e.g. a Simulation's state, tags and spring
+/// anchors), moved together: a particle is packed into one row of doubles (integers and tags
+/// convert exactly), unpacked at another index, or kept by a selection. This is how particles
+/// migrate between ranks and how ghosts and gathered outputs are filled.
+class FieldSet {
+  public:
+    template <class T>
+    void add(std::vector<T>& v) {
+        fields_.push_back(Field{&v, &get<T>, &set<T>, &resize<T>, &select<T>, &size_of<T>});
+    }
+    /// An array that is only packed (a source of migration or gathering): never written.
+    template <class T>
+    void add_read_only(const std::vector<T>& v) {
+        read_only_ = true;
+        fields_.push_back(Field{const_cast<std::vector<T>*>(&v), &get<T>, &set<T>, &resize<T>,
+                                &select<T>, &size_of<T>});
+    }
+
+    /// Doubles per particle.
+    std::size_t width() const { return fields_.size(); }
+    /// Particles (the length of the first array).
+    std::size_t size() const { return fields_.empty() ? 0 : fields_[0].size(fields_[0].v); }
+    /// Appends particle i's row to `out`.
+    void pack(std::size_t i, std::vector<double>& out) const {
+        for (const Field& f : fields_) out.push_back(f.get(f.v, i));
+    }
+    /// Sets particle i from the row at `row` (width() values).
+    void unpack(std::size_t i, const double* row) const {
+        check_writable();
+        for (std::size_t k = 0; k < fields_.size(); ++k) fields_[k].set(fields_[k].v, i, row[k]);
+    }
+    void resize(std::size_t n) const {
+        check_writable();
+        for (const Field& f : fields_) f.resize(f.v, n);
+    }
+    /// Keeps the particles `keep` (indices), in that order: new[k] = old[keep[k]].
+    void select(const std::vector<std::size_t>& keep) const {
+        check_writable();
+        for (const Field& f : fields_) f.select(f.v, keep);
+    }
+
+  private:
+    void check_writable() const {
+        if (read_only_) throw std::logic_error("FieldSet: writing to read-only arrays");
+    }
+    template <class T>
+    static double get(const void* v, std::size_t i) {
+        const T x = (*static_cast<const std::vector<T>*>(v))[i];
+        if constexpr (std::is_enum_v<T>)
+            return static_cast<double>(static_cast<std::underlying_type_t<T>>(x));
+        else
+            return static_cast<double>(x);
+    }
+    template <class T>
+    static void set(void* v, std::size_t i, double x) {
+        auto& vec = *static_cast<std::vector<T>*>(v);
+        if constexpr (std::is_enum_v<T>)
+            vec[i] = static_cast<T>(static_cast<std::underlying_type_t<T>>(x));
+        else
+            vec[i] = static_cast<T>(x);
+    }
+    template <class T>
+    static void resize(void* v, std::size_t n) {
+        static_cast<std::vector<T>*>(v)->resize(n);
+    }
+    template <class T>
+    static void select(void* v, const std::vector<std::size_t>& keep) {
+        auto& vec = *static_cast<std::vector<T>*>(v);
+        std::vector<T> kept(keep.size());
+        for (std::size_t k = 0; k < keep.size(); ++k) kept[k] = vec[keep[k]];
+        vec.swap(kept);
+    }
+    template <class T>
+    static std::size_t size_of(const void* v) {
+        return static_cast<const std::vector<T>*>(v)->size();
+    }
+
+    struct Field {
+        void* v;
+        double (*get)(const void*, std::size_t);
+        void (*set)(void*, std::size_t, double);
+        void (*resize)(void*, std::size_t);
+        void (*select)(void*, const std::vector<std::size_t>&);
+        std::size_t (*size)(const void*);
+    };
+    std::vector<Field> fields_;
+    bool read_only_ = false;
+};
+
+}  // namespace tribosph::parallel
