@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numeric>
 
 #include "config/config_error.hpp"
 
@@ -43,12 +44,24 @@ bool fits(const MaterialParams& mat, const ModelParams& m, long n_l) {
     return true;
 }
 
+/// The valid level closest to m.n_l (the lower one of two as close). A level fits when it
+/// divides the bcc cell count of every dimension, i.e. when it divides their gcd; the divisors
+/// are found in O(sqrt(gcd)) (a search over levels took minutes for n_l = 5e7, found by fuzzing).
 long nearest_valid_n_l(const MaterialParams& mat, const ModelParams& m) {
-    for (long d = 1; d < m.n_l + 1000000; ++d) {
-        if (m.n_l - d >= 1 && fits(mat, m, m.n_l - d)) return m.n_l - d;
-        if (fits(mat, m, m.n_l + d)) return m.n_l + d;
+    const double a_bcc = mat.a_bcc_angstrom * 1e-10;
+    long g = 0;
+    for (const auto& d : dimensions(m)) g = std::gcd(g, whole_cells(d.length_m, a_bcc));
+    long best = -1;
+    auto consider = [&](long c) {
+        const long dc = std::abs(c - m.n_l), db = std::abs(best - m.n_l);
+        if (fits(mat, m, c) && (best < 0 || dc < db || (dc == db && c < best))) best = c;
+    };
+    for (long k = 1; k <= g / k; ++k) {
+        if (g % k != 0) continue;
+        consider(k);
+        consider(g / k);
     }
-    return -1;
+    return best;
 }
 
 }  // namespace

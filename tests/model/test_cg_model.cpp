@@ -91,6 +91,20 @@ TEST(CgModel, NL2000IsValid) {
     EXPECT_NEAR(cg.a_cg_m, 0.57e-6, 1e-12 * 0.57e-6);
 }
 
+TEST(CgModel, NearestValidLevelIsADivisorOfTheCellCounts) {
+    // Found by scripts/fuzz-config.sh: n_l = 50077810 once searched level by level for minutes.
+    // Valid levels divide gcd(60000, 30000, 180000) = 30000, so the nearest is 30000 itself;
+    // 7 lies between 6 and 8 (both valid) and takes the lower.
+    for (const auto& [n_l, nearest] : {std::pair{50077810L, "= 30000"}, std::pair{7L, "= 6"}}) {
+        ModelParams p;
+        p.n_l = n_l;
+        const auto error = geometry_error(MaterialParams{}, p);
+        ASSERT_TRUE(error.has_value()) << n_l;
+        EXPECT_TRUE(Contains(error->message, std::string("nearest valid n_l ") + nearest))
+            << error->message;
+    }
+}
+
 TEST(CgModel, NL1600IsRejectedWithNearestValid) {
     // a_CG = 0.456 µm: the slider's 17.10 µm is 37.5 cells. Valid N_l divide 30000; the nearest
     // to 1600 is 1500 (next above: 1875).
