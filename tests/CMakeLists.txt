@@ -1,10 +1,27 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE TRIBOSPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER TRIBOSPH_TEST_SOURCES EXCLUDE REGEX ".*/tests/mpi/.*")
 add_executable(tribosph_tests ${TRIBOSPH_TEST_SOURCES})
 target_link_libraries(tribosph_tests PRIVATE tribosph_core GTest::gtest_main)
 target_compile_definitions(tribosph_tests PRIVATE
     TRIBOSPH_BINARY="$<TARGET_FILE:tribosph>"
-    TRIBOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    TRIBOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    $<$<BOOL:${TRIBOSPH_ENABLE_MPI}>:TRIBOSPH_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
 add_dependencies(tribosph_tests tribosph)
 gtest_discover_tests(tribosph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Multi-rank tests: the same executable under mpirun with 1, 2 and 3 ranks (3: an uneven split).
+# OpenMPI refuses to run as root (CI) unless told that it is meant.
+if(TRIBOSPH_ENABLE_MPI)
+  file(GLOB TRIBOSPH_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
+  add_executable(tribosph_mpi_tests ${TRIBOSPH_MPI_TEST_SOURCES})
+  target_link_libraries(tribosph_mpi_tests PRIVATE tribosph_core GTest::gtest)
+  foreach(ranks 1 2 3)
+    add_test(NAME mpi.decomposition.np${ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+                     $<TARGET_FILE:tribosph_mpi_tests>)
+    set_tests_properties(mpi.decomposition.np${ranks} PROPERTIES TIMEOUT 300
+        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+endif()

@@ -15,10 +15,10 @@ namespace {
 /// Prints an error: once (on the root rank) for bad input, which every rank finds alike.
 void print_error(const char* what, bool every_rank) {
     const auto comm = tribosph::parallel::Communicator::world();
-    if (comm.size() == 1)
-        fmt::print(stderr, "error: {}\n", what);
-    else if (every_rank || comm.is_root())
+    if (comm.size() > 1 && every_rank)
         fmt::print(stderr, "error (rank {} of {}): {}\n", comm.rank(), comm.size(), what);
+    else if (comm.is_root())
+        fmt::print(stderr, "error: {}\n", what);
 }
 
 }  // namespace

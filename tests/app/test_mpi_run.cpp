@@ -1,0 +1,101 @@
+// `mpirun -np N tribosph run` against the one-rank run of the reference case (200 steps, one
+// thread per rank): every time-series column within 1e-10 of its largest magnitude (the
+// per-particle fields are the same bits on any number of ranks, tests/mpi; the global sums
+// differ in rounding only), the same neighbour-list builds; and a checkpoint written by 2
+// ranks continued on 3. Skipped when tribosph is built without MPI.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "io/csv_table.hpp"
+#include "run_dir_helpers.hpp"
+
+namespace tribosph::e2e {
+namespace {
+
+#ifdef TRIBOSPH_MPIEXEC
+/// `mpirun -np N tribosph ARGS`, allowed to run as root (CI).
+Result run_on_ranks(int ranks, const std::string& args, const fs::path& io,
+                    const std::string& tag) {
+    const std::string launcher = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+                                 quote(TRIBOSPH_MPIEXEC) + " --oversubscribe -np " +
+                                 std::to_string(ranks) + " " + quote(TRIBOSPH_BINARY);
+    const fs::path out = io / (tag + ".stdout"), err = io / (tag + ".stderr");
+    const std::string cmd = launcher + " " + args + " >" + quote(out) + " 2>" + quote(err);
+    const int raw = std::system(cmd.c_str());
+    Result r;
+    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+    r.err = read_text(err);
+    return r;
+}
+
+void expect_same_series(const fs::path& reference, const fs::path& other, double tolerance) {
+    const auto a = io::read_csv_table(reference), b = io::read_csv_table(other);
+    ASSERT_EQ(a.names, b.names);
+    for (const auto& name : a.names) {
+        const auto &x = a.column(name), &y = b.column(name);
+        ASSERT_EQ(x.size(), y.size()) << name;
+        double scale = 0, worst = 0;
+        for (const double v : x) scale = std::max(scale, std::abs(v));
+        for (std::size_t k = 0; k < x.size(); ++k) worst = std::max(worst, std::abs(x[k] - y[k]));
+        EXPECT_LE(worst, tolerance * scale)
+            << other << ": " << name << " deviates by " << worst << " of scale " << scale;
+    }
+}
+
+std::string run_args(const fs::path& dir, long steps) {
+    return "run " + quote(kReference16k) + " --out " + quote(dir) +
+           " --quiet --set run.threads=1 --set run.steps=" + std::to_string(steps);
+}
+
+TEST(MpiRun, TwoAndThreeRanksReproduceTheOneRankSeries) {
+    TempDir tmp;
+    const fs::path one = tmp.root / "np1";
+    ASSERT_EQ(run_tribosph(run_args(one, 200), tmp.root / "io", "np1").status, 0);
+    for (const int ranks : {2, 3}) {
+        const fs::path dir = tmp.root / ("np" + std::to_string(ranks));
+        const Result r = run_on_ranks(ranks, run_args(dir, 200), tmp.root / "io", dir.stem());
+        ASSERT_EQ(r.status, 0) << r.err;
+        expect_same_series(one / "timeseries.csv", dir / "timeseries.csv", 1e-10);
+        const std::string summary = read_text(dir / "summary.json");
+        EXPECT_TRUE(Contains(summary, "\"ranks\": " + std::to_string(ranks)));
+        EXPECT_TRUE(Contains(summary, "\"neighbour_rebuilds\": 1"));
+        EXPECT_TRUE(Contains(summary, "\"state\": \"completed\""));
+        EXPECT_TRUE(fs::exists(dir / "checkpoint.h5"));
+    }
+}
+
+TEST(MpiRun, CheckpointOfTwoRanksContinuesOnThree) {
+    TempDir tmp;
+    const fs::path whole = tmp.root / "whole", split = tmp.root / "split";
+    ASSERT_EQ(run_tribosph(run_args(whole, 60), tmp.root / "io", "whole").status, 0);
+    const Result first = run_on_ranks(2, run_args(split, 30), tmp.root / "io", "first");
+    ASSERT_EQ(first.status, 0) << first.err;
+    const Result rest =
+        run_on_ranks(3, "run --restart " + quote(split) + " --quiet --set run.steps=60",
+                     tmp.root / "io", "rest");
+    ASSERT_EQ(rest.status, 0) << rest.err;
+    expect_same_series(whole / "timeseries.csv", split / "timeseries.csv", 1e-10);
+}
+
+TEST(MpiRun, BadInputIsReportedOnceWithStatus2) {
+    TempDir tmp;
+    const Result r = run_on_ranks(
+        2,
+        "run " + quote(kReference16k) + " --out " + quote(tmp.root / "bad") + " --set sph.eta=-1",
+        tmp.root / "io", "bad");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(Contains(r.err, "error: --set sph.eta=-1:1: sph.eta = -1: must be a number > 0"));
+    EXPECT_EQ(r.err.find("error"), r.err.rfind("error")) << r.err;  // said once
+    EXPECT_FALSE(fs::exists(tmp.root / "bad"));
+}
+#else
+TEST(MpiRun, BuiltWithoutMpi) {
+    GTEST_SKIP() << "TRIBOSPH_ENABLE_MPI=OFF";
+}
+#endif
+
+}  // namespace
+}  // namespace tribosph::e2e

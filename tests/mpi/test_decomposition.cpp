@@ -1,0 +1,190 @@
+// Domain decomposition on 1, 2 or 3 ranks (run under mpirun by ctest): every particle owned
+// exactly once, the halo complete and up to date, migration conserving particles, and a
+// decomposed Simulation giving the serial run's state bit for bit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "config/config.hpp"
+#include "integrate/simulation.hpp"
+#include "parallel/communicator.hpp"
+#include "parallel/decomposition.hpp"
+
+namespace tribosph::parallel {
+namespace {
+
+using particles::Body;
+
+/// Two bodies on unit lattices: a 12 x 4 x 3 substrate and a 6 x 4 x 2 slider above it, every
+/// rank holding all of them at first.
+struct Blocks {
+    std::vector<double> x, y, z, value;
+    std::vector<std::uint32_t> gid;
+    std::vector<std::uint8_t> owned;
+    std::vector<Body> body;
+
+    Blocks() {
+        auto add = [&](int nx, int ny, int nz, double z0, Body b) {
+            for (int k = 0; k < nz; ++k)
+                for (int j = 0; j < ny; ++j)
+                    for (int i = 0; i < nx; ++i) {
+                        gid.push_back(static_cast<std::uint32_t>(x.size()));
+                        x.push_back(i + 0.5), y.push_back(j + 0.5), z.push_back(z0 + k);
+                        body.push_back(b);
+                        owned.push_back(1);
+                        value.push_back(-1.0);
+                    }
+        };
+        add(12, 4, 3, 0.5, Body::substrate);
+        add(6, 4, 2, 3.5, Body::slider);
+    }
+    LocalParticles view() {
+        LocalParticles p;
+        p.fields.add(x), p.fields.add(y), p.fields.add(z), p.fields.add(value);
+        p.fields.add(gid), p.fields.add(owned), p.fields.add(body);
+        p.gid = &gid, p.owned = &owned, p.body = &body;
+        p.x = &x, p.y = &y, p.z = &z;
+        return p;
+    }
+};
+
+Decomposition decompose(const Blocks& all, const Communicator& comm) {
+    return Decomposition(comm, SlabCuts::balanced(all.x, all.body, comm.size()), false, {});
+}
+
+/// The gids owned by every rank, concatenated.
+std::vector<double> owned_gids(const Blocks& b, const Communicator& comm) {
+    std::vector<double> mine;
+    for (std::size_t i = 0; i < b.gid.size(); ++i)
+        if (b.owned[i]) mine.push_back(b.gid[i]);
+    return comm.all_gather(mine);
+}
+
+void expect_each_owned_once(const Blocks& b, std::size_t n, const Communicator& comm) {
+    std::vector<double> all = owned_gids(b, comm);
+    std::sort(all.begin(), all.end());
+    ASSERT_EQ(all.size(), n);
+    for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(all[k], static_cast<double>(k));
+}
+
+TEST(Decomposition, EveryParticleIsOwnedExactlyOnce) {
+    const auto comm = Communicator::world();
+    const Blocks whole;
+    Blocks b;
+    auto d = decompose(whole, comm);
+    auto v = b.view();
+    d.keep_owned(v);
+    expect_each_owned_once(b, whole.x.size(), comm);
+    // Balanced to within a lattice plane of each body (48 and 24 particles per x plane... of
+    // 12 and 6 planes): no rank is empty.
+    EXPECT_GT(d.owned_count(), 0u);
+    EXPECT_EQ(comm.sum(static_cast<std::uint64_t>(d.owned_count())), whole.x.size());
+}
+
+TEST(Decomposition, HaloHoldsEveryNeighbourAndGhostsFollowTheirOwners) {
+    const auto comm = Communicator::world();
+    const Blocks whole;
+    Blocks b;
+    auto d = decompose(whole, comm);
+    auto v = b.view();
+    d.keep_owned(v);
+    const double radius = 1.5;
+    d.build_halo(v, radius);
+    expect_each_owned_once(b, whole.x.size(), comm);
+    ASSERT_TRUE(std::is_sorted(b.gid.begin(), b.gid.end()));
+    EXPECT_EQ(d.owned_count() + d.ghost_count(), b.gid.size());
+    if (comm.size() > 1) EXPECT_GT(comm.sum(static_cast<std::uint64_t>(d.ghost_count())), 0u);
+
+    // Every particle of the same body within the radius of an owned one is held here.
+    for (std::size_t i = 0; i < b.gid.size(); ++i) {
+        if (!b.owned[i]) continue;
+        for (std::size_t j = 0; j < whole.x.size(); ++j) {
+            const double dx = b.x[i] - whole.x[j], dy = b.y[i] - whole.y[j],
+                         dz = b.z[i] - whole.z[j];
+            if (whole.body[j] != b.body[i] || dx * dx + dy * dy + dz * dz > radius * radius)
+                continue;
+            EXPECT_TRUE(std::binary_search(b.gid.begin(), b.gid.end(), whole.gid[j]))
+                << "rank " << comm.rank() << " lacks neighbour " << j << " of " << b.gid[i];
+        }
+    }
+    // Owners change a field; update_ghosts brings every ghost's copy up to date.
+    for (std::size_t i = 0; i < b.gid.size(); ++i) b.value[i] = b.owned[i] ? 10.0 * b.gid[i] : -7;
+    FieldSet values;
+    values.add(b.value);
+    d.update_ghosts(values);
+    for (std::size_t i = 0; i < b.gid.size(); ++i) EXPECT_EQ(b.value[i], 10.0 * b.gid[i]);
+}
+
+TEST(Decomposition, MigrationConservesParticlesAndFollowsTheCuts) {
+    const auto comm = Communicator::world();
+    const Blocks whole;
+    Blocks b;
+    auto d = decompose(whole, comm);
+    auto v = b.view();
+    d.keep_owned(v);
+    d.build_halo(v, 1.5);
+    // Squeeze the substrate towards x = 0 (not a rigid shift): its particles change slabs.
+    for (std::size_t i = 0; i < b.x.size(); ++i)
+        if (b.body[i] == Body::substrate) b.x[i] = 0.25 * b.x[i] * b.x[i];
+    d.redistribute(v, 1.5);
+    expect_each_owned_once(b, whole.x.size(), comm);
+    if (comm.size() > 1) EXPECT_GT(comm.sum(static_cast<std::uint64_t>(d.arrivals())), 0u);
+    // Each owned particle is where the cuts (in its body's frame) put it.
+    std::vector<double> sums(4, 0.0);
+    for (std::size_t i = 0; i < b.x.size(); ++i)
+        if (b.owned[i]) {
+            sums[static_cast<std::size_t>(b.body[i])] += b.x[i];
+            sums[2 + static_cast<std::size_t>(b.body[i])] += 1.0;
+        }
+    comm.sum(sums);
+    const SlabCuts cuts = SlabCuts::balanced(whole.x, whole.body, comm.size());
+    for (std::size_t i = 0; i < b.x.size(); ++i) {
+        if (!b.owned[i]) continue;
+        const auto k = static_cast<std::size_t>(b.body[i]);
+        EXPECT_EQ(cuts.owner(b.body[i], b.x[i] - sums[k] / sums[2 + k]), comm.rank());
+    }
+}
+
+TEST(DecomposedSimulation, GivesTheSerialStateBitForBit) {
+    // 2 000 particles (N_l = 6000), 30 steps with a list rebuild forced by a small skin.
+    config::Config c;
+    c.model.n_l = 6000;
+    c.neighbors.skin_h = 1e-5;
+    c.run.threads = 1;
+    const auto comm = Communicator::world();
+    integrate::Simulation serial(c, Communicator::serial()), split(c, comm);
+    // A thermal-like velocity field (the same on every rank) so that particles move relative
+    // to their bodies and the lists, and the decomposition with them, are rebuilt.
+    particles::ParticleState start = serial.state();
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> kick(-2.0, 2.0);
+    for (std::size_t i = 0; i < start.size(); ++i)
+        start.vx[i] += kick(rng), start.vy[i] += kick(rng), start.vz[i] += kick(rng);
+    serial.restore(start, 0);
+    split.restore(start, 0);
+    for (int n = 0; n < 30; ++n) serial.step(), split.step();
+    EXPECT_GT(split.neighbour_rebuilds(), 1u);
+    EXPECT_EQ(serial.neighbour_rebuilds(), split.neighbour_rebuilds());
+    const auto whole = split.gathered_state();
+    const auto o_serial = serial.observe(), o_split = split.observe();
+    EXPECT_NEAR(o_split.F_fri, o_serial.F_fri, 1e-12 * std::abs(o_serial.F_nor));
+    EXPECT_NEAR(o_split.kinetic, o_serial.kinetic, 1e-12 * o_serial.kinetic);
+    EXPECT_EQ(split.contacts(), serial.contacts());
+    if (!comm.is_root()) return;
+    const auto& s = serial.state();
+    ASSERT_EQ(whole.size(), s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        ASSERT_EQ(whole.x[i], s.x[i]) << i;
+        ASSERT_EQ(whole.vz[i], s.vz[i]) << i;
+        ASSERT_EQ(whole.rho[i], s.rho[i]) << i;
+        ASSERT_EQ(whole.sxz[i], s.sxz[i]) << i;
+        ASSERT_EQ(whole.u[i], s.u[i]) << i;
+    }
+}
+
+}  // namespace
+}  // namespace tribosph::parallel
