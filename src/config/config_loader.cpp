@@ -52,14 +52,27 @@ double number_value(const toml::node& node) {
     return node.as_floating_point()->get();
 }
 
+/// A value as TOML on one line, for messages. Arrays and tables are put together here, element
+/// by element: toml++ 3.3.0's formatter takes log10 of every number of an array to plan its line
+/// breaks, undefined behaviour for inf and nan (found by scripts/fuzz-config.sh).
 std::string show(const toml::node& node) {
+    if (const auto* arr = node.as_array()) {
+        std::string s = "[";
+        for (std::size_t k = 0; k < arr->size(); ++k) s += (k ? ", " : "") + show((*arr)[k]);
+        return s + "]";
+    }
+    if (const auto* table = node.as_table()) {
+        std::string s = "{";
+        bool first = true;
+        for (const auto& [key, value] : *table) {
+            s += fmt::format("{}{} = {}", first ? " " : ", ", key.str(), show(value));
+            first = false;
+        }
+        return s + (first ? "}" : " }");
+    }
     std::ostringstream os;
     node.visit([&](const auto& n) { os << toml::toml_formatter{n}; });
-    std::string s = os.str();
-    if (node.is_array() || node.is_table()) {
-        s.erase(std::remove(s.begin(), s.end(), '\n'), s.end());
-    }
-    return s;
+    return os.str();
 }
 
 /// Reads one section's keys into its params struct, checking type and range of each.

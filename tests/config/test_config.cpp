@@ -397,6 +397,14 @@ TEST(ConfigErrors, UnknownKeySuggestsNearest) {
     EXPECT_TRUE(Contains(error_of("[matrial]\nshear_modulus_GPa = 1.0\n"), "'material'"));
 }
 
+TEST(ConfigErrors, ArraysAndTablesInMessagesStayOnOneLine) {
+    // Found by scripts/fuzz-config.sh: toml++ formatted [inf] with undefined behaviour.
+    EXPECT_TRUE(
+        Contains(error_of("[load]\nV0 = [ inf, nan, 1.5 ]\n"), "'load.V0' = [inf, nan, 1.5]"));
+    EXPECT_TRUE(Contains(error_of("[load]\nV0 = { a = [1, 2], b = 'x' }\n"),
+                         "'load.V0' = { a = [1, 2], b = 'x' }"));
+}
+
 TEST(ConfigErrors, LoadConfigMissingFile) {
     try {
         load_config("/nonexistent/dir/none.toml", {});
