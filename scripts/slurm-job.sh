@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Example Slurm job script for one tribosph run on several nodes (README: Running with MPI).
+# Submit:  sbatch scripts/slurm-job.sh configs/paper/reference-432k.toml results/432k
+# Re-submitting the same command continues the run from its checkpoint (tribosph run --restart).
+#SBATCH --job-name=tribosph
+#SBATCH --nodes=2
+#SBATCH --ntasks-per-node=8        # MPI ranks per node
+#SBATCH --cpus-per-task=4          # OpenMP threads per rank
+#SBATCH --time=24:00:00
+#SBATCH --signal=TERM@300          # SIGTERM 5 min before the limit: checkpoint, then exit
+set -euo pipefail
+config=${1:?usage: sbatch slurm-job.sh CONFIG RUN_DIR}
+dir=${2:?usage: sbatch slurm-job.sh CONFIG RUN_DIR}
+bin=${TRIBOSPH:-build/tribosph}
+export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}
+export OMP_PLACES=cores OMP_PROC_BIND=close
+# Write a checkpoint every 1000 steps besides the one at the end and at the signal.
+common=(--set run.threads="$OMP_NUM_THREADS" --set run.checkpoint_every=1000)
+if [ -f "$dir/checkpoint.h5" ]; then
+  srun --cpu-bind=cores "$bin" run --restart "$dir" "${common[@]}"
+else
+  srun --cpu-bind=cores "$bin" run "$config" --out "$dir" "${common[@]}"
+fi
