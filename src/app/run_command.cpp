@@ -29,7 +29,21 @@ long configure_threads(long requested) {
 #endif
 }
 
-void print_start(const RunSetup& setup, long threads) {
+/// Particles per rank: owned (fewest, most) and ghost copies in all. Collective.
+struct DecompositionSize {
+    double owned_min = 0, owned_max = 0;
+    std::uint64_t ghosts = 0;
+};
+
+DecompositionSize decomposition_size(const integrate::Simulation& sim) {
+    const auto& d = sim.decomposition();
+    const auto& comm = sim.comm();
+    const auto owned = static_cast<double>(d.owned_count());
+    return {comm.min(owned), comm.max(owned),
+            comm.sum(static_cast<std::uint64_t>(d.ghost_count()))};
+}
+
+void print_start(const RunSetup& setup, long threads, const DecompositionSize& split) {
     const auto& config = setup.config;
     const auto& cg = setup.sim->cg();
     const auto& ts = setup.time_step;
@@ -37,6 +51,10 @@ void print_start(const RunSetup& setup, long threads) {
     fmt::print(stderr, "tribosph {}: N_l = {}, {} particles, a_CG = {:.6g} um, {}{} threads\n",
                TRIBOSPH_VERSION, cg.n_l, cg.n_cg, cg.a_cg_m * 1e6,
                ranks > 1 ? fmt::format("{} MPI ranks x ", ranks) : "", threads);
+    if (ranks > 1)
+        fmt::print(stderr,
+                   "decomposition: {:.0f}-{:.0f} particles owned per rank, {} ghost copies\n",
+                   split.owned_min, split.owned_max, split.ghosts);
     fmt::print(stderr,
                "dt = {:.6g} ps ({}), Courant number {:.3g}; {} steps for {:.6g} um of sliding\n",
                ts.dt * 1e12, config.run.dt_ps ? "fixed" : "auto", ts.courant, setup.steps,
@@ -83,7 +101,8 @@ int run_command(const RunOptions& options) {
     auto& sim = *setup.sim;
     const long threads = configure_threads(setup.config.run.threads);
     const bool quiet = options.quiet || !comm.is_root();  // only the root rank speaks
-    if (!quiet) print_start(setup, threads);
+    const DecompositionSize split = decomposition_size(sim);
+    if (!quiet) print_start(setup, threads, split);
 
     SignalGuard signals;  // from here on SIGINT/SIGTERM end the run with its state saved
     RunOutputs outputs(setup);
@@ -97,6 +116,7 @@ int run_command(const RunOptions& options) {
     const double stepped = static_cast<double>(sim.steps_done() - first_step);
     info.particle_steps_per_s = info.wall_s > 0 ? info.n_particles * stepped / info.wall_s : 0;
     info.neighbour_rebuilds = static_cast<long>(sim.neighbour_rebuilds());
+    info.ghost_particles = static_cast<long>(decomposition_size(sim).ghosts);
     if (end.state == "unstable") {
         // Keep the last good state: as CSV, and (rates re-evaluated there) as the checkpoint.
         const auto last_good = sim.gathered_last_good_state();

@@ -38,12 +38,19 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
     decomposition_ = parallel::Decomposition(
         comm, parallel::SlabCuts::balanced(state_.x, tags_.body, comm.size()), sph_.cross_body,
         sph_.periodic);
+    {  // keep this rank's part before the other arrays exist (start-up memory: state and tags)
+        parallel::LocalParticles whole;
+        particles::for_each_field(state_, [&](auto& v) { whole.fields.add(v); });
+        particles::for_each_field(tags_, [&](auto& v) { whole.fields.add(v); });
+        whole.gid = &tags_.gid, whole.owned = &tags_.owned, whole.body = &tags_.body;
+        whole.x = &state_.x, whole.y = &state_.y, whole.z = &state_.z;
+        decomposition_.keep_owned(whole);
+    }
+    const std::size_t local = state_.size();
     last_good_ = state_;
-    particles::for_each_kicked_field(half_, [n](auto& v) { v.assign(n, 0.0); });
+    particles::for_each_kicked_field(half_, [local](auto& v) { v.assign(local, 0.0); });
     list_origin_ = {state_.x, state_.y, state_.z, 0.0};
-    rates_.resize(n);
-    auto local = local_particles();
-    decomposition_.keep_owned(local);
+    rates_.resize(local);
     adopt_local_particles();
     evaluate_rates();
     const TimeStep ts = choose_time_step(config, cg_);

@@ -20,6 +20,7 @@ nlohmann::json RunInfo::to_json() const {
             {"neighbour_rebuilds", neighbour_rebuilds},
             {"threads", threads},
             {"ranks", ranks},
+            {"ghost_particles", ghost_particles},
             {"state", state},
             {"message", message}};
 }
@@ -39,6 +40,7 @@ RunInfo RunInfo::from_json(const nlohmann::json& j) {
     r.neighbour_rebuilds = j.value("neighbour_rebuilds", 0L);
     r.threads = j.value("threads", 1L);
     r.ranks = j.value("ranks", 1L);
+    r.ghost_particles = j.value("ghost_particles", 0L);
     r.state = j.value("state", std::string("completed"));
     r.message = j.value("message", std::string());
     return r;

@@ -19,6 +19,7 @@ struct RunInfo {
     long neighbour_rebuilds = 0;
     long threads = 1;                 ///< OpenMP threads per rank
     long ranks = 1;                   ///< MPI ranks
+    long ghost_particles = 0;         ///< ghost copies over all ranks at the end (0 on one rank)
     std::string state = "completed";  ///< "completed", "unstable", "interrupted"
     std::string message;              ///< why a run stopped early
 
