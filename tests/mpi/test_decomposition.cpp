@@ -19,15 +19,15 @@ namespace {
 
 using particles::Body;
 
-/// Two bodies on unit lattices: a 12 x 4 x 3 substrate and a 6 x 4 x 2 slider above it, every
-/// rank holding all of them at first.
+/// Two bodies on unit lattices: a 12 x 4 x 3 substrate and a `slider_nx` x 4 x 2 slider above
+/// it, every rank holding all of them at first.
 struct Blocks {
     std::vector<double> x, y, z, value;
     std::vector<std::uint32_t> gid;
     std::vector<std::uint8_t> owned;
     std::vector<Body> body;
 
-    Blocks() {
+    explicit Blocks(int slider_nx = 6) {
         auto add = [&](int nx, int ny, int nz, double z0, Body b) {
             for (int k = 0; k < nz; ++k)
                 for (int j = 0; j < ny; ++j)
@@ -40,7 +40,7 @@ struct Blocks {
                     }
         };
         add(12, 4, 3, 0.5, Body::substrate);
-        add(6, 4, 2, 3.5, Body::slider);
+        add(slider_nx, 4, 2, 3.5, Body::slider);
     }
     LocalParticles view() {
         LocalParticles p;
@@ -147,6 +147,30 @@ TEST(Decomposition, MigrationConservesParticlesAndFollowsTheCuts) {
         const auto k = static_cast<std::size_t>(b.body[i]);
         EXPECT_EQ(cuts.owner(b.body[i], b.x[i] - sums[k] / sums[2 + k]), comm.rank());
     }
+}
+
+TEST(Decomposition, RanksWithoutParticlesOfABodyStillTakePart) {
+    // One slider plane (8 particles): on 2 or 3 ranks all but one hold none of the slider.
+    const auto comm = Communicator::world();
+    const Blocks whole(1);
+    Blocks b(1);
+    auto d = decompose(whole, comm);
+    auto v = b.view();
+    d.keep_owned(v);
+    d.build_halo(v, 1.5);
+    expect_each_owned_once(b, whole.x.size(), comm);
+    double sliders = 0;  // owned here
+    for (std::size_t i = 0; i < b.gid.size(); ++i)
+        if (b.owned[i] && b.body[i] == Body::slider) sliders += 1.0;
+    EXPECT_EQ(comm.sum(sliders), 8.0);  // 1 x 4 x 2
+    EXPECT_EQ(comm.max(sliders), 8.0);  // all on one rank
+    for (std::size_t i = 0; i < b.gid.size(); ++i) b.value[i] = b.owned[i] ? 3.0 * b.gid[i] : 0;
+    FieldSet values;
+    values.add(b.value);
+    d.update_ghosts(values);
+    for (std::size_t i = 0; i < b.gid.size(); ++i) EXPECT_EQ(b.value[i], 3.0 * b.gid[i]);
+    d.redistribute(v, 1.5);
+    expect_each_owned_once(b, whole.x.size(), comm);
 }
 
 TEST(DecomposedSimulation, GivesTheSerialStateBitForBit) {
