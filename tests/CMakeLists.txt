@@ -9,7 +9,10 @@ target_compile_definitions(tribosph_tests PRIVATE
     TRIBOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     $<$<BOOL:${TRIBOSPH_ENABLE_MPI}>:TRIBOSPH_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
 add_dependencies(tribosph_tests tribosph)
-gtest_discover_tests(tribosph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# LSAN_OPTIONS matters for the asan preset only: OpenMPI's allocations live until exit.
+set(TRIBOSPH_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/mpi/lsan.supp")
+gtest_discover_tests(tribosph_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "${TRIBOSPH_TEST_ENV}")
 
 # Multi-rank tests: the same executable under mpirun with 1, 2 and 3 ranks (3: an uneven split).
 # OpenMPI refuses to run as root (CI) unless told that it is meant.
@@ -22,6 +25,6 @@ if(TRIBOSPH_ENABLE_MPI)
              COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
                      $<TARGET_FILE:tribosph_mpi_tests>)
     set_tests_properties(mpi.decomposition.np${ranks} PROPERTIES TIMEOUT 300
-        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;${TRIBOSPH_TEST_ENV}")
   endforeach()
 endif()

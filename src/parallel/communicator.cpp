@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #ifdef TRIBOSPH_HAVE_MPI
 #define OMPI_SKIP_MPICXX 1  // the C API only: no deprecated C++ bindings to link
@@ -27,6 +28,20 @@ int as_count(std::size_t n) {
     if (n > static_cast<std::size_t>(std::numeric_limits<int>::max()))
         throw std::length_error("MPI message longer than INT_MAX values");
     return static_cast<int>(n);
+}
+
+template <class T>
+MPI_Datatype mpi_type() {
+    if constexpr (std::is_same_v<T, double>) return MPI_DOUBLE;
+    if constexpr (std::is_same_v<T, int>) return MPI_INT;
+    if constexpr (std::is_same_v<T, std::uint64_t>) return MPI_UINT64_T;
+}
+
+/// One value reduced over the ranks with `op` (the value itself without MPI).
+template <class T>
+T reduce(bool mpi, T v, MPI_Op op) {
+    if (mpi) MPI_Allreduce(MPI_IN_PLACE, &v, 1, mpi_type<T>(), op, MPI_COMM_WORLD);
+    return v;
 }
 
 std::vector<int> displacements(const std::vector<int>& counts) {
@@ -53,33 +68,22 @@ void Communicator::sum(std::vector<double>& v) const {
 }
 
 double Communicator::sum(double v) const {
-    if (mpi_) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    return v;
+    return reduce(mpi_, v, MPI_SUM);
 }
-
 std::uint64_t Communicator::sum(std::uint64_t v) const {
-    if (mpi_) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
-    return v;
+    return reduce(mpi_, v, MPI_SUM);
 }
-
 double Communicator::max(double v) const {
-    if (mpi_) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    return v;
+    return reduce(mpi_, v, MPI_MAX);
 }
-
 double Communicator::min(double v) const {
-    if (mpi_) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
-    return v;
+    return reduce(mpi_, v, MPI_MIN);
 }
-
 int Communicator::max(int v) const {
-    if (mpi_) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    return v;
+    return reduce(mpi_, v, MPI_MAX);
 }
-
 std::uint64_t Communicator::min(std::uint64_t v) const {
-    if (mpi_) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_UINT64_T, MPI_MIN, MPI_COMM_WORLD);
-    return v;
+    return reduce(mpi_, v, MPI_MIN);
 }
 
 std::vector<double> Communicator::all_gather(const std::vector<double>& mine) const {

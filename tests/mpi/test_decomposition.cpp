@@ -52,52 +52,63 @@ struct Blocks {
     }
 };
 
-Decomposition decompose(const Blocks& all, const Communicator& comm) {
-    return Decomposition(comm, SlabCuts::balanced(all.x, all.body, comm.size()), false, {});
-}
-
-/// The gids owned by every rank, concatenated.
-std::vector<double> owned_gids(const Blocks& b, const Communicator& comm) {
-    std::vector<double> mine;
-    for (std::size_t i = 0; i < b.gid.size(); ++i)
-        if (b.owned[i]) mine.push_back(b.gid[i]);
-    return comm.all_gather(mine);
-}
-
-void expect_each_owned_once(const Blocks& b, std::size_t n, const Communicator& comm) {
-    std::vector<double> all = owned_gids(b, comm);
-    std::sort(all.begin(), all.end());
-    ASSERT_EQ(all.size(), n);
-    for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(all[k], static_cast<double>(k));
-}
-
-TEST(Decomposition, EveryParticleIsOwnedExactlyOnce) {
-    const auto comm = Communicator::world();
+/// The blocks split over the ranks of MPI_COMM_WORLD: `b` keeps this rank's part of `whole`.
+struct Split {
+    Communicator comm = Communicator::world();
     const Blocks whole;
     Blocks b;
-    auto d = decompose(whole, comm);
-    auto v = b.view();
-    d.keep_owned(v);
-    expect_each_owned_once(b, whole.x.size(), comm);
-    // Balanced to within a lattice plane of each body (48 and 24 particles per x plane... of
-    // 12 and 6 planes): no rank is empty.
-    EXPECT_GT(d.owned_count(), 0u);
-    EXPECT_EQ(comm.sum(static_cast<std::uint64_t>(d.owned_count())), whole.x.size());
+    Decomposition d;
+    LocalParticles v;
+
+    explicit Split(int slider_nx = 6)
+        : whole(slider_nx),
+          b(slider_nx),
+          d(comm, SlabCuts::balanced(whole.x, whole.body, comm.size()), false, {}),
+          v(b.view()) {
+        d.keep_owned(v);
+    }
+    Split(const Split&) = delete;
+    Split& operator=(const Split&) = delete;
+
+    /// Every gid owned by exactly one rank.
+    void expect_each_owned_once() const {
+        std::vector<double> mine;
+        for (std::size_t i = 0; i < b.gid.size(); ++i)
+            if (b.owned[i]) mine.push_back(b.gid[i]);
+        std::vector<double> all = comm.all_gather(mine);
+        std::sort(all.begin(), all.end());
+        ASSERT_EQ(all.size(), whole.x.size());
+        for (std::size_t k = 0; k < all.size(); ++k) EXPECT_EQ(all[k], static_cast<double>(k));
+    }
+
+    /// Owners set a field; after update_ghosts every ghost holds its owner's value.
+    void expect_ghosts_follow_owners() {
+        for (std::size_t i = 0; i < b.gid.size(); ++i)
+            b.value[i] = b.owned[i] ? 10.0 * b.gid[i] : -7;
+        FieldSet values;
+        values.add(b.value);
+        d.update_ghosts(values);
+        for (std::size_t i = 0; i < b.gid.size(); ++i) EXPECT_EQ(b.value[i], 10.0 * b.gid[i]);
+    }
+};
+
+TEST(Decomposition, EveryParticleIsOwnedExactlyOnce) {
+    Split s;
+    s.expect_each_owned_once();
+    // 12 and 6 x planes per body for at most 3 ranks: no rank is empty.
+    EXPECT_GT(s.d.owned_count(), 0u);
+    EXPECT_EQ(s.comm.sum(static_cast<std::uint64_t>(s.d.owned_count())), s.whole.x.size());
 }
 
 TEST(Decomposition, HaloHoldsEveryNeighbourAndGhostsFollowTheirOwners) {
-    const auto comm = Communicator::world();
-    const Blocks whole;
-    Blocks b;
-    auto d = decompose(whole, comm);
-    auto v = b.view();
-    d.keep_owned(v);
+    Split s;
+    const auto &b = s.b, &whole = s.whole;
     const double radius = 1.5;
-    d.build_halo(v, radius);
-    expect_each_owned_once(b, whole.x.size(), comm);
+    s.d.build_halo(s.v, radius);
+    s.expect_each_owned_once();
     ASSERT_TRUE(std::is_sorted(b.gid.begin(), b.gid.end()));
-    EXPECT_EQ(d.owned_count() + d.ghost_count(), b.gid.size());
-    if (comm.size() > 1) EXPECT_GT(comm.sum(static_cast<std::uint64_t>(d.ghost_count())), 0u);
+    EXPECT_EQ(s.d.owned_count() + s.d.ghost_count(), b.gid.size());
+    if (s.comm.size() > 1) EXPECT_GT(s.comm.sum(static_cast<std::uint64_t>(s.d.ghost_count())), 0u);
 
     // Every particle of the same body within the radius of an owned one is held here.
     for (std::size_t i = 0; i < b.gid.size(); ++i) {
@@ -108,31 +119,22 @@ TEST(Decomposition, HaloHoldsEveryNeighbourAndGhostsFollowTheirOwners) {
             if (whole.body[j] != b.body[i] || dx * dx + dy * dy + dz * dz > radius * radius)
                 continue;
             EXPECT_TRUE(std::binary_search(b.gid.begin(), b.gid.end(), whole.gid[j]))
-                << "rank " << comm.rank() << " lacks neighbour " << j << " of " << b.gid[i];
+                << "rank " << s.comm.rank() << " lacks neighbour " << j << " of " << b.gid[i];
         }
     }
-    // Owners change a field; update_ghosts brings every ghost's copy up to date.
-    for (std::size_t i = 0; i < b.gid.size(); ++i) b.value[i] = b.owned[i] ? 10.0 * b.gid[i] : -7;
-    FieldSet values;
-    values.add(b.value);
-    d.update_ghosts(values);
-    for (std::size_t i = 0; i < b.gid.size(); ++i) EXPECT_EQ(b.value[i], 10.0 * b.gid[i]);
+    s.expect_ghosts_follow_owners();
 }
 
 TEST(Decomposition, MigrationConservesParticlesAndFollowsTheCuts) {
-    const auto comm = Communicator::world();
-    const Blocks whole;
-    Blocks b;
-    auto d = decompose(whole, comm);
-    auto v = b.view();
-    d.keep_owned(v);
-    d.build_halo(v, 1.5);
+    Split s;
+    auto& b = s.b;
+    s.d.build_halo(s.v, 1.5);
     // Squeeze the substrate towards x = 0 (not a rigid shift): its particles change slabs.
     for (std::size_t i = 0; i < b.x.size(); ++i)
         if (b.body[i] == Body::substrate) b.x[i] = 0.25 * b.x[i] * b.x[i];
-    d.redistribute(v, 1.5);
-    expect_each_owned_once(b, whole.x.size(), comm);
-    if (comm.size() > 1) EXPECT_GT(comm.sum(static_cast<std::uint64_t>(d.arrivals())), 0u);
+    s.d.redistribute(s.v, 1.5);
+    s.expect_each_owned_once();
+    if (s.comm.size() > 1) EXPECT_GT(s.comm.sum(static_cast<std::uint64_t>(s.d.arrivals())), 0u);
     // Each owned particle is where the cuts (in its body's frame) put it.
     std::vector<double> sums(4, 0.0);
     for (std::size_t i = 0; i < b.x.size(); ++i)
@@ -140,37 +142,29 @@ TEST(Decomposition, MigrationConservesParticlesAndFollowsTheCuts) {
             sums[static_cast<std::size_t>(b.body[i])] += b.x[i];
             sums[2 + static_cast<std::size_t>(b.body[i])] += 1.0;
         }
-    comm.sum(sums);
-    const SlabCuts cuts = SlabCuts::balanced(whole.x, whole.body, comm.size());
+    s.comm.sum(sums);
+    const SlabCuts cuts = SlabCuts::balanced(s.whole.x, s.whole.body, s.comm.size());
     for (std::size_t i = 0; i < b.x.size(); ++i) {
         if (!b.owned[i]) continue;
         const auto k = static_cast<std::size_t>(b.body[i]);
-        EXPECT_EQ(cuts.owner(b.body[i], b.x[i] - sums[k] / sums[2 + k]), comm.rank());
+        EXPECT_EQ(cuts.owner(b.body[i], b.x[i] - sums[k] / sums[2 + k]), s.comm.rank());
     }
+    s.expect_ghosts_follow_owners();
 }
 
 TEST(Decomposition, RanksWithoutParticlesOfABodyStillTakePart) {
     // One slider plane (8 particles): on 2 or 3 ranks all but one hold none of the slider.
-    const auto comm = Communicator::world();
-    const Blocks whole(1);
-    Blocks b(1);
-    auto d = decompose(whole, comm);
-    auto v = b.view();
-    d.keep_owned(v);
-    d.build_halo(v, 1.5);
-    expect_each_owned_once(b, whole.x.size(), comm);
+    Split s(1);
+    s.d.build_halo(s.v, 1.5);
+    s.expect_each_owned_once();
     double sliders = 0;  // owned here
-    for (std::size_t i = 0; i < b.gid.size(); ++i)
-        if (b.owned[i] && b.body[i] == Body::slider) sliders += 1.0;
-    EXPECT_EQ(comm.sum(sliders), 8.0);  // 1 x 4 x 2
-    EXPECT_EQ(comm.max(sliders), 8.0);  // all on one rank
-    for (std::size_t i = 0; i < b.gid.size(); ++i) b.value[i] = b.owned[i] ? 3.0 * b.gid[i] : 0;
-    FieldSet values;
-    values.add(b.value);
-    d.update_ghosts(values);
-    for (std::size_t i = 0; i < b.gid.size(); ++i) EXPECT_EQ(b.value[i], 3.0 * b.gid[i]);
-    d.redistribute(v, 1.5);
-    expect_each_owned_once(b, whole.x.size(), comm);
+    for (std::size_t i = 0; i < s.b.gid.size(); ++i)
+        if (s.b.owned[i] && s.b.body[i] == Body::slider) sliders += 1.0;
+    EXPECT_EQ(s.comm.sum(sliders), 8.0);  // 1 x 4 x 2
+    EXPECT_EQ(s.comm.max(sliders), 8.0);  // all on one rank
+    s.expect_ghosts_follow_owners();
+    s.d.redistribute(s.v, 1.5);
+    s.expect_each_owned_once();
 }
 
 TEST(DecomposedSimulation, GivesTheSerialStateBitForBit) {
