@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
     model_cmd->add_flag("--json", model.json, "print JSON");
 
     RunOptions run;
-    auto* run_cmd = app.add_subcommand("run", "run a simulation");
+    auto* run_cmd =
+        app.add_subcommand("run", "run a simulation (on N MPI ranks under mpirun -np N)");
     auto* run_config = run_cmd->add_option("CONFIG", run.config, "configuration file (TOML)");
     auto* run_out =
         run_cmd->add_option("--out", run.out, "run directory (must be absent or empty)");
