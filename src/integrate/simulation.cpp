@@ -142,7 +142,10 @@ void Simulation::evaluate_rates(bool force_rebuild) {
 }
 
 void Simulation::rebuild_neighbourhood(double kappa_h) {
-    list_origin_ = {state_.x, state_.y, state_.z, kappa_h};
+    list_origin_.x.assign(state_.x.begin(), state_.x.end());  // in place: no second copy
+    list_origin_.y.assign(state_.y.begin(), state_.y.end());
+    list_origin_.z.assign(state_.z.begin(), state_.z.end());
+    list_origin_.kappa_h_max = kappa_h;
     auto local = local_particles();
     decomposition_.redistribute(local, kappa_h + skin_);
     adopt_local_particles();

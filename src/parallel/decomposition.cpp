@@ -7,13 +7,13 @@
 namespace tribosph::parallel {
 namespace {
 
-/// Keeps the particles for which keep(i) holds.
+/// Keeps the particles for which keep(i) holds (no copy when that is all of them).
 template <class Keep>
 void keep_if(const FieldSet& fields, Keep&& keep) {
     std::vector<std::size_t> kept;
     for (std::size_t i = 0; i < fields.size(); ++i)
         if (keep(i)) kept.push_back(i);
-    fields.select(kept);
+    if (kept.size() != fields.size()) fields.select(kept);
 }
 
 /// Appends the rows (FieldSet rows, width `w`) of `from` to the particles of `fields`;
@@ -135,11 +135,13 @@ void Decomposition::build_halo(LocalParticles& p, double halo_radius) {
     owned_count_ = n;
     ghost_count_ = p.fields.size() - n;
 
-    std::vector<std::size_t> order(p.fields.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return (*p.gid)[a] < (*p.gid)[b]; });
-    p.fields.select(order);
+    if (!std::is_sorted(p.gid->begin(), p.gid->end())) {
+        std::vector<std::size_t> order(p.fields.size());
+        std::iota(order.begin(), order.end(), std::size_t{0});
+        std::sort(order.begin(), order.end(),
+                  [&](std::size_t a, std::size_t b) { return (*p.gid)[a] < (*p.gid)[b]; });
+        p.fields.select(order);
+    }
 
     send_.assign(ranks, {});
     ghost_.assign(ranks, {});
@@ -166,6 +168,12 @@ void Decomposition::update_ghosts(const FieldSet& fields) const {
 void gather_to_root(const Communicator& comm, const FieldSet& local,
                     const std::vector<std::uint32_t>& gid, const std::vector<std::uint8_t>& owned,
                     const FieldSet& global, std::size_t n) {
+    if (comm.size() == 1) {  // straight copy, without the row buffers
+        global.resize(n);
+        for (std::size_t i = 0; i < local.size(); ++i)
+            if (owned[i]) global.assign(gid[i], local, i);
+        return;
+    }
     std::vector<double> rows;
     rows.reserve(local.size() * (local.width() + 1));
     for (std::size_t i = 0; i < local.size(); ++i) {

@@ -39,6 +39,13 @@ class FieldSet {
         check_writable();
         for (std::size_t k = 0; k < fields_.size(); ++k) fields_[k].set(fields_[k].v, i, row[k]);
     }
+    /// Sets particle `to` from particle `i` of `from`, a set of the same arrays' types in the
+    /// same order (no row buffer).
+    void assign(std::size_t to, const FieldSet& from, std::size_t i) const {
+        check_writable();
+        for (std::size_t k = 0; k < fields_.size(); ++k)
+            fields_[k].set(fields_[k].v, to, from.fields_[k].get(from.fields_[k].v, i));
+    }
     void resize(std::size_t n) const {
         check_writable();
         for (const Field& f : fields_) f.resize(f.v, n);
