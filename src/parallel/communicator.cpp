@@ -135,15 +135,6 @@ std::vector<std::vector<double>> Communicator::exchange(
     return from;
 }
 
-std::string Communicator::broadcast(const std::string& text) const {
-    if (!mpi_) return text;
-    int n = as_count(text.size());
-    MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    std::string out = is_root() ? text : std::string(static_cast<std::size_t>(n), '\0');
-    MPI_Bcast(out.data(), n, MPI_CHAR, 0, MPI_COMM_WORLD);
-    return out;
-}
-
 std::string Communicator::broadcast_from(const std::string& text, bool source) const {
     if (!mpi_) return text;
     const int from = max(source ? rank_ : -1);
@@ -171,10 +162,6 @@ MpiSession::MpiSession(int& argc, char**& argv) {
 
 MpiSession::~MpiSession() {
     if (initialised_ && mpi_running()) MPI_Finalize();
-}
-
-bool MpiSession::available() {
-    return true;
 }
 
 #else  // built without MPI: one rank
@@ -211,9 +198,6 @@ std::vector<std::vector<double>> Communicator::exchange(
     const std::vector<std::vector<double>>& to) const {
     return to;
 }
-std::string Communicator::broadcast(const std::string& text) const {
-    return text;
-}
 std::string Communicator::broadcast_from(const std::string& text, bool) const {
     return text;
 }
@@ -228,9 +212,6 @@ MpiSession::MpiSession(int&, char**&) {
             "(TRIBOSPH_ENABLE_MPI=OFF); every rank would run the whole model alone");
 }
 MpiSession::~MpiSession() = default;
-bool MpiSession::available() {
-    return false;
-}
 
 #endif
 

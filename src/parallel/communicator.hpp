@@ -34,8 +34,6 @@ class Communicator {
     std::vector<double> gather_to_root(const std::vector<double>& mine) const;
     /// All-to-all: `to[r]` goes to rank r; returns what each rank sent to this one.
     std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& to) const;
-    /// The root's `text` on every rank.
-    std::string broadcast(const std::string& text) const;
     /// The `text` of the one rank that passes `source` = true, on every rank.
     std::string broadcast_from(const std::string& text, bool source) const;
     void barrier() const;
@@ -62,8 +60,6 @@ class MpiSession {
 
     /// Whether the environment names a launcher's rank (OMPI_COMM_WORLD_SIZE, PMI_SIZE, PMIX_RANK).
     static bool launched();
-    /// Whether this build has MPI support (TRIBOSPH_ENABLE_MPI).
-    static bool available();
 
   private:
     bool initialised_ = false;
