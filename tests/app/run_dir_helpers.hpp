@@ -67,12 +67,13 @@ struct Result {
     std::string err;
 };
 
-/// Runs `tribosph ARGS` (ARGS already shell-quoted); stdout and stderr go to files in `io`.
+/// Runs `tribosph ARGS` (ARGS already shell-quoted), after `launcher` (e.g. an mpirun command
+/// line, shell-quoted) if one is given; stdout and stderr go to files in `io`.
 inline Result run_tribosph(const std::string& args, const fs::path& io,
-                           const std::string& tag = "cmd") {
+                           const std::string& tag = "cmd", const std::string& launcher = "") {
     const fs::path out = io / (tag + ".stdout"), err = io / (tag + ".stderr");
-    const std::string cmd =
-        quote(TRIBOSPH_BINARY) + " " + args + " >" + quote(out) + " 2>" + quote(err);
+    const std::string cmd = (launcher.empty() ? "" : launcher + " ") + quote(TRIBOSPH_BINARY) +
+                            " " + args + " >" + quote(out) + " 2>" + quote(err);
     const int raw = std::system(cmd.c_str());
     Result r;
     r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;

@@ -20,17 +20,11 @@ namespace {
 /// (OpenMPI's plugins keep allocations until exit, see tests/CMakeLists.txt).
 Result run_on_ranks(int ranks, const std::string& args, const fs::path& io,
                     const std::string& tag) {
-    const std::string launcher =
-        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=detect_leaks=0 " +
-        quote(TRIBOSPH_MPIEXEC) + " --oversubscribe -np " + std::to_string(ranks) + " " +
-        quote(TRIBOSPH_BINARY);
-    const fs::path out = io / (tag + ".stdout"), err = io / (tag + ".stderr");
-    const std::string cmd = launcher + " " + args + " >" + quote(out) + " 2>" + quote(err);
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-    r.err = read_text(err);
-    return r;
+    return run_tribosph(args, io, tag,
+                        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+                        "ASAN_OPTIONS=detect_leaks=0 " +
+                            quote(TRIBOSPH_MPIEXEC) + " --oversubscribe -np " +
+                            std::to_string(ranks));
 }
 
 void expect_same_series(const fs::path& reference, const fs::path& other, double tolerance) {
