@@ -35,7 +35,9 @@ add_library(tribosph_core STATIC ${TRIBOSPH_CORE_SOURCES})
 target_include_directories(tribosph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tribosph_core PUBLIC tomlplusplus::tomlplusplus CLI11::CLI11 fmt::fmt
                                            nlohmann_json::nlohmann_json HDF5::HDF5)
-target_compile_options(tribosph_core PRIVATE -Wall -Wextra -Wpedantic)
+# -Wno-psabi: the SIMD lanes of sph/lanes.hpp (8 doubles) are only passed between inlined
+# functions, never across an ABI boundary, so GCC's note on their calling convention is moot.
+target_compile_options(tribosph_core PRIVATE -Wall -Wextra -Wpedantic -Wno-psabi)
 if(TRIBOSPH_WERROR)
   target_compile_options(tribosph_core PRIVATE -Werror)
 endif()

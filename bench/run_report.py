@@ -50,7 +50,7 @@ def step_time(case):
 
 def print_cases(cases):
     print("| case | N | threads | steps | wall per step [ms] | particle-steps/s "
-          "| pair visits/s (full list, N·n̄ per step) | distinct pairs/s (N·n̄/2 per step) "
+          "| pair visits/s (N·n̄ per step, each pair both ways) | distinct pairs/s (N·n̄/2 per step) "
           "| n̄ | list rebuilds | peak RSS [MiB] | bytes per particle |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for c in cases:

@@ -1,5 +1,5 @@
-// One neighbour-list build (neighbors::VerletList::build: cell grid, count pass, fill pass,
-// per-particle sort) on the reference cases' initial state, radius κ h_max + skin.
+// One neighbour-list build (neighbors::VerletList::build: cell grid, clusters, count pass, fill
+// pass with a sort per cluster) on the reference cases' initial state, radius κ h_max + skin.
 #include <benchmark/benchmark.h>
 
 #include "reference_case.hpp"

@@ -8,10 +8,11 @@
 namespace tribosph::bench {
 namespace {
 
-/// Counters: particles/s; visits/s = neighbour-list entries per second, i.e. each pair counted
-/// once per direction (a full list); pairs/s = distinct pairs per second (visits / 2). The list
-/// holds the pairs within κ h_max + skin, so visits exceed N n̄ of the lattice within κ h0
-/// (n̄ = neighbours_in_cutoff) in the interior and fall short of it at the surfaces.
+/// Counters: particles/s; pairs/s = distinct pairs within the cutoff per second, N n̄ / 2 per
+/// evaluation (n̄ = neighbours_in_cutoff of an interior particle, so at the surfaces it counts
+/// more than there are); lane_pairs/s = pairs the cluster loop computes (list entries × 8 lanes,
+/// both directions, beyond the cutoff and padding lanes included); list_per_particle = cluster
+/// list entries per particle; lanes_used = N n̄ / lane pairs.
 void sph_rates(benchmark::State& state, ReferenceCase& rc) {
     for (auto _ : state) {
         sph::update_derived_fields(rc.sph, rc.state, rc.tags, rc.derived);
@@ -20,13 +21,15 @@ void sph_rates(benchmark::State& state, ReferenceCase& rc) {
         benchmark::ClobberMemory();
     }
     const auto n = static_cast<double>(rc.size());
-    const auto visits = static_cast<double>(rc.list.total_entries());
+    const auto n_bar = static_cast<double>(rc.neighbours_in_cutoff);
+    const auto lane_pairs =
+        static_cast<double>(rc.list.total_entries()) * neighbors::Cluster::capacity;
     constexpr auto rate = benchmark::Counter::kIsIterationInvariantRate;
     state.counters["particles/s"] = benchmark::Counter(n, rate);
-    state.counters["visits/s"] = benchmark::Counter(visits, rate);
-    state.counters["pairs/s"] = benchmark::Counter(visits / 2, rate);
-    state.counters["list_per_particle"] = visits / n;
-    state.counters["n_bar_cutoff"] = static_cast<double>(rc.neighbours_in_cutoff);
+    state.counters["pairs/s"] = benchmark::Counter(n * n_bar / 2, rate);
+    state.counters["lane_pairs/s"] = benchmark::Counter(lane_pairs, rate);
+    state.counters["list_per_particle"] = static_cast<double>(rc.list.total_entries()) / n;
+    state.counters["lanes_used"] = n * n_bar / lane_pairs;
 }
 
 [[maybe_unused]] const bool registered = (register_case_benchmark("SphRates", sph_rates), true);

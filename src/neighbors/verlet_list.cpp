@@ -9,6 +9,26 @@
 
 namespace tribosph::neighbors {
 
+void VerletList::group_into_clusters(const particles::ParticleTags& tags) {
+    clusters_.clear();
+    const std::size_t n = tags.owned.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!tags.owned[i]) continue;
+        const auto index = static_cast<std::uint32_t>(i);
+        if (!clusters_.empty()) {
+            Cluster& last = clusters_.back();
+            const std::uint32_t first = last.first;
+            if (last.count < Cluster::capacity && first + last.count == index &&
+                tags.body[first] == tags.body[i] &&
+                tags.gid[first] / Cluster::capacity == tags.gid[i] / Cluster::capacity) {
+                ++last.count;
+                continue;
+            }
+        }
+        clusters_.push_back({index, 1});
+    }
+}
+
 void VerletList::build(const particles::ParticleState& s, const particles::ParticleTags& tags,
                        double kappa_h_max, double skin, bool cross_body,
                        particles::PeriodicY periodic) {
@@ -18,30 +38,48 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
     std::vector<std::uint32_t> all(n);
     std::iota(all.begin(), all.end(), 0u);
     grid_.build(s.x, s.y, s.z, all, radius, periodic);
+    group_into_clusters(tags);
+    const std::size_t clusters = clusters_.size();
 
-    auto visit = [&](std::size_t i, auto&& take) {
-        grid_.for_each_candidate(s.x[i], s.y[i], s.z[i], [&](std::uint32_t j) {
-            if (j == i || (!cross_body && tags.body[j] != tags.body[i])) return;
-            const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
-            const double dy = periodic.separation(s.y[i] - s.y[j]);
-            if (dx * dx + dy * dy + dz * dz < r2_list) take(j);
-        });
+    // The particles within r_list of a member of cluster c, each once (a per-thread stamp
+    // array marks those already taken), in ascending order.
+    auto collect = [&](std::size_t c, std::vector<std::uint32_t>& stamp,
+                       std::vector<std::uint32_t>& out) {
+        out.clear();
+        const Cluster cl = clusters_[c];
+        const auto mark = static_cast<std::uint32_t>(c + 1);
+        for (std::uint32_t i = cl.first; i < cl.first + cl.count; ++i)
+            grid_.for_each_candidate(s.x[i], s.y[i], s.z[i], [&](std::uint32_t j) {
+                if (stamp[j] == mark || (!cross_body && tags.body[j] != tags.body[i])) return;
+                const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
+                const double dy = periodic.separation(s.y[i] - s.y[j]);
+                if (dx * dx + dy * dy + dz * dz >= r2_list) return;
+                stamp[j] = mark;
+                out.push_back(j);
+            });
     };
-    offsets_.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256) if (n >= particles::parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i) {
-        std::size_t count = 0;
-        if (tags.owned[i]) visit(i, [&](std::uint32_t) { ++count; });
-        offsets_[i + 1] = count;
-    }
-    for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-    indices_.resize(offsets_[n]);
-#pragma omp parallel for schedule(dynamic, 256) if (n >= particles::parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i) {
-        std::size_t k = offsets_[i];
-        if (tags.owned[i]) visit(i, [&](std::uint32_t j) { indices_[k++] = j; });
-        std::sort(indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
-                  indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]));
+    offsets_.assign(clusters + 1, 0);
+    indices_.clear();
+    for (int pass = 0; pass < 2; ++pass) {  // count, then fill
+#pragma omp parallel if (n >= particles::parallel_threshold)
+        {
+            std::vector<std::uint32_t> stamp(n, 0), found;
+#pragma omp for schedule(dynamic, 64)
+            for (std::size_t c = 0; c < clusters; ++c) {
+                collect(c, stamp, found);
+                if (pass == 0) {
+                    offsets_[c + 1] = found.size();
+                    continue;
+                }
+                std::sort(found.begin(), found.end());
+                std::copy(found.begin(), found.end(),
+                          indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[c]));
+            }
+        }
+        if (pass == 0) {
+            for (std::size_t c = 0; c < clusters; ++c) offsets_[c + 1] += offsets_[c];
+            indices_.resize(offsets_[clusters]);
+        }
     }
     x_build_ = s.x;
     y_build_ = s.y;

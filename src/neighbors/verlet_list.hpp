@@ -9,18 +9,30 @@
 
 namespace tribosph::neighbors {
 
-/// Full Verlet list (each pair appears in the lists of both particles) in CSR form, built from
-/// a cell grid with radius r_list = κ h_max + skin. Because the particles of one body barely
-/// rearrange, the list is rebuilt only when
+/// Up to `Cluster::capacity` consecutive owned particles of one body (local indices first …
+/// first + count − 1): the i side of the pair loop, computed together in SIMD lanes.
+struct Cluster {
+    static constexpr std::uint32_t capacity = 8;
+    std::uint32_t first = 0;
+    std::uint32_t count = 0;
+};
+
+/// Cluster Verlet list in CSR form, built from a cell grid with radius r_list = κ h_max + skin.
+/// The owned particles are grouped into clusters of up to 8 that share a body and a block of 8
+/// global ids (the lattice is built in Morton order, so such a block is a 2 × 2 × 2 cube); a
+/// cluster's list holds every particle within r_list of any of its members (owned or ghosts,
+/// the members themselves included, each once, in ascending index = ascending global id). The
+/// pair loop computes each member against the whole list; pairs beyond the cutoff give exact
+/// zeros, so particle i's sums are the same bits whatever cluster it is in. Because the
+/// particles of one body barely rearrange, the list is rebuilt only when
 ///   2 d_max + κ (h_max − h_max at build) ≥ skin,
 /// with d_max the largest displacement of a particle since the build relative to the mean
 /// displacement of its body (the sums never cross bodies, so a body's translation is harmless).
 class VerletList {
   public:
-    /// Lists, for every owned particle (tags.owned), the others of the same body (or of any
-    /// body if `cross_body`), owned or ghosts, closer than `kappa_h_max + skin` (minimum image
-    /// in y when `periodic`). Ghosts get empty lists. Neighbour order is fixed (ascending
-    /// index, which is ascending global id).
+    /// Groups the owned particles (tags.owned) into clusters and lists, for each cluster, the
+    /// particles of its body (or of any body if `cross_body`), owned or ghosts, closer than
+    /// `kappa_h_max + skin` to one of its members (minimum image in y when `periodic`).
     void build(const particles::ParticleState& state, const particles::ParticleTags& tags,
                double kappa_h_max, double skin, bool cross_body,
                particles::PeriodicY periodic = {});
@@ -31,12 +43,19 @@ class VerletList {
                        double kappa_h_max,
                        const parallel::Communicator& comm = parallel::Communicator::serial()) const;
 
-    const std::uint32_t* begin(std::size_t i) const { return indices_.data() + offsets_[i]; }
-    const std::uint32_t* end(std::size_t i) const { return indices_.data() + offsets_[i + 1]; }
+    std::size_t cluster_count() const { return clusters_.size(); }
+    const Cluster& cluster(std::size_t c) const { return clusters_[c]; }
+    /// The list of cluster c.
+    const std::uint32_t* begin(std::size_t c) const { return indices_.data() + offsets_[c]; }
+    const std::uint32_t* end(std::size_t c) const { return indices_.data() + offsets_[c + 1]; }
+    /// Entries of all lists; the pair loop computes capacity × this many pairs.
     std::size_t total_entries() const { return indices_.size(); }
     std::size_t builds() const { return builds_; }
 
   private:
+    void group_into_clusters(const particles::ParticleTags& tags);
+
+    std::vector<Cluster> clusters_;
     std::vector<std::size_t> offsets_;
     std::vector<std::uint32_t> indices_;
     std::vector<double> x_build_, y_build_, z_build_;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "sph/lanes.hpp"
+
 namespace tribosph::sph {
 
 /// Monaghan artificial viscosity, paper eq. (5):
@@ -10,11 +12,12 @@ namespace tribosph::sph {
 struct ArtificialViscosity {
     double A, B, eps;
 
-    double operator()(double vr, double r2, double h, double c_i, double c_j, double rho_i,
-                      double rho_j) const {
-        const double mu = h * vr / (r2 + eps * h * h);
-        const double pi = (-A * 0.5 * (c_i + c_j) * mu + B * mu * mu) / (0.5 * (rho_i + rho_j));
-        return vr < 0.0 ? pi : 0.0;
+    /// T = double or Lanes.
+    template <class T>
+    [[gnu::always_inline]] T operator()(T vr, T r2, T h, T c_i, T c_j, T rho_i, T rho_j) const {
+        const T mu = h * vr / (r2 + eps * h * h);
+        const T pi = (-A * 0.5 * (c_i + c_j) * mu + B * mu * mu) / (0.5 * (rho_i + rho_j));
+        return where(vr < 0.0, pi, splat<T>(0.0));
     }
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 
 #include <bit>
-#include <cstdint>
+
+#include "sph/lanes.hpp"
 
 namespace tribosph::sph {
 
@@ -9,16 +10,18 @@ namespace tribosph::sph {
 /// library call, no branch): x = k ln2 + r with |r| ≤ ln2/2 (Cody–Waite split of ln2), e^r by
 /// its Taylor polynomial to degree 13 (truncation < 1e-17), 2^k assembled in the exponent bits.
 /// Relative error below 4e-16 for −700 ≤ x ≤ 0 (tested against std::exp); x < −700 is clamped.
-inline double fast_exp_nonpositive(double x) {
+/// T = double or Lanes (lane by lane).
+template <class T>
+[[gnu::always_inline]] inline T fast_exp_nonpositive(T x) {
     constexpr double log2e = 1.4426950408889634;
     constexpr double ln2_hi = 6.93147180369123816490e-01;
     constexpr double ln2_lo = 1.90821492927058770002e-10;
     constexpr double shifter = 6755399441055744.0;  // 1.5 · 2^52: rounds to an integer
-    x = x < -700.0 ? -700.0 : x;
-    const double shifted = x * log2e + shifter;  // low mantissa bits hold k = round(x / ln2)
-    const double kd = shifted - shifter;
-    const double r = (x - kd * ln2_hi) - kd * ln2_lo;
-    double p = 1.0 / 6227020800.0;  // 1/13!
+    x = where(x < -700.0, splat<T>(-700.0), x);
+    const T shifted = x * log2e + shifter;  // low mantissa bits hold k = round(x / ln2)
+    const T kd = shifted - shifter;
+    const T r = (x - kd * ln2_hi) - kd * ln2_lo;
+    T p = splat<T>(1.0 / 6227020800.0);  // 1/13!
     p = p * r + 1.0 / 479001600.0;
     p = p * r + 1.0 / 39916800.0;
     p = p * r + 1.0 / 3628800.0;
@@ -33,8 +36,7 @@ inline double fast_exp_nonpositive(double x) {
     p = p * r + 1.0;
     p = p * r + 1.0;
     // (bits + 1023) << 52 keeps the low 12 bits: the biased exponent k + 1023 of 2^k
-    const double two_k =
-        std::bit_cast<double>((std::bit_cast<std::uint64_t>(shifted) + 1023) << 52);
+    const T two_k = std::bit_cast<T>((std::bit_cast<bits_of<T>>(shifted) + 1023) << 52);
     return p * two_k;
 }
 

@@ -29,11 +29,13 @@ struct SuperGaussianKernel {
                inv_h;
     }
 
-    /// dW/dr / r, the factor that multiplies r_ij in ∇_i W_ij (finite at r → 0).
-    static double derivative_over_r(double r2, double h) {
-        const double inv_h = 1.0 / h;
-        const double inv_h2 = inv_h * inv_h;
-        const double q2 = r2 * inv_h2;
+    /// dW/dr / r, the factor that multiplies r_ij in ∇_i W_ij (finite at r → 0); T = double
+    /// or Lanes.
+    template <class T>
+    [[gnu::always_inline]] static T derivative_over_r(T r2, T h) {
+        const T inv_h = 1.0 / h;
+        const T inv_h2 = inv_h * inv_h;
+        const T q2 = r2 * inv_h2;
         return -norm * (7.0 - 2.0 * q2) * fast_exp_nonpositive(-q2) * inv_h2 * inv_h2 * inv_h;
     }
 };

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cluster_list_check.hpp"
 #include "neighbors/verlet_list.hpp"
 #include "particles/particle_state.hpp"
 #include "sph/sph_model.hpp"
@@ -66,17 +67,12 @@ TEST(PeriodicY, ListMatchesBruteForceMinimumImage) {
     const double radius = 2.5 * a;  // < L_y / 2
     neighbors::VerletList list;
     list.build(b.state, b.tags, radius - 0.1 * a, 0.1 * a, false, periodic);
-    for (std::size_t i = 0; i < b.state.size(); ++i) {
-        std::vector<std::uint32_t> expected;
-        for (std::size_t j = 0; j < b.state.size(); ++j) {
-            if (j == i) continue;
-            const double dx = b.state.x[i] - b.state.x[j], dz = b.state.z[i] - b.state.z[j];
-            const double dy = periodic.separation(b.state.y[i] - b.state.y[j]);
-            if (dx * dx + dy * dy + dz * dz < radius * radius)
-                expected.push_back(static_cast<std::uint32_t>(j));
-        }
-        const std::vector<std::uint32_t> got(list.begin(i), list.end(i));
-        ASSERT_EQ(got, expected) << "particle " << i;
+    ASSERT_GT(list.cluster_count(), 0u);
+    for (std::size_t c = 0; c < list.cluster_count(); ++c) {
+        const std::vector<std::uint32_t> expected = test::brute_force_cluster_list(
+            b.state, b.tags, list.cluster(c), radius, false, periodic);
+        const std::vector<std::uint32_t> got(list.begin(c), list.end(c));
+        ASSERT_EQ(got, expected) << "cluster " << c;
     }
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -34,7 +35,10 @@ TEST(ReferenceSeries, First200StepsOfTheReferenceCaseAreUnchanged) {
         for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
         EXPECT_LE(worst, 1e-6 * scale)
             << name << ": max deviation " << worst << " of scale " << scale;
-        RecordProperty(std::string(name) + "_max_rel_dev", std::to_string(worst / scale));
+        char dev[32];
+        std::snprintf(dev, sizeof dev, "%.3e", worst / scale);
+        RecordProperty(std::string(name) + "_max_rel_dev", dev);
+        std::printf("[ regression ] %s: max deviation %s of the column's scale\n", name, dev);
     }
     std::filesystem::remove_all(dir);
 }
