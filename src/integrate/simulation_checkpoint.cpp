@@ -28,6 +28,22 @@ SimulationCheckpoint SimulationCheckpoint::capture(const Simulation& sim) {
     return c;
 }
 
+SimulationCheckpointView SimulationCheckpoint::view_in_place(const Simulation& sim) {
+    if (sim.comm().size() != 1)
+        throw std::logic_error("SimulationCheckpoint::view_in_place needs a one-rank simulation");
+    const auto& o = sim.list_origin_;
+    return {sim.steps_done_,
+            sim.dt_,
+            sim.state_,
+            sim.rates_,
+            sim.contacts_,
+            o.x,
+            o.y,
+            o.z,
+            o.kappa_h_max,
+            sim.neighbour_rebuilds()};
+}
+
 void SimulationCheckpoint::restore(Simulation& sim) const {
     const auto n = static_cast<std::size_t>(sim.cg_.n_cg);
     if (state.size() != n || rates.ax.size() != n || list_x.size() != n)

@@ -9,6 +9,21 @@ namespace tribosph::integrate {
 
 class Simulation;
 
+/// The parts of a SimulationCheckpoint (below) by reference: what a checkpoint file is written
+/// from, without copying the particles where they are all in one place already.
+struct SimulationCheckpointView {
+    long steps_done;
+    double dt;
+    const particles::ParticleState& state;
+    const particles::Rates& rates;
+    std::size_t contacts;
+    const std::vector<double>& list_x;
+    const std::vector<double>& list_y;
+    const std::vector<double>& list_z;
+    double list_kappa_h_max;
+    std::size_t neighbour_builds;
+};
+
 /// Everything a Simulation carries from one step to the next, so that a run continued from it
 /// is bit-identical to one that never stopped (README: Checkpoints and restart):
 /// - the evolved state (with the time) and the step count;
@@ -31,8 +46,18 @@ struct SimulationCheckpoint {
     double list_kappa_h_max = 0;                 ///< κ h_max at that build [m]
     std::size_t neighbour_builds = 0;
 
-    /// Copies what `sim` carries over steps.
+    /// Copies what `sim` carries over steps (gathered on the root rank). Collective.
     static SimulationCheckpoint capture(const Simulation& sim);
+
+    /// What capture would copy, in place: on one rank the simulation's arrays are the whole
+    /// model in global-id order already. Throws std::logic_error on more than one rank.
+    static SimulationCheckpointView view_in_place(const Simulation& sim);
+
+    SimulationCheckpointView view() const {
+        return {
+            steps_done,      dt, state, rates, contacts, list_x, list_y, list_z, list_kappa_h_max,
+            neighbour_builds};
+    }
 
     /// Puts the captured state into `sim`, which must be built from the same configuration
     /// (same particles, tags and dt). Throws std::invalid_argument naming what does not match.

@@ -56,7 +56,8 @@ constexpr std::pair<const char*, Observed> kObservedFields[] = {
     {"power_viscosity", &analysis::Observables::power_viscosity}};
 
 /// Calls f.scalar / f.text / f.array for every field of a checkpoint, in one fixed order that
-/// the writer and the reader (and so the checksum) share. `C` is Checkpoint or const Checkpoint.
+/// the writer and the reader (and so the checksum) share. `C` is Checkpoint (read) or const
+/// CheckpointView (written).
 template <class C, class F>
 void visit_fields(C& c, F& f) {
     auto& s = c.simulation;
@@ -180,7 +181,7 @@ class Reader {
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint) {
+void write_checkpoint(const std::filesystem::path& file, const CheckpointView& checkpoint) {
     replace_file_atomically(file, [&](const std::filesystem::path& tmp) {
         Hdf5File h5 = Hdf5File::create(tmp);
         h5.write_attribute<std::string>("/", "format", kFormat);

@@ -19,6 +19,19 @@ struct Checkpoint {
     analysis::EnergyLedger::Saved ledger;
 };
 
+/// A Checkpoint's parts by reference (the ledger's few numbers by value): what write_checkpoint
+/// reads, so that a one-rank run writes straight from its own arrays.
+struct CheckpointView {
+    const std::string& config_toml;
+    integrate::SimulationCheckpointView simulation;
+    const particles::ParticleTags& tags;
+    analysis::EnergyLedger::Saved ledger;
+};
+
+inline CheckpointView view_of(const Checkpoint& c) {
+    return {c.config_toml, c.simulation.view(), c.tags, c.ledger};
+}
+
 /// Writes `checkpoint` to `file` whole or not at all (FILE.tmp, synced, then renamed over
 /// `file`), with a 64-bit FNV-1a checksum of every dataset and attribute stored as the root
 /// attribute `checksum_fnv1a64`. Throws std::runtime_error if it cannot be written.
@@ -30,7 +43,10 @@ struct Checkpoint {
 /// `tags` (mass x0 y0 z0 body layer fixed), `neighbors` (x_build y_build z_build), each a
 /// dataset of n_particles values in SI units, and `ledger` (attributes: the works and the
 /// previous observation's fields).
-void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint);
+void write_checkpoint(const std::filesystem::path& file, const CheckpointView& checkpoint);
+inline void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint) {
+    write_checkpoint(file, view_of(checkpoint));
+}
 
 /// Reads and verifies a checkpoint. Throws io::InputError (exit status 2) naming the file if it
 /// is missing, unreadable, not a tribosph checkpoint, of another format version, inconsistent,
