@@ -1,8 +1,9 @@
 #pragma once
 
 // Helpers of the end-to-end tests that run the `tribosph` executable on run directories
-// (test_restart.cpp, test_signals.cpp): a temporary directory per test, running the executable
-// with captured output, reading files, and listing a directory with the contents of its files.
+// (test_cli.cpp, test_sweep.cpp, test_restart.cpp, test_signals.cpp, test_mpi_run.cpp): a temporary
+// directory per test, running the executable with captured output, reading files, and listing a
+// directory with the contents of its files.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -41,9 +43,10 @@ inline void write_text(const fs::path& p, const std::string& text) {
     std::ofstream(p, std::ios::binary) << text;
 }
 
-/// A fresh directory per test (or suite), removed at the end.
+/// A fresh directory per test (or suite), removed at the end: `work` for configurations and run
+/// directories, `io` (outside `work`, so that `work` can be listed) for captured output.
 struct TempDir {
-    fs::path root;
+    fs::path root, work, io;
     explicit TempDir(const std::string& tag = "") {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         std::string name = "tribosph_" + tag;
@@ -52,7 +55,10 @@ struct TempDir {
                 std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
         std::replace(name.begin(), name.end(), '/', '_');
         root = fs::temp_directory_path() / name;
-        fs::create_directories(root / "io");
+        work = root / "work";
+        io = root / "io";
+        fs::create_directories(work);
+        fs::create_directories(io);
     }
     ~TempDir() {
         std::error_code ec;
@@ -64,7 +70,7 @@ struct TempDir {
 
 struct Result {
     int status = -1;  ///< exit status, or -1 if the process did not exit normally
-    std::string err;
+    std::string out, err;
 };
 
 /// Runs `tribosph ARGS` (ARGS already shell-quoted), after `launcher` (e.g. an mpirun command
@@ -77,8 +83,17 @@ inline Result run_tribosph(const std::string& args, const fs::path& io,
     const int raw = std::system(cmd.c_str());
     Result r;
     r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+    r.out = read_text(out);
     r.err = read_text(err);
     return r;
+}
+
+/// The paths under `dir`, relative to it (files and directories).
+inline std::set<std::string> listing(const fs::path& dir) {
+    std::set<std::string> names;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        names.insert(fs::relative(e.path(), dir).string());
+    return names;
 }
 
 /// Every file under `dir` (relative path) with its contents: equal before and after means

@@ -30,64 +30,14 @@ const fs::path kReference16k = kSource / "configs/paper/reference-16k.toml";
 const fs::path kReference432k = kSource / "configs/paper/reference-432k.toml";
 const fs::path kPaperDt16k = kSource / "configs/paper/paper-dt-16k.toml";
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-    if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
-
+using e2e::Contains;
+using e2e::listing;
 using e2e::quote;
 using e2e::read_text;
+using e2e::Result;
+using e2e::run_tribosph;
+using e2e::TempDir;
 using e2e::write_text;
-
-/// A fresh directory per test, removed at the end. `work` is where configs and --out go;
-/// the captured stdout/stderr live in `io`, outside `work`, so `work` can be listed.
-struct TempDir {
-    fs::path root, work, io;
-    TempDir() {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        std::string name = "tribosph_cli_";
-        if (info) name += std::string(info->test_suite_name()) + "_" + info->name();
-        name += "_" + std::to_string(::getpid()) + "_" +
-                std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
-        std::replace(name.begin(), name.end(), '/', '_');
-        root = fs::temp_directory_path() / name;
-        work = root / "work";
-        io = root / "io";
-        fs::create_directories(work);
-        fs::create_directories(io);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(root, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-};
-
-struct Result {
-    int status = -1;  ///< exit status, or -1 if the process did not exit normally
-    std::string out, err;
-};
-
-/// Runs `tribosph ARGS` (ARGS already shell-quoted) with its output captured under `io`.
-Result run_tribosph(const std::string& args, const fs::path& io, const std::string& tag = "cmd") {
-    const fs::path out = io / (tag + ".stdout"), err = io / (tag + ".stderr");
-    const std::string cmd =
-        quote(TRIBOSPH_BINARY) + " " + args + " >" + quote(out) + " 2>" + quote(err);
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-    r.out = read_text(out);
-    r.err = read_text(err);
-    return r;
-}
-
-std::set<std::string> listing(const fs::path& dir) {
-    std::set<std::string> names;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        names.insert(fs::relative(e.path(), dir).string());
-    return names;
-}
 
 nlohmann::json read_json(const fs::path& p) {
     return nlohmann::json::parse(read_text(p));

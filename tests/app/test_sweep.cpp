@@ -21,6 +21,7 @@
 #include "app/sweep_table.hpp"
 #include "config/config_error.hpp"
 #include "config/config_loader.hpp"
+#include "run_dir_helpers.hpp"
 
 namespace tribosph::app {
 namespace {
@@ -289,62 +290,13 @@ base = "reference-16k.toml"
 // ---------------------------------------------------------------------------------------------
 // End to end
 
-std::string quote(const fs::path& p) {
-    std::string s = "'";
-    for (char c : p.string()) s += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return s + "'";
-}
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-    std::ofstream(p, std::ios::binary) << text;
-}
-
-/// A fresh directory per test, removed at the end; captured output goes to `io`, outside `work`.
-struct TempDir {
-    fs::path root, work, io;
-    TempDir() {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        root = fs::temp_directory_path() /
-               ("tribosph_sweep_" + std::string(info->name()) + "_" + std::to_string(::getpid()) +
-                "_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-        work = root / "work";
-        io = root / "io";
-        fs::create_directories(work);
-        fs::create_directories(io);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(root, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-};
-
-struct Result {
-    int status = -1;  ///< exit status, or -1 if the process did not exit normally
-    std::string err;
-};
-
-Result run_tribosph(const std::string& args, const fs::path& io) {
-    const fs::path err = io / "stderr";
-    const std::string cmd = quote(TRIBOSPH_BINARY) + " " + args + " >/dev/null 2>" + quote(err);
-    const int raw = std::system(cmd.c_str());
-    return {(raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1, read_text(err)};
-}
-
-std::set<std::string> listing(const fs::path& dir) {
-    std::set<std::string> out;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        out.insert(fs::relative(e.path(), dir).string());
-    return out;
-}
+using e2e::listing;
+using e2e::quote;
+using e2e::read_text;
+using e2e::Result;
+using e2e::run_tribosph;
+using e2e::TempDir;
+using e2e::write_text;
 
 /// sweep.csv as rows of column name -> cell (RFC 4180 quoting).
 std::vector<std::map<std::string, std::string>> read_table(const fs::path& file) {
