@@ -1,30 +1,38 @@
 #include "integrate/leapfrog.hpp"
 
+#include <vector>
+
 #include "particles/parallel_threshold.hpp"
+#include "particles/particle_fields.hpp"
 
 namespace tribosph::integrate {
 
-void kick(particles::ParticleState& s, const particles::Rates& r,
-          const particles::ParticleTags& tags, double tau, bool evolve_fixed) {
-    const std::size_t n = s.size();
+void kick_into(const particles::ParticleState& from, const particles::Rates& r,
+               const particles::ParticleTags& tags, double tau, bool evolve_fixed,
+               particles::ParticleState& to) {
+    const std::size_t n = from.size();
+    particles::for_each_kicked_field(to, [n](auto& v) { v.resize(n); });  // no-op when sized
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         const bool fixed = tags.fixed[i] != 0;
-        if (!fixed) {
-            s.vx[i] += tau * r.ax[i];
-            s.vy[i] += tau * r.ay[i];
-            s.vz[i] += tau * r.az[i];
-        }
-        if (fixed && !evolve_fixed) continue;
-        s.rho[i] += tau * r.drho[i];
-        s.u[i] += tau * r.du[i];
-        s.sxx[i] += tau * r.dsxx[i];
-        s.syy[i] += tau * r.dsyy[i];
-        s.szz[i] += tau * r.dszz[i];
-        s.sxy[i] += tau * r.dsxy[i];
-        s.sxz[i] += tau * r.dsxz[i];
-        s.syz[i] += tau * r.dsyz[i];
+        const bool velocity = !fixed, others = !fixed || evolve_fixed;
+        to.vx[i] = velocity ? from.vx[i] + tau * r.ax[i] : from.vx[i];
+        to.vy[i] = velocity ? from.vy[i] + tau * r.ay[i] : from.vy[i];
+        to.vz[i] = velocity ? from.vz[i] + tau * r.az[i] : from.vz[i];
+        to.rho[i] = others ? from.rho[i] + tau * r.drho[i] : from.rho[i];
+        to.u[i] = others ? from.u[i] + tau * r.du[i] : from.u[i];
+        to.sxx[i] = others ? from.sxx[i] + tau * r.dsxx[i] : from.sxx[i];
+        to.syy[i] = others ? from.syy[i] + tau * r.dsyy[i] : from.syy[i];
+        to.szz[i] = others ? from.szz[i] + tau * r.dszz[i] : from.szz[i];
+        to.sxy[i] = others ? from.sxy[i] + tau * r.dsxy[i] : from.sxy[i];
+        to.sxz[i] = others ? from.sxz[i] + tau * r.dsxz[i] : from.sxz[i];
+        to.syz[i] = others ? from.syz[i] + tau * r.dsyz[i] : from.syz[i];
     }
+}
+
+void kick(particles::ParticleState& state, const particles::Rates& rates,
+          const particles::ParticleTags& tags, double tau, bool evolve_fixed) {
+    kick_into(state, rates, tags, tau, evolve_fixed, state);
 }
 
 void drift(particles::ParticleState& s, const particles::ParticleTags& tags, double tau) {
@@ -38,11 +46,22 @@ void drift(particles::ParticleState& s, const particles::ParticleTags& tags, dou
     }
 }
 
-void copy_kicked_fields(const particles::ParticleState& from, particles::ParticleState& to) {
-    to.vx = from.vx, to.vy = from.vy, to.vz = from.vz;
-    to.rho = from.rho, to.u = from.u;
-    to.sxx = from.sxx, to.syy = from.syy, to.szz = from.szz;
-    to.sxy = from.sxy, to.sxz = from.sxz, to.syz = from.syz;
+void swap_kicked_fields(particles::ParticleState& a, particles::ParticleState& b) {
+    a.vx.swap(b.vx), a.vy.swap(b.vy), a.vz.swap(b.vz);
+    a.rho.swap(b.rho), a.u.swap(b.u);
+    a.sxx.swap(b.sxx), a.syy.swap(b.syy), a.szz.swap(b.szz);
+    a.sxy.swap(b.sxy), a.sxz.swap(b.sxz), a.syz.swap(b.syz);
+}
+
+void copy_state(const particles::ParticleState& from, particles::ParticleState& to) {
+    std::vector<const std::vector<double>*> source;
+    std::vector<std::vector<double>*> target;
+    particles::for_each_field(from, [&](const auto& v) { source.push_back(&v); });
+    particles::for_each_field(to, [&](auto& v) { target.push_back(&v); });
+    to.time = from.time;
+    const auto fields = static_cast<long>(source.size());
+#pragma omp parallel for schedule(static) if (from.size() >= particles::parallel_threshold)
+    for (long k = 0; k < fields; ++k) *target[k] = *source[k];  // one array per thread at a time
 }
 
 void project_traceless(particles::ParticleState& s) {

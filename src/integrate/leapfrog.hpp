@@ -9,11 +9,21 @@ namespace tribosph::integrate {
 void kick(particles::ParticleState& state, const particles::Rates& rates,
           const particles::ParticleTags& tags, double tau, bool evolve_fixed);
 
+/// The kick of `from` written into `to` (its v, ρ, u, S; positions untouched), `from` unchanged:
+/// the same numbers as copying and kicking, in one pass. `to`'s kicked fields are sized to
+/// `from`'s.
+void kick_into(const particles::ParticleState& from, const particles::Rates& rates,
+               const particles::ParticleTags& tags, double tau, bool evolve_fixed,
+               particles::ParticleState& to);
+
 /// Drift: x += τ v for free particles (fixed ones keep x).
 void drift(particles::ParticleState& state, const particles::ParticleTags& tags, double tau);
 
-/// Copies the kicked fields (v, ρ, u, S) from `from` into `to`.
-void copy_kicked_fields(const particles::ParticleState& from, particles::ParticleState& to);
+/// Exchanges the kicked fields (v, ρ, u, S) of a and b without copying them.
+void swap_kicked_fields(particles::ParticleState& a, particles::ParticleState& b);
+
+/// to = from (every evolved field and the time), the arrays copied by the threads in parallel.
+void copy_state(const particles::ParticleState& from, particles::ParticleState& to);
 
 /// Removes the trace round-off from S (eq. 7 keeps it traceless analytically).
 void project_traceless(particles::ParticleState& state);

@@ -12,6 +12,7 @@
 #include "integrate/leapfrog.hpp"
 #include "integrate/time_step.hpp"
 #include "model/lattice_builder.hpp"
+#include "particles/parallel_threshold.hpp"
 #include "particles/particle_fields.hpp"
 #include "sph/sph_rates.hpp"
 
@@ -154,16 +155,18 @@ void Simulation::rebuild_neighbourhood(double kappa_h) {
 }
 
 void Simulation::step() {
-    last_good_ = state_;
+    copy_state(state_, last_good_);
     const bool evolve_fixed = config_.model.fixed_layers_evolve_state;
     const double half = 0.5 * dt_;
     kick(state_, rates_, tags_, half, evolve_fixed);
-    copy_kicked_fields(state_, half_);
     drift(state_, tags_, dt_);
-    kick(state_, rates_, tags_, half, evolve_fixed);  // predicted full-step v, ρ, u, S
+    // the predicted full-step v, ρ, u, S go to half_ and are swapped in: the rates are evaluated
+    // at the prediction while half_ keeps the half-step values, which the second kick starts from
+    kick_into(state_, rates_, tags_, half, evolve_fixed, half_);
+    swap_kicked_fields(state_, half_);
     state_.time = last_good_.time + dt_;
     evaluate_rates();
-    copy_kicked_fields(half_, state_);
+    swap_kicked_fields(state_, half_);
     kick(state_, rates_, tags_, half, evolve_fixed);
     project_traceless(state_);
     ++steps_done_;
@@ -208,43 +211,59 @@ std::optional<std::string> Simulation::check_stability() const {
     for (std::size_t b = 0; b < 2; ++b)
         for (std::size_t k = 0; k < 3; ++k) mean[4 * b + k] /= std::max(mean[4 * b + 3], 1.0);
 
-    // The first owned particle at fault here (particles are in ascending global id).
-    std::string problem;
-    std::uint64_t at_fault = std::numeric_limits<std::uint64_t>::max();
-    for (std::size_t i = 0; i < s.size() && problem.empty(); ++i) {
-        if (!tags_.owned[i]) continue;
-        const std::uint32_t id = tags_.gid[i];
+    struct Measures {
+        bool finite;
+        double speed, disp, ratio;
+    };
+    auto measure = [&](std::size_t i) {
         const double fields[] = {s.x[i],   s.y[i],   s.z[i],   s.vx[i],  s.vy[i],
                                  s.vz[i],  s.rho[i], s.u[i],   s.sxx[i], s.syy[i],
                                  s.szz[i], s.sxy[i], s.sxz[i], s.syz[i]};
-        const bool slider = tags_.is_slider(i);
-        const double v_drive = slider ? forces_.velocity : 0.0;
+        const double v_drive = tags_.is_slider(i) ? forces_.velocity : 0.0;
         const double dvx = s.vx[i] - v_drive;
-        const double speed = std::sqrt(dvx * dvx + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]);
         const double* d = mean.data() + 4 * static_cast<std::size_t>(tags_.body[i]);
         const double dx = s.x[i] - tags_.x0[i] - d[0], dy = s.y[i] - tags_.y0[i] - d[1],
                      dz = s.z[i] - tags_.z0[i] - d[2];
-        const double disp = std::sqrt(dx * dx + dy * dy + dz * dz);
-        const double ratio = s.rho[i] / cg_.rho0;
-        if (!std::all_of(std::begin(fields), std::end(fields),
-                         [](double f) { return std::isfinite(f); }))
+        return Measures{std::all_of(std::begin(fields), std::end(fields),
+                                    [](double f) { return std::isfinite(f); }),
+                        std::sqrt(dvx * dvx + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]),
+                        std::sqrt(dx * dx + dy * dy + dz * dz), s.rho[i] / cg_.rho0};
+    };
+    auto at_fault_by = [&](const Measures& m) {
+        return !m.finite || m.speed > run.max_speed_m_s || m.disp > max_disp ||
+               m.ratio > run.max_density_ratio || m.ratio < 1.0 / run.max_density_ratio;
+    };
+    // The first owned particle at fault here (particles are in ascending global id).
+    const std::size_t n = s.size();
+    std::size_t first_here = n;
+#pragma omp parallel for schedule(static) \
+    reduction(min                         \
+              : first_here) if (n >= particles::parallel_threshold)
+    for (std::size_t i = 0; i < n; ++i)
+        if (i < first_here && tags_.owned[i] && at_fault_by(measure(i))) first_here = i;
+    std::string problem;
+    std::uint64_t at_fault = std::numeric_limits<std::uint64_t>::max();
+    if (first_here < n) {
+        const std::uint32_t id = tags_.gid[first_here];
+        const Measures m = measure(first_here);
+        if (!m.finite)
             problem = fmt::format("particle {} has a non-finite field (NaN or Inf)", id);
-        else if (speed > run.max_speed_m_s)
+        else if (m.speed > run.max_speed_m_s)
             problem = fmt::format(
                 "particle {} moves at {:.4g} m/s relative to its drive velocity "
                 "(bound run.max_speed_m_s = {:.4g})",
-                id, speed, run.max_speed_m_s);
-        else if (disp > max_disp)
+                id, m.speed, run.max_speed_m_s);
+        else if (m.disp > max_disp)
             problem = fmt::format(
                 "particle {} has moved {:.4g} a_CG relative to its body (bound "
                 "run.max_displacement_a_cg = {:.4g})",
-                id, disp / cg_.a_cg_m, run.max_displacement_a_cg);
-        else if (ratio > run.max_density_ratio || ratio < 1.0 / run.max_density_ratio)
+                id, m.disp / cg_.a_cg_m, run.max_displacement_a_cg);
+        else
             problem = fmt::format(
                 "particle {} has density {:.4g} rho0 (bound run.max_density_ratio = "
                 "{:.4g})",
-                id, ratio, run.max_density_ratio);
-        if (!problem.empty()) at_fault = id;
+                id, m.ratio, run.max_density_ratio);
+        at_fault = id;
     }
     const std::uint64_t first = comm().min(at_fault);
     if (first == std::numeric_limits<std::uint64_t>::max()) return std::nullopt;

@@ -111,7 +111,10 @@ bool VerletList::needs_rebuild(const particles::ParticleState& s,
         for (std::size_t b = 0; b < 2; ++b)
             for (std::size_t k = 0; k < 3; ++k) shift[4 * b + k] /= std::max(shift[4 * b + 3], 1.0);
     }
-    double d2_max = 0;
+    double d2_max = 0;  // a maximum: the same for any number of threads
+#pragma omp parallel for schedule(static) \
+    reduction(max                         \
+              : d2_max) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         if (!tags.owned[i]) continue;
         const double* d = shift.data() + 4 * static_cast<std::size_t>(tags.body[i]);

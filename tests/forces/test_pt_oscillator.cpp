@@ -114,12 +114,12 @@ double max_relative_error(const Oscillator& o, double dt, long steps) {
         // rates there, second half-kick from the half-step values.
         const double t0 = s.time;
         integrate::kick(s, r, tags, 0.5 * dt, true);
-        integrate::copy_kicked_fields(s, half);
         integrate::drift(s, tags, dt);
-        integrate::kick(s, r, tags, 0.5 * dt, true);
+        integrate::kick_into(s, r, tags, 0.5 * dt, true, half);
+        integrate::swap_kicked_fields(s, half);
         s.time = t0 + dt;
         evaluate();
-        integrate::copy_kicked_fields(half, s);
+        integrate::swap_kicked_fields(s, half);
         integrate::kick(s, r, tags, 0.5 * dt, true);
 
         const double t = static_cast<double>(n) * dt;

@@ -58,12 +58,12 @@ struct Block {
     void step(double dt) {
         particles::ParticleState half;
         integrate::kick(s, r, t, 0.5 * dt, true);
-        integrate::copy_kicked_fields(s, half);
         integrate::drift(s, t, dt);
-        integrate::kick(s, r, t, 0.5 * dt, true);  // predicted full-step fields
+        integrate::kick_into(s, r, t, 0.5 * dt, true, half);  // predicted full-step fields
+        integrate::swap_kicked_fields(s, half);
         s.time += dt;
         evaluate();
-        integrate::copy_kicked_fields(half, s);
+        integrate::swap_kicked_fields(s, half);
         integrate::kick(s, r, t, 0.5 * dt, true);
         integrate::project_traceless(s);
     }
