@@ -34,13 +34,19 @@ int sweep_command(const SweepOptions& options) {
 
     std::filesystem::create_directories(options.out);
     io::write_file_atomically(options.out / "sweep.toml", spec.resolved_toml);
-    const SweepRunOptions pool{options.out, static_cast<std::size_t>(options.jobs), options.quiet};
-    const SweepRun run = run_sweep_cases(spec, configs, pool);
-
-    std::vector<nlohmann::json> summaries;
-    for (const auto& c : spec.cases) summaries.push_back(read_case_summary(options.out / c.name));
     const auto table = options.out / "sweep.csv";
-    io::write_file_atomically(table, sweep_table_csv(spec, summaries));
+    // The table of every case directory as it stands: at the start, after each case, at the end.
+    const auto write_table = [&] {
+        std::vector<nlohmann::json> summaries;
+        for (const auto& c : spec.cases)
+            summaries.push_back(read_case_summary(options.out / c.name));
+        io::write_file_atomically(table, sweep_table_csv(spec, summaries));
+    };
+    write_table();
+    const SweepRunOptions pool{options.out, static_cast<std::size_t>(options.jobs), options.quiet,
+                               [&](std::size_t) { write_table(); }};
+    const SweepRun run = run_sweep_cases(spec, configs, pool);
+    write_table();
 
     const std::size_t failed = count(run, CaseState::failed);
     const std::size_t unstable = count(run, CaseState::unstable);

@@ -57,16 +57,17 @@ class SignalCatcher {
     Action old_int_{}, old_term_{};
 };
 
-/// posix_spawn settings of a case: stdin from /dev/null, stdout and stderr to `log`, its own
+/// posix_spawn settings of a case: stdin from /dev/null, stdout and stderr to `log` (truncated,
+/// or appended to), its own
 /// process group (a terminal's Ctrl-C reaches only the sweep, which passes it on once), default
 /// SIGINT/SIGTERM handling and no blocked signals.
 class SpawnSetup {
   public:
-    explicit SpawnSetup(const std::string& log) {
+    SpawnSetup(const std::string& log, bool append) {
         posix_spawn_file_actions_init(&actions);
         posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-        posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                         0644);
+        posix_spawn_file_actions_addopen(&actions, 1, log.c_str(),
+                                         O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC), 0644);
         posix_spawn_file_actions_adddup2(&actions, 1, 2);
         posix_spawnattr_init(&attr);
         sigset_t none, defaults;
@@ -91,19 +92,22 @@ class SpawnSetup {
     posix_spawnattr_t attr;
 };
 
-/// Starts `tribosph run` for case `c` in `dir` (which exists); returns its process id.
-pid_t spawn_case(const SweepSpec& spec, const SweepCase& c, const fs::path& dir) {
-    std::vector<std::string> args = {"tribosph", "run", spec.base.string(), "--out", dir.string()};
-    for (const auto& o : spec.overrides(c)) {
-        args.emplace_back("--set");
-        args.push_back(o);
+/// Starts `tribosph run` for case `c` in `dir` (which exists), from the start or, if `resume`,
+/// from dir/checkpoint.h5; returns its process id.
+pid_t spawn_case(const SweepSpec& spec, const SweepCase& c, const fs::path& dir, bool resume) {
+    std::vector<std::string> args = {"tribosph", "run"};
+    if (resume) {
+        args.insert(args.end(), {"--restart", dir.string()});
+    } else {
+        args.insert(args.end(), {spec.base.string(), "--out", dir.string()});
+        for (const auto& o : spec.overrides(c)) args.insert(args.end(), {"--set", o});
+        args.emplace_back("--force");  // the directory holds run.log already
     }
-    args.emplace_back("--force");  // the directory holds run.log already
     args.emplace_back("--quiet");
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    const SpawnSetup setup((dir / "run.log").string());
+    const SpawnSetup setup((dir / "run.log").string(), resume);
     pid_t pid = 0;
     const int err =
         posix_spawn(&pid, "/proc/self/exe", &setup.actions, &setup.attr, argv.data(), environ);
@@ -208,14 +212,19 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
     SweepRun run;
     run.cases.resize(n);
     std::vector<std::size_t> pending;
+    std::vector<bool> resume(n, false);
     for (std::size_t k = 0; k < n; ++k) {
         const auto summary = read_case_summary(dir(k));
         const std::string state = summary_state(summary);
         const bool done = state == "completed" || state == "unstable";
-        if (done && read_text(dir(k) / "config.toml") == configs[k])
+        const bool same_config = read_text(dir(k) / "config.toml") == configs[k];
+        if (done && same_config) {
             run.cases[k] = finished_outcome(summary, true);
-        else
-            pending.push_back(k);
+            continue;
+        }
+        std::error_code ec;
+        resume[k] = same_config && fs::is_regular_file(dir(k) / "checkpoint.h5", ec);
+        pending.push_back(k);
     }
     if (!options.quiet)
         fmt::print(stderr, "sweep: {} cases, {} to run ({} finished before), {} at a time\n", n,
@@ -236,6 +245,7 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
             running.erase(it);
             run.cases[k] = exited_outcome(status, dir(k));
             report(k, "done", run.cases[k]);
+            if (options.case_ended) options.case_ended(k);
         }
         if (caught_signal != 0 && run.signal == 0) {
             run.signal = caught_signal;
@@ -247,12 +257,15 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
                 fs::create_directories(dir(k));
                 // A stale summary must not outlive a failed re-run.
                 fs::remove(dir(k) / "summary.json");
-                running[spawn_case(spec, spec.cases[k], dir(k))] = k;
+                running[spawn_case(spec, spec.cases[k], dir(k), resume[k])] = k;
                 if (!options.quiet)
-                    fmt::print(stderr, "case {}/{} started {}\n", k + 1, n, spec.cases[k].name);
+                    fmt::print(stderr, "case {}/{} {} {}\n", k + 1, n,
+                               resume[k] ? "resumed from its checkpoint" : "started",
+                               spec.cases[k].name);
             } catch (const std::exception& e) {
                 run.cases[k] = {CaseState::failed, false, e.what()};
                 report(k, "done", run.cases[k]);
+                if (options.case_ended) options.case_ended(k);
             }
         }
         if (running.empty() && (run.signal != 0 || next == pending.size())) break;

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -27,6 +28,8 @@ struct SweepRunOptions {
     std::filesystem::path out;  ///< the sweep directory; case k runs in out / cases[k].name
     std::size_t jobs = 1;       ///< cases run at once
     bool quiet = false;         ///< no progress lines on stderr
+    /// Called after each case that ran here has ended (with its index), e.g. to rewrite the table.
+    std::function<void(std::size_t)> case_ended;
 };
 
 /// The outcomes of the cases, in case order, and the signal (SIGINT, SIGTERM) that stopped the
@@ -39,8 +42,11 @@ struct SweepRun {
 /// Runs every case of `spec` that has not finished yet: `/proc/self/exe run BASE --out
 /// OUT/<case> --set k=v ... --force --quiet`, its stdout and stderr going to OUT/<case>/run.log.
 /// A case is finished if OUT/<case>/summary.json says "completed" or "unstable" and
-/// OUT/<case>/config.toml equals `configs[k]` (its effective configuration, validate_sweep);
-/// other case directories are run again. Prints "case k/n started|done|skipped ..." lines.
+/// OUT/<case>/config.toml equals `configs[k]` (its effective configuration, validate_sweep).
+/// An unfinished case with that configuration and a checkpoint.h5 (an interrupted run) is
+/// continued from it: `run --restart OUT/<case> --quiet`, appending to run.log; other case
+/// directories are run again from the start. Prints "case k/n started|resumed|done|skipped ..."
+/// lines.
 /// SIGINT or SIGTERM stops the launching of cases, is passed on to the running ones (each in
 /// its own process group) and ends the call once they have exited.
 SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& configs,

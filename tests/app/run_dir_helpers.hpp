@@ -2,15 +2,18 @@
 
 // Helpers of the end-to-end tests that run the `tribosph` executable on run directories
 // (test_cli.cpp, test_sweep.cpp, test_restart.cpp, test_signals.cpp, test_mpi_run.cpp): a temporary
-// directory per test, running the executable with captured output, reading files, and listing a
-// directory with the contents of its files.
+// directory per test, running the executable with captured output or as a child process to
+// signal, reading files, and listing a directory with the contents of its files.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +21,10 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
 
 namespace tribosph::e2e {
 
@@ -109,6 +116,65 @@ inline std::map<std::string, std::string> contents(const fs::path& dir) {
 inline long count_lines(const fs::path& p) {
     const std::string text = read_text(p);
     return static_cast<long>(std::count(text.begin(), text.end(), '\n'));
+}
+
+/// `tribosph ARGS...` as a child process (stdout to /dev/null, stderr to the file `err`), to be
+/// signalled while it runs; killed and reaped at destruction if still running.
+class Child {
+  public:
+    Child(const std::vector<std::string>& args, const fs::path& err) {
+        std::vector<std::string> all = {TRIBOSPH_BINARY};
+        all.insert(all.end(), args.begin(), args.end());
+        std::vector<char*> argv;
+        for (auto& a : all) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                         0644);
+        posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+        spawned_ = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) == 0;
+        posix_spawn_file_actions_destroy(&actions);
+    }
+    ~Child() {
+        if (running()) {
+            ::kill(pid_, SIGKILL);
+            wait();
+        }
+    }
+    Child(const Child&) = delete;
+    Child& operator=(const Child&) = delete;
+
+    bool spawned() const { return spawned_; }
+    bool running() {
+        if (!spawned_ || reaped_) return false;
+        int raw = 0;
+        if (::waitpid(pid_, &raw, WNOHANG) == pid_) reaped_ = true, raw_ = raw;
+        return !reaped_;
+    }
+    void signal(int sig) const { ::kill(pid_, sig); }
+    /// Exit status, or -(signal) if killed by a signal.
+    int wait() {
+        if (!reaped_) ::waitpid(pid_, &raw_, 0), reaped_ = true;
+        return WIFEXITED(raw_) ? WEXITSTATUS(raw_) : -WTERMSIG(raw_);
+    }
+
+  private:
+    pid_t pid_ = -1;
+    bool spawned_ = false, reaped_ = false;
+    int raw_ = 0;
+};
+
+/// Waits until `series` (a timeseries.csv) has `rows` rows below its header; false if the child
+/// ended first or 120 s passed.
+inline bool wait_for_rows(Child& child, const fs::path& series, long rows) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (count_lines(series) >= rows + 1) return true;
+        if (!child.running()) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return false;
 }
 
 inline ::testing::AssertionResult Contains(const std::string& text, const std::string& part) {

@@ -2,21 +2,15 @@
 // flush the outputs and exit with 143/130 and "state": "interrupted"; `--restart` then completes
 // the run bit-identically to an uninterrupted one. A second signal ends the process at once.
 // SIGKILL loses only the steps since the last periodic checkpoint. Each run is a child process.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <csignal>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "io/checkpoint.hpp"
 #include "run_dir_helpers.hpp"
-
-extern char** environ;
 
 namespace tribosph {
 namespace {
@@ -26,60 +20,12 @@ using namespace e2e;
 constexpr long kSteps = 40;
 const std::string kStepsSet = "run.steps=" + std::to_string(kSteps);
 
-/// `tribosph run CONFIG --out DIR --set ... --quiet` as a child process, stderr to a file.
-class Child {
-  public:
-    Child(const fs::path& out, const std::vector<std::string>& sets, const fs::path& err) {
-        std::vector<std::string> args = {TRIBOSPH_BINARY, "run",        kReference16k.string(),
-                                         "--out",         out.string(), "--quiet"};
-        for (const auto& s : sets) args.insert(args.end(), {"--set", s});
-        std::vector<char*> argv;
-        for (auto& a : args) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                         0644);
-        posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-        spawned_ = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) == 0;
-        posix_spawn_file_actions_destroy(&actions);
-    }
-    ~Child() {
-        if (running()) {
-            ::kill(pid_, SIGKILL);
-            wait();
-        }
-    }
-    bool spawned() const { return spawned_; }
-    bool running() {
-        if (!spawned_ || reaped_) return false;
-        int raw = 0;
-        if (::waitpid(pid_, &raw, WNOHANG) == pid_) reaped_ = true, raw_ = raw;
-        return !reaped_;
-    }
-    void signal(int sig) const { ::kill(pid_, sig); }
-    /// Exit status, or -(signal) if killed by a signal.
-    int wait() {
-        if (!reaped_) ::waitpid(pid_, &raw_, 0), reaped_ = true;
-        return WIFEXITED(raw_) ? WEXITSTATUS(raw_) : -WTERMSIG(raw_);
-    }
-
-  private:
-    pid_t pid_ = -1;
-    bool spawned_ = false, reaped_ = false;
-    int raw_ = 0;
-};
-
-/// Waits until the run has written `rows` time-series rows; false if it ended first or 120 s
-/// passed.
-bool wait_for_rows(Child& child, const fs::path& run, long rows) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (std::chrono::steady_clock::now() < deadline) {
-        if (count_lines(run / "timeseries.csv") >= rows + 1) return true;
-        if (!child.running()) return false;
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    return false;
+/// `tribosph run CONFIG --out DIR --set ... --quiet` as a child process, stderr to `err`.
+std::vector<std::string> run_args(const fs::path& out, const std::vector<std::string>& sets) {
+    std::vector<std::string> args = {"run", kReference16k.string(), "--out", out.string(),
+                                     "--quiet"};
+    for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+    return args;
 }
 
 nlohmann::json read_json(const fs::path& p) {
@@ -125,9 +71,10 @@ TempDir* Signals::dir_ = nullptr;
 
 TEST_F(Signals, SigtermSavesStateAndRestartCompletesBitIdentically) {
     const fs::path run = run_dir("term");
-    Child child(run, {kStepsSet}, err_file("term"));
+    Child child(run_args(run, {kStepsSet}), err_file("term"));
     ASSERT_TRUE(child.spawned());
-    ASSERT_TRUE(wait_for_rows(child, run, 6)) << "the run ended before it could be interrupted";
+    ASSERT_TRUE(wait_for_rows(child, run / "timeseries.csv", 6))
+        << "the run ended before it could be interrupted";
     child.signal(SIGTERM);
     ASSERT_EQ(child.wait(), 143) << read_text(err_file("term"));
 
@@ -145,9 +92,9 @@ TEST_F(Signals, SigtermSavesStateAndRestartCompletesBitIdentically) {
 
 TEST_F(Signals, SigintExitsWith130) {
     const fs::path run = run_dir("int");
-    Child child(run, {kStepsSet}, err_file("int"));
+    Child child(run_args(run, {kStepsSet}), err_file("int"));
     ASSERT_TRUE(child.spawned());
-    ASSERT_TRUE(wait_for_rows(child, run, 3));
+    ASSERT_TRUE(wait_for_rows(child, run / "timeseries.csv", 3));
     child.signal(SIGINT);
     ASSERT_EQ(child.wait(), 130) << read_text(err_file("int"));
     EXPECT_EQ(read_json(run / "summary.json")["state"], "interrupted");
@@ -156,9 +103,9 @@ TEST_F(Signals, SigintExitsWith130) {
 
 TEST_F(Signals, SecondSignalExitsAtOnce) {
     const fs::path run = run_dir("twice");
-    Child child(run, {kStepsSet}, err_file("twice"));
+    Child child(run_args(run, {kStepsSet}), err_file("twice"));
     ASSERT_TRUE(child.spawned());
-    ASSERT_TRUE(wait_for_rows(child, run, 3));
+    ASSERT_TRUE(wait_for_rows(child, run / "timeseries.csv", 3));
     child.signal(SIGTERM);  // two different signals, so they cannot merge into one
     child.signal(SIGINT);
     const int status = child.wait();
@@ -169,9 +116,9 @@ TEST_F(Signals, SecondSignalExitsAtOnce) {
 
 TEST_F(Signals, SigkillLosesOnlyTheStepsSinceTheLastCheckpoint) {
     const fs::path run = run_dir("kill");
-    Child child(run, {kStepsSet, "run.checkpoint_every=10"}, err_file("kill"));
+    Child child(run_args(run, {kStepsSet, "run.checkpoint_every=10"}), err_file("kill"));
     ASSERT_TRUE(child.spawned());
-    ASSERT_TRUE(wait_for_rows(child, run, 26));
+    ASSERT_TRUE(wait_for_rows(child, run / "timeseries.csv", 26));
     child.signal(SIGKILL);
     ASSERT_EQ(child.wait(), -SIGKILL);
 

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -290,12 +291,15 @@ base = "reference-16k.toml"
 // ---------------------------------------------------------------------------------------------
 // End to end
 
+using e2e::Child;
+using e2e::expect_same_rows;
 using e2e::listing;
 using e2e::quote;
 using e2e::read_text;
 using e2e::Result;
 using e2e::run_tribosph;
 using e2e::TempDir;
+using e2e::wait_for_rows;
 using e2e::write_text;
 
 /// sweep.csv as rows of column name -> cell (RFC 4180 quoting).
@@ -391,7 +395,8 @@ TEST(SweepCli, RunsTwoCasesResumesAndRerunsAnUnfinishedOne) {
     EXPECT_EQ(fs::last_write_time(case2 / "summary.json"), mtime2);
     EXPECT_EQ(read_text(out / "sweep.csv"), table);
 
-    // A case directory without a finished summary is run again (into its non-empty directory).
+    // A case directory without a finished summary is run again (here: continued from the
+    // checkpoint its run wrote at the end, which recomputes the same summary).
     fs::remove(case2 / "summary.json");
     const Result third = run_tribosph(args + " --quiet", dir.io);
     ASSERT_EQ(third.status, 0) << third.err;
@@ -401,6 +406,52 @@ TEST(SweepCli, RunsTwoCasesResumesAndRerunsAnUnfinishedOne) {
     const auto rerun = read_table(out / "sweep.csv");
     ASSERT_EQ(rerun.size(), 2u);
     EXPECT_EQ(rerun[1].at("mean_F_nor_N"), rows[1].at("mean_F_nor_N"));
+}
+
+TEST(SweepCli, InterruptedCaseResumesFromItsCheckpointAndTheTableStaysCurrent) {
+    TempDir dir;
+    const fs::path sweep = write_sweep(dir, R"(
+[set]
+"run.steps" = 40
+"run.threads" = 1
+"drive.velocity_m_s" = 2500.0
+[grid]
+"load.normal_load_uN" = [0.05, 0.2]
+)");
+    const std::string case2 = "case-002_normal_load_uN=0.2";
+    const fs::path whole = dir.work / "whole", out = dir.work / "out";
+    const Result straight = run_tribosph(
+        "sweep " + quote(sweep) + " --out " + quote(whole) + " --quiet", dir.io, "whole");
+    ASSERT_EQ(straight.status, 0) << straight.err;
+
+    const fs::path err = dir.io / "interrupted.stderr";
+    Child child({"sweep", sweep.string(), "--out", out.string()}, err);
+    ASSERT_TRUE(child.spawned());
+    ASSERT_TRUE(wait_for_rows(child, out / case2 / "timeseries.csv", 6))
+        << "the sweep ended before its second case could be interrupted: " << read_text(err);
+    // While case 2 runs, the table already has case 1.
+    const auto during = read_table(out / "sweep.csv");
+    ASSERT_EQ(during.size(), 2u);
+    EXPECT_EQ(during[0].at("state"), "completed");
+    EXPECT_EQ(during[1].at("state"), "");
+    child.signal(SIGTERM);
+    ASSERT_EQ(child.wait(), 143) << read_text(err);
+    EXPECT_EQ(read_table(out / "sweep.csv")[1].at("state"), "interrupted");
+    ASSERT_TRUE(fs::is_regular_file(out / case2 / "checkpoint.h5"));
+
+    const Result again =
+        run_tribosph("sweep " + quote(sweep) + " --out " + quote(out), dir.io, "again");
+    ASSERT_EQ(again.status, 0) << again.err;
+    EXPECT_TRUE(Contains(again.err, "case 1/2 skipped (completed)"));
+    EXPECT_TRUE(Contains(again.err, "case 2/2 resumed from its checkpoint " + case2));
+    // The continued case is the uninterrupted one, bit for bit; its log keeps both parts.
+    expect_same_rows(read_text(whole / case2 / "timeseries.csv"),
+                     read_text(out / case2 / "timeseries.csv"));
+    EXPECT_TRUE(Contains(read_text(out / case2 / "run.log"), "--restart"));
+    const auto rows = read_table(out / "sweep.csv");
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[1].at("state"), "completed");
+    EXPECT_EQ(rows[1].at("mean_F_nor_N"), read_table(whole / "sweep.csv")[1].at("mean_F_nor_N"));
 }
 
 TEST(SweepCli, UnstableCaseExitsThreeAndIsTabulated) {
