@@ -53,7 +53,7 @@ template <bool MeanKernel, bool PeriodicY>
     const double ly = m.periodic.length, inv_ly = PeriodicY ? 1.0 / ly : 0.0;
     const Lanes zero{};
     const ClusterLanes I = load_cluster(in, cl);
-    Lanes drho{}, du{}, du_visc{}, ax{}, ay{}, az{};
+    Lanes drho{}, twice_du{}, twice_du_visc{}, ax{}, ay{}, az{};
     Lanes g0{}, g1{}, g2{}, g3{}, g4{}, g5{}, g6{}, g7{}, g8{};
     for (std::size_t k = 0; k < count; ++k) {
         const std::uint32_t j = nb[k];
@@ -77,30 +77,34 @@ template <bool MeanKernel, bool PeriodicY>
         const Lanes gx = F * dx, gy = F * dy, gz = F * dz;
         const Lanes dvx = I.vx - in.vx[j], dvy = I.vy - in.vy[j], dvz = I.vz - in.vz[j];
         const double mj = in.mass[j];
-        const Lanes dv_dot_g = dvx * gx + dvy * gy + dvz * gz;
-        // (1) continuity
-        drho += m.continuity_sign * mj * dv_dot_g;
+        // What does not need the kernel is formed from r_ij, so that little waits for the exp:
+        // v_ij·∇W = F (v_ij·r_ij), T·∇W = F (T·r_ij).
+        const Lanes vr = dvx * dx + dvy * dy + dvz * dz;
         // (5) artificial viscosity, entering (2)-(3) like a pressure
-        const Lanes pi_ij =
-            m.viscosity_sign * viscosity(dvx * dx + dvy * dy + dvz * dz, r2, hij, I.c,
-                                         splat<Lanes>(in.c[j]), I.rho, splat<Lanes>(in.rho[j]));
-        // bracket of (2)-(3): σ_i/ρ_i² + σ_j/ρ_j² − Π δ
+        const Lanes pi_ij = m.viscosity_sign * viscosity(vr, r2, hij, I.c, splat<Lanes>(in.c[j]),
+                                                         I.rho, splat<Lanes>(in.rho[j]));
+        // bracket of (2)-(3): σ_i/ρ_i² + σ_j/ρ_j² − Π δ, applied to r_ij
         const Lanes txx = I.txx + in.txx[j] - pi_ij;
         const Lanes tyy = I.tyy + in.tyy[j] - pi_ij;
         const Lanes tzz = I.tzz + in.tzz[j] - pi_ij;
         const Lanes txy = I.txy + in.txy[j];
         const Lanes txz = I.txz + in.txz[j];
         const Lanes tyz = I.tyz + in.tyz[j];
+        const Lanes tx = txx * dx + txy * dy + txz * dz;
+        const Lanes ty = txy * dx + tyy * dy + tyz * dz;
+        const Lanes tz = txz * dx + tyz * dy + tzz * dz;
+        const Lanes t_dot_dv = tx * dvx + ty * dvy + tz * dvz;
+        const Lanes mF = mj * F;
+        // (1) continuity: dρ/dt += m_j v_ij·∇W
+        drho += m.continuity_sign * (mF * vr);
         // (2) momentum: a^α += m_j T^αβ ∇^β W
-        const Lanes fx = mj * (txx * gx + txy * gy + txz * gz);
-        const Lanes fy = mj * (txy * gx + tyy * gy + tyz * gz);
-        const Lanes fz = mj * (txz * gx + tyz * gy + tzz * gz);
-        ax += fx;
-        ay += fy;
-        az += fz;
-        // (3) energy: du += ½ m_j T^αβ (v_j − v_i)^α ∇^β W, and its viscous part
-        du -= 0.5 * (fx * dvx + fy * dvy + fz * dvz);
-        du_visc += 0.5 * mj * pi_ij * dv_dot_g;
+        ax += mF * tx;
+        ay += mF * ty;
+        az += mF * tz;
+        // (3) energy: du += ½ m_j T^αβ (v_j − v_i)^α ∇^β W, and its viscous part ½ m_j Π v_ij·∇W
+        // (the ½ applied after the loop)
+        twice_du -= mF * t_dot_dv;
+        twice_du_visc += mF * (pi_ij * vr);
         // (8)-(9): G^αβ += (m_j/ρ_j)(v_j − v_i)^α ∇^β W
         const double vol = in.vol[j];
         const Lanes wx = -vol * dvx, wy = -vol * dvy, wz = -vol * dvz;
@@ -111,8 +115,8 @@ template <bool MeanKernel, bool PeriodicY>
     for (std::uint32_t l = 0; l < cl.count; ++l) {
         const std::size_t i = cl.first + l;
         r.drho[i] = drho[l];
-        r.du[i] = du[l];
-        r.du_visc[i] = du_visc[l];
+        r.du[i] = 0.5 * twice_du[l];
+        r.du_visc[i] = 0.5 * twice_du_visc[l];
         r.ax[i] = ax[l];
         r.ay[i] = ay[l];
         r.az[i] = az[l];
