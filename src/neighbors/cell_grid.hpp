@@ -21,22 +21,33 @@ class CellGrid {
                const std::vector<double>& z, const std::vector<std::uint32_t>& ids,
                double cell_size, particles::PeriodicY periodic = {});
 
-    /// Calls f(j) for every binned point j in the 27 cells around (px, py, pz), in a fixed order.
+    /// Calls f(cell) for each of the (up to 27, distinct) cells around (px, py, pz), in a fixed
+    /// order.
     template <class F>
-    void for_each_candidate(double px, double py, double pz, F&& f) const {
+    void for_each_stencil_cell(double px, double py, double pz, F&& f) const {
         const std::array<long, 3> c = cell_of(px, py, pz);
         long ys[3];
         const int ny = y_stencil(c[1], ys);
         for (long cz = std::max(c[2] - 1, 0L); cz <= std::min(c[2] + 1, dims_[2] - 1); ++cz)
             for (int iy = 0; iy < ny; ++iy)
-                for (long cx = std::max(c[0] - 1, 0L); cx <= std::min(c[0] + 1, dims_[0] - 1);
-                     ++cx) {
-                    const long cy = ys[iy];
-                    const std::size_t cell =
-                        static_cast<std::size_t>((cz * dims_[1] + cy) * dims_[0] + cx);
-                    for (std::size_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k)
-                        f(sorted_[k]);
-                }
+                for (long cx = std::max(c[0] - 1, 0L); cx <= std::min(c[0] + 1, dims_[0] - 1); ++cx)
+                    f(static_cast<std::size_t>((cz * dims_[1] + ys[iy]) * dims_[0] + cx));
+    }
+
+    /// The points binned in `cell`: [cell_begin(cell), cell_end(cell)).
+    const std::uint32_t* cell_begin(std::size_t cell) const {
+        return sorted_.data() + cell_start_[cell];
+    }
+    const std::uint32_t* cell_end(std::size_t cell) const {
+        return sorted_.data() + cell_start_[cell + 1];
+    }
+
+    /// Calls f(j) for every binned point j in the 27 cells around (px, py, pz), in a fixed order.
+    template <class F>
+    void for_each_candidate(double px, double py, double pz, F&& f) const {
+        for_each_stencil_cell(px, py, pz, [&](std::size_t cell) {
+            for (const std::uint32_t* j = cell_begin(cell); j != cell_end(cell); ++j) f(*j);
+        });
     }
 
   private:

@@ -41,45 +41,83 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
     group_into_clusters(tags);
     const std::size_t clusters = clusters_.size();
 
-    // The particles within r_list of a member of cluster c, each once (a per-thread stamp
-    // array marks those already taken), in ascending order.
-    auto collect = [&](std::size_t c, std::vector<std::uint32_t>& stamp,
+    // The particles within r_list of a member of cluster c, in ascending order: the cells
+    // around its members (each cell once), every particle in them tested against all members
+    // (a fixed-length loop the compiler vectorises; lanes beyond the cluster repeat its first).
+    auto collect = [&](std::size_t c, std::vector<std::size_t>& cells,
                        std::vector<std::uint32_t>& out) {
         out.clear();
+        cells.clear();
         const Cluster cl = clusters_[c];
-        const auto mark = static_cast<std::uint32_t>(c + 1);
-        for (std::uint32_t i = cl.first; i < cl.first + cl.count; ++i)
-            grid_.for_each_candidate(s.x[i], s.y[i], s.z[i], [&](std::uint32_t j) {
-                if (stamp[j] == mark || (!cross_body && tags.body[j] != tags.body[i])) return;
-                const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
-                const double dy = periodic.separation(s.y[i] - s.y[j]);
-                if (dx * dx + dy * dy + dz * dz >= r2_list) return;
-                stamp[j] = mark;
-                out.push_back(j);
-            });
-    };
-    offsets_.assign(clusters + 1, 0);
-    indices_.clear();
-    for (int pass = 0; pass < 2; ++pass) {  // count, then fill
-#pragma omp parallel if (n >= particles::parallel_threshold)
-        {
-            std::vector<std::uint32_t> stamp(n, 0), found;
-#pragma omp for schedule(dynamic, 64)
-            for (std::size_t c = 0; c < clusters; ++c) {
-                collect(c, stamp, found);
-                if (pass == 0) {
-                    offsets_[c + 1] = found.size();
-                    continue;
-                }
-                std::sort(found.begin(), found.end());
-                std::copy(found.begin(), found.end(),
-                          indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[c]));
-            }
+        double mx[Cluster::capacity], my[Cluster::capacity], mz[Cluster::capacity];
+        for (std::uint32_t l = 0; l < Cluster::capacity; ++l) {
+            const std::uint32_t i = cl.first + (l < cl.count ? l : 0);
+            mx[l] = s.x[i], my[l] = s.y[i], mz[l] = s.z[i];
+            if (l < cl.count)
+                grid_.for_each_stencil_cell(s.x[i], s.y[i], s.z[i],
+                                            [&](std::size_t cell) { cells.push_back(cell); });
         }
-        if (pass == 0) {
+        std::sort(cells.begin(), cells.end());
+        cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+        // The members' bounding box grown by r_list: a cheap first test (y as a minimum image
+        // about the box centre, the members being within r_list of each other).
+        double lo[3] = {mx[0], my[0], mz[0]}, hi[3] = {mx[0], my[0], mz[0]};
+        for (std::uint32_t l = 1; l < cl.count; ++l) {
+            const double y = my[0] + periodic.separation(my[l] - my[0]);
+            lo[0] = std::min(lo[0], mx[l]), hi[0] = std::max(hi[0], mx[l]);
+            lo[1] = std::min(lo[1], y), hi[1] = std::max(hi[1], y);
+            lo[2] = std::min(lo[2], mz[l]), hi[2] = std::max(hi[2], mz[l]);
+        }
+        double centre[3], reach[3];
+        for (int k = 0; k < 3; ++k)
+            centre[k] = 0.5 * (lo[k] + hi[k]), reach[k] = 0.5 * (hi[k] - lo[k]) + radius;
+        const auto body = tags.body[cl.first];
+        for (const std::size_t cell : cells)
+            for (const std::uint32_t* p = grid_.cell_begin(cell); p != grid_.cell_end(cell); ++p) {
+                const std::uint32_t j = *p;
+                if (!cross_body && tags.body[j] != body) continue;
+                const double xj = s.x[j], yj = s.y[j], zj = s.z[j];
+                if (std::abs(xj - centre[0]) > reach[0] || std::abs(zj - centre[2]) > reach[2] ||
+                    std::abs(periodic.separation(yj - centre[1])) > reach[1])
+                    continue;
+                bool any = false;
+                for (std::size_t l = 0; l < Cluster::capacity; ++l) {
+                    const double dx = mx[l] - xj, dz = mz[l] - zj;
+                    const double dy = periodic.separation(my[l] - yj);
+                    any |= dx * dx + dy * dy + dz * dz < r2_list;
+                }
+                if (any) out.push_back(j);
+            }
+        std::sort(out.begin(), out.end());
+    };
+    // One pass: each thread lists a contiguous range of clusters into a buffer of its own, then
+    // copies it to its place in the CSR arrays (the ranges follow each other, so do the lists).
+    offsets_.assign(clusters + 1, 0);
+    std::vector<std::vector<std::uint32_t>> buffers;
+#pragma omp parallel if (n >= particles::parallel_threshold)
+    {
+#pragma omp single
+        buffers.resize(particles::team_size());
+        std::vector<std::uint32_t>& buffer = buffers[particles::team_index()];
+        std::vector<std::size_t> cells;
+        std::vector<std::uint32_t> found;
+        std::size_t first = clusters;
+#pragma omp for schedule(static) nowait
+        for (std::size_t c = 0; c < clusters; ++c) {
+            first = std::min(first, c);
+            collect(c, cells, found);
+            offsets_[c + 1] = found.size();
+            buffer.insert(buffer.end(), found.begin(), found.end());
+        }
+#pragma omp barrier
+#pragma omp single
+        {
             for (std::size_t c = 0; c < clusters; ++c) offsets_[c + 1] += offsets_[c];
             indices_.resize(offsets_[clusters]);
         }
+        if (first < clusters)
+            std::copy(buffer.begin(), buffer.end(),
+                      indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[first]));
     }
     x_build_ = s.x;
     y_build_ = s.y;
