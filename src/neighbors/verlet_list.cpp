@@ -41,12 +41,10 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
     group_into_clusters(tags);
     const std::size_t clusters = clusters_.size();
 
-    // The particles within r_list of a member of cluster c, in ascending order: the cells
-    // around its members (each cell once), every particle in them tested against all members
-    // (a fixed-length loop the compiler vectorises; lanes beyond the cluster repeat its first).
-    auto collect = [&](std::size_t c, std::vector<std::size_t>& cells,
-                       std::vector<std::uint32_t>& out) {
-        out.clear();
+    // Calls emit(j) for each particle j within r_list of a member of cluster c, in cell order:
+    // the cells around its members (each cell once), every particle in them tested against all
+    // members (a fixed-length loop; lanes beyond the cluster repeat its first member).
+    auto collect = [&](std::size_t c, std::vector<std::size_t>& cells, auto&& emit) {
         cells.clear();
         const Cluster cl = clusters_[c];
         double mx[Cluster::capacity], my[Cluster::capacity], mz[Cluster::capacity];
@@ -86,38 +84,35 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
                     const double dy = periodic.separation(my[l] - yj);
                     any |= dx * dx + dy * dy + dz * dz < r2_list;
                 }
-                if (any) out.push_back(j);
+                if (any) emit(j);
             }
-        std::sort(out.begin(), out.end());
     };
-    // One pass: each thread lists a contiguous range of clusters into a buffer of its own, then
-    // copies it to its place in the CSR arrays (the ranges follow each other, so do the lists).
+    // Two passes, so that the lists are written in place (no second copy of them at the peak):
+    // count, then fill and sort each cluster's range.
     offsets_.assign(clusters + 1, 0);
-    std::vector<std::vector<std::uint32_t>> buffers;
+    indices_.clear();
+    for (int pass = 0; pass < 2; ++pass) {
 #pragma omp parallel if (n >= particles::parallel_threshold)
-    {
-#pragma omp single
-        buffers.resize(particles::team_size());
-        std::vector<std::uint32_t>& buffer = buffers[particles::team_index()];
-        std::vector<std::size_t> cells;
-        std::vector<std::uint32_t> found;
-        std::size_t first = clusters;
-#pragma omp for schedule(static) nowait
-        for (std::size_t c = 0; c < clusters; ++c) {
-            first = std::min(first, c);
-            collect(c, cells, found);
-            offsets_[c + 1] = found.size();
-            buffer.insert(buffer.end(), found.begin(), found.end());
-        }
-#pragma omp barrier
-#pragma omp single
         {
+            std::vector<std::size_t> cells;
+#pragma omp for schedule(dynamic, 64)
+            for (std::size_t c = 0; c < clusters; ++c) {
+                if (pass == 0) {
+                    std::size_t count = 0;
+                    collect(c, cells, [&](std::uint32_t) { ++count; });
+                    offsets_[c + 1] = count;
+                    continue;
+                }
+                std::uint32_t* const first = indices_.data() + offsets_[c];
+                std::uint32_t* out = first;
+                collect(c, cells, [&](std::uint32_t j) { *out++ = j; });
+                std::sort(first, out);
+            }
+        }
+        if (pass == 0) {
             for (std::size_t c = 0; c < clusters; ++c) offsets_[c + 1] += offsets_[c];
             indices_.resize(offsets_[clusters]);
         }
-        if (first < clusters)
-            std::copy(buffer.begin(), buffer.end(),
-                      indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[first]));
     }
     x_build_ = s.x;
     y_build_ = s.y;
