@@ -341,18 +341,17 @@ fs::path write_sweep(const TempDir& dir, const std::string& body) {
     return dir.work / "sweep.toml";
 }
 
+/// Two loads, `steps` steps at a fast drive: 10 steps slide 1 um, past the one a_CG (0.855 um)
+/// where the analysis window starts, so that the means are defined.
+fs::path write_two_load_sweep(const TempDir& dir, int steps) {
+    return write_sweep(dir, "[set]\n\"run.steps\" = " + std::to_string(steps) +
+                                "\n\"run.threads\" = 1\n\"drive.velocity_m_s\" = 2500.0\n"
+                                "[grid]\n\"load.normal_load_uN\" = [0.05, 0.2]\n");
+}
+
 TEST(SweepCli, RunsTwoCasesResumesAndRerunsAnUnfinishedOne) {
     TempDir dir;
-    // 10 steps at a fast drive slide 1 um, past the one a_CG (0.855 um) where the analysis
-    // window starts, so that the means are defined.
-    const fs::path sweep = write_sweep(dir, R"(
-[set]
-"run.steps" = 10
-"run.threads" = 1
-"drive.velocity_m_s" = 2500.0
-[grid]
-"load.normal_load_uN" = [0.05, 0.2]
-)");
+    const fs::path sweep = write_two_load_sweep(dir, 10);
     const fs::path out = dir.work / "out";
     const std::string args = "sweep " + quote(sweep) + " --out " + quote(out) + " --jobs 2";
     const Result first = run_tribosph(args, dir.io);
@@ -410,14 +409,7 @@ TEST(SweepCli, RunsTwoCasesResumesAndRerunsAnUnfinishedOne) {
 
 TEST(SweepCli, InterruptedCaseResumesFromItsCheckpointAndTheTableStaysCurrent) {
     TempDir dir;
-    const fs::path sweep = write_sweep(dir, R"(
-[set]
-"run.steps" = 40
-"run.threads" = 1
-"drive.velocity_m_s" = 2500.0
-[grid]
-"load.normal_load_uN" = [0.05, 0.2]
-)");
+    const fs::path sweep = write_two_load_sweep(dir, 40);
     const std::string case2 = "case-002_normal_load_uN=0.2";
     const fs::path whole = dir.work / "whole", out = dir.work / "out";
     const Result straight = run_tribosph(
