@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "app/commands.hpp"
+#include "app/sweep_progress.hpp"
 
 extern char** environ;
 
@@ -203,10 +204,12 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
                          const SweepRunOptions& options) {
     const std::size_t n = spec.cases.size();
     const auto dir = [&](std::size_t k) { return options.out / spec.cases[k].name; };
+    SweepProgress progress(n, !options.quiet);
     const auto report = [&](std::size_t k, const char* what, const CaseOutcome& o) {
-        if (!options.quiet)
-            fmt::print(stderr, "case {}/{} {} ({}) {}: {}\n", k + 1, n, what, to_string(o.state),
-                       spec.cases[k].name, o.detail);
+        if (options.quiet) return;
+        progress.clear();
+        fmt::print(stderr, "case {}/{} {} ({}) {}: {}\n", k + 1, n, what, to_string(o.state),
+                   spec.cases[k].name, o.detail);
     };
 
     SweepRun run;
@@ -243,6 +246,7 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
             if (it == running.end()) continue;
             const std::size_t k = it->second;
             running.erase(it);
+            progress.ended(k);
             run.cases[k] = exited_outcome(status, dir(k));
             report(k, "done", run.cases[k]);
             if (options.case_ended) options.case_ended(k);
@@ -258,10 +262,13 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
                 // A stale summary must not outlive a failed re-run.
                 fs::remove(dir(k) / "summary.json");
                 running[spawn_case(spec, spec.cases[k], dir(k), resume[k])] = k;
-                if (!options.quiet)
+                progress.started(k, configs[k], dir(k) / "timeseries.csv");
+                if (!options.quiet) {
+                    progress.clear();
                     fmt::print(stderr, "case {}/{} {} {}\n", k + 1, n,
                                resume[k] ? "resumed from its checkpoint" : "started",
                                spec.cases[k].name);
+                }
             } catch (const std::exception& e) {
                 run.cases[k] = {CaseState::failed, false, e.what()};
                 report(k, "done", run.cases[k]);
@@ -269,8 +276,10 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
             }
         }
         if (running.empty() && (run.signal != 0 || next == pending.size())) break;
+        progress.update();
         std::this_thread::sleep_for(poll_interval);
     }
+    progress.clear();
     return run;
 }
 
