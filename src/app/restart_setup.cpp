@@ -97,9 +97,9 @@ RunSetup prepare_restart(const RunOptions& options, const parallel::Communicator
     }
     s.ledger.restore(c.ledger);
 
-    const auto cg = model::build_cg_model(s.config.material, s.config.model, s.config.sph);
-    s.time_step = integrate::choose_time_step(s.config, cg);
-    s.steps = integrate::total_steps(s.config, s.time_step.dt);
+    const integrate::RunLength length = integrate::run_length(s.config);
+    s.time_step = length.time_step;
+    s.steps = length.steps;
     const long step = c.simulation.steps_done;
     if (step > s.steps)
         throw io::InputError(fmt::format(

@@ -3,7 +3,6 @@
 #include "config/config_error.hpp"
 #include "config/config_loader.hpp"
 #include "io/file_output.hpp"
-#include "model/cg_model.hpp"
 
 namespace tribosph::app {
 
@@ -14,9 +13,9 @@ RunSetup prepare_new_run(const RunOptions& options, const parallel::Communicator
     s.config = config::load_config(options.config, options.overrides);
     s.dir = options.out;
     io::check_output_directory(s.dir, options.force);
-    const auto cg = model::build_cg_model(s.config.material, s.config.model, s.config.sph);
-    s.time_step = integrate::choose_time_step(s.config, cg);
-    s.steps = integrate::total_steps(s.config, s.time_step.dt);
+    const integrate::RunLength length = integrate::run_length(s.config);
+    s.time_step = length.time_step;
+    s.steps = length.steps;
     if (s.steps <= 0)
         throw config::ConfigError("run.steps = 0 and drive.velocity_m_s = 0: set run.steps > 0");
     s.sim = std::make_unique<integrate::Simulation>(s.config, comm);

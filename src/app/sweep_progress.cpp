@@ -9,7 +9,6 @@
 
 #include "config/config_loader.hpp"
 #include "integrate/time_step.hpp"
-#include "model/cg_model.hpp"
 
 namespace tribosph::app {
 namespace {
@@ -19,9 +18,8 @@ namespace fs = std::filesystem;
 /// Steps of the run configured by `config_toml` (0 if it does not load).
 long steps_of(const std::string& config_toml) {
     try {
-        const config::Config c = config::parse_config(config_toml, "case configuration", {});
-        const auto cg = model::build_cg_model(c.material, c.model, c.sph);
-        return integrate::total_steps(c, integrate::choose_time_step(c, cg).dt);
+        return integrate::run_length(config::parse_config(config_toml, "case configuration", {}))
+            .steps;
     } catch (const std::exception&) {
         return 0;
     }

@@ -29,4 +29,10 @@ long total_steps(const config::Config& config, double dt) {
     return static_cast<long>(std::ceil(travel / (v * dt) - 1e-9));
 }
 
+RunLength run_length(const config::Config& config) {
+    const auto cg = model::build_cg_model(config.material, config.model, config.sph);
+    const TimeStep ts = choose_time_step(config, cg);
+    return {ts, total_steps(config, ts.dt)};
+}
+
 }  // namespace tribosph::integrate

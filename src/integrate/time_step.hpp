@@ -22,4 +22,12 @@ TimeStep choose_time_step(const config::Config& config, const model::CgModel& cg
 /// Steps needed for the run: run.steps if > 0, else ceil(sliding / (V dt)).
 long total_steps(const config::Config& config, double dt);
 
+/// The time step and the step count of the run that `config` describes (its CG model built
+/// for it).
+struct RunLength {
+    TimeStep time_step;
+    long steps;
+};
+RunLength run_length(const config::Config& config);
+
 }  // namespace tribosph::integrate
