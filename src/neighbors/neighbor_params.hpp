@@ -6,7 +6,7 @@ namespace tribosph::neighbors {
 
 /// [neighbors]: Verlet list with a skin.
 struct NeighborParams {
-    double skin_h = 0.1;  ///< skin in units of the initial smoothing length
+    double skin_h = 0.05;  ///< skin in units of the initial smoothing length
 
     template <class Visitor>
     void visit(Visitor& v) {
