@@ -24,15 +24,22 @@ import numpy as np
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--h0-over-a", type=float, default=0.344187 / 0.285)
-    parser.add_argument("--kappa", type=float, default=3.0)
-    parser.add_argument("--skin-h", type=float, default=0.05)
-    parser.add_argument("--cluster", default="2x2x2", help="cluster shape in lattice sites")
+    parser.add_argument("--h0-over-a", type=float, default=0.344187 / 0.285,
+                        help="h0 / a_CG (tribosph model: 0.344187 um / 0.285 um at N_l = 1000)")
+    parser.add_argument("--kappa", type=float, default=3.0, help="cutoff in units of h0")
+    parser.add_argument("--skin-h", type=float, default=0.05, help="Verlet skin in units of h0")
+    parser.add_argument("--cluster", default="2x2x2",
+                        help="cluster shape in lattice sites, 8 or 4 of them (default 2x2x2)")
     args = parser.parse_args()
+    try:
+        shape = [int(n) for n in args.cluster.split("x")]
+    except ValueError:
+        shape = []
+    if len(shape) != 3 or min(shape) < 1 or np.prod(shape) not in (4, 8):
+        parser.error(f"--cluster {args.cluster!r}: expected AxBxC with A*B*C = 8 or 4")
     r_cut = args.kappa * args.h0_over_a
     r_list = (args.kappa + args.skin_h) * args.h0_over_a
 
-    shape = [int(n) for n in args.cluster.split("x")]
     members = np.array(list(itertools.product(*(range(n) for n in shape))), float)
     reach = int(np.ceil(r_list)) + 2
     span = range(-reach, reach + 2)
@@ -48,11 +55,15 @@ def main():
         j_clusters += bool((dd < r_list).any())
 
     print(f"cutoff {r_cut:.4f} a_CG, list radius {r_list:.4f} a_CG, n̄ = {n_bar:.0f}")
-    lane_pairs = entries  # per particle: entries × size / 8 vectors of 8 lanes, over size
+    # A vector of 8 lanes takes a cluster of 8 against one listed particle or a cluster of 4
+    # against two: either way size × entries lane-pairs per cluster, `entries` per particle.
+    lane_pairs = entries
     print(f"i-cluster lists: {entries} entries per cluster, lane use {n_bar / lane_pairs:.3f} "
           f"(each pair from both sides: {2 * lane_pairs / n_bar:.2f} lane-pairs per distinct pair)")
+    # Newton 3: each unordered cluster pair once, size² lane-pairs, for size·n̄/2 distinct pairs
+    # per cluster: (size² · J/2) / (size · n̄/2).
     size = len(members)
-    per_distinct = size * size * j_clusters / (size * n_bar)
+    per_distinct = size * j_clusters / n_bar
     print(f"cluster pairs, Newton 3: {j_clusters} J clusters per cluster, lane use "
           f"{1 / per_distinct:.3f} ({per_distinct:.2f} lane-pairs per distinct pair)")
 
