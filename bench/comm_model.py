@@ -3,7 +3,7 @@
 
 Reads the lattice of `tribosph model CONFIG --json --set model.n_l=N` and models, per rank and
 step: the ghost copies (GHOST_PLANES lattice planes on each side of a slab and body, the 3 planes
-of the list radius 3.1 h0 = 3.74 a_CG; measured: 4 800 ghosts for 16k on 3 ranks) times the 14
+of the list radius 3.05 h0 = 3.68 a_CG; measured: 4 800 ghosts for 16k on 3 ranks) times the 14
 evolved fields, plus the allgather of both interface layers (6 numbers per particle). Time
 per step = compute (the measured one-rank step time scaled to the rank's share) + the volume
 through the node's network link. It is a projection from stated assumptions, not a measurement.
