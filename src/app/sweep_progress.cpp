@@ -45,10 +45,10 @@ long last_series_step(const fs::path& series) {
     // the last complete line: up to the last '\n', from the '\n' before it
     const std::size_t end = text.rfind('\n');
     if (end == std::string::npos || end == 0) return -1;
-    const std::size_t begin = text.rfind('\n', end - 1);
-    if (begin == std::string::npos && tail < size) return -1;  // a line longer than the tail
-    const std::string line = text.substr(begin == std::string::npos ? 0 : begin + 1,
-                                         end - (begin == std::string::npos ? 0 : begin + 1));
+    const std::size_t before = text.rfind('\n', end - 1);
+    if (before == std::string::npos && tail < size) return -1;  // a line longer than the tail
+    const std::size_t begin = before == std::string::npos ? 0 : before + 1;
+    const std::string line = text.substr(begin, end - begin);
     const std::string first = line.substr(0, line.find(','));
     char* stop = nullptr;
     const long step = std::strtol(first.c_str(), &stop, 10);
