@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Prints the numbers quoted in REPRODUCTION.md, as Markdown tables, from the sweeps of
-`make reproduce`.
+`make reproduce`: one table per sweep, then the 432 000-particle cases of fig4 and fig5 against
+the 16 000-particle ones.
 
 Usage: /usr/bin/python3 scripts/summarize_reproduction.py [RESULTS_DIR]   (default results/reproduce)
        /usr/bin/python3 scripts/summarize_reproduction.py --terms CASE_DIR
@@ -27,6 +28,7 @@ COLUMNS = [
     ("bottom_vx_min_m_s", "vx min", "{:.5f}"),
     ("bottom_vx_max_m_s", "vx max", "{:.5f}"),
     ("energy_balance_error", "energy err", "{:.1e}"),
+    ("wall_s", "wall (s)", "{:.0f}"),
 ]
 
 
@@ -63,6 +65,65 @@ def force_terms(case_dir):
     return 0
 
 
+def read_sweep(path):
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        fields = reader.fieldnames or []
+    return rows, [f for f in fields[2:] if "." in f]  # configuration keys are dotted
+
+
+def compare_systems(results, name):
+    """The 432 000-particle cases of sweep NAME-432k against the same cases of NAME-16k; for a
+    load sweep, also what the load changes from its smallest to its largest value."""
+    small_path = os.path.join(results, name + "-16k", "sweep.csv")
+    large_path = os.path.join(results, name + "-432k", "sweep.csv")
+    if not (os.path.isfile(small_path) and os.path.isfile(large_path)):
+        return
+    small, swept = read_sweep(small_path)
+    large, _ = read_sweep(large_path)
+    done = lambda r: r.get("state") == "completed"
+    by_key = {tuple(r[k] for k in swept): r for r in small if done(r)}
+    pairs = [(by_key[tuple(r[k] for k in swept)], r) for r in large
+             if done(r) and tuple(r[k] for k in swept) in by_key]
+    if not pairs:
+        return
+    f = lambda r, k: float(r[k])
+    print(f"\n### {name}: 432k against 16k ({len(pairs)} cases completed in both)\n")
+    head = [k.split(".")[-1] for k in swept]
+    print("| " + " | ".join(head + ["mean abs CoF 16k", "mean abs CoF 432k", "432k/16k - 1",
+                                    "<F_nor> 432k/16k"]) + " |")
+    print("|" + "---|" * (len(head) + 4))
+    for s, l in pairs:
+        print("| " + " | ".join([l[k] for k in swept] + [
+            f"{f(s, 'mean_abs_cof'):.5f}", f"{f(l, 'mean_abs_cof'):.5f}",
+            f"{f(l, 'mean_abs_cof') / f(s, 'mean_abs_cof') - 1:+.3%}",
+            f"{f(l, 'mean_F_nor_N') / f(s, 'mean_F_nor_N'):.4f}"]) + " |")
+    load = "load.normal_load_uN"
+    if load not in swept:
+        return
+    others = [k for k in swept if k != load]
+    groups = {}
+    for s, l in pairs:
+        groups.setdefault(tuple(l[k] for k in others), []).append((f(l, load), s, l))
+    print("\nFrom the smallest to the largest load of each group:\n")
+    print("| " + " | ".join([k.split(".")[-1] for k in others] + [
+        "loads (uN)", "d<F_nor> 16k (N)", "d<F_nor> 432k (N)", "432k/16k shift",
+        "d<F_nor>/<F_nor> 16k", "d<F_nor>/<F_nor> 432k", "d mean abs CoF 16k",
+        "d mean abs CoF 432k"]) + " |")
+    print("|" + "---|" * (len(others) + 8))
+    for key, cases in groups.items():
+        cases.sort(key=lambda c: c[0])
+        (lo, s0, l0), (hi, s1, l1) = cases[0], cases[-1]
+        ds = f(s1, "mean_F_nor_N") - f(s0, "mean_F_nor_N")
+        dl = f(l1, "mean_F_nor_N") - f(l0, "mean_F_nor_N")
+        print("| " + " | ".join(list(key) + [
+            f"{lo:g} -> {hi:g}", f"{ds:.3e}", f"{dl:.3e}", f"{dl / ds:.3f}",
+            f"{ds / f(s0, 'mean_F_nor_N'):+.3%}", f"{dl / f(l0, 'mean_F_nor_N'):+.3%}",
+            f"{f(s1, 'mean_abs_cof') / f(s0, 'mean_abs_cof') - 1:+.3%}",
+            f"{f(l1, 'mean_abs_cof') / f(l0, 'mean_abs_cof') - 1:+.3%}"]) + " |")
+
+
 def main():
     if len(sys.argv) == 3 and sys.argv[1] == "--terms":
         return force_terms(sys.argv[2])
@@ -74,11 +135,7 @@ def main():
         path = os.path.join(results, name, "sweep.csv")
         if not os.path.isfile(path):
             continue
-        with open(path, newline="") as f:
-            reader = csv.DictReader(f)
-            rows = list(reader)
-            fields = reader.fieldnames or []
-        swept = [f for f in fields[2:] if "." in f]  # configuration keys are dotted
+        rows, swept = read_sweep(path)
         print(f"\n### {name}  (`{path}`)\n")
         head = [k.split(".")[-1] for k in swept] + [c[1] for c in COLUMNS]
         print("| " + " | ".join(head) + " |")
@@ -86,6 +143,8 @@ def main():
         for r in rows:
             print("| " + " | ".join([r.get(k, "") for k in swept] +
                                     [cell(r, k, f) for k, _, f in COLUMNS]) + " |")
+    for name in ("fig4", "fig5"):
+        compare_systems(results, name)
     return 0
 
 
