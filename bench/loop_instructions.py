@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""Instruction count of the pair loop as compiled (BENCHMARKS.md, roofline note).
+
+Disassembles one clone of the cluster pair loop in the tribosph binary (objdump), takes its
+innermost loop with the most vector floating-point instructions (the body between a backward
+branch and its target) and counts its instructions by kind.
+
+  bench/loop_instructions.py                      # build/tribosph, AVX-512 clone, no options
+  bench/loop_instructions.py --clone avx2 --function 'cluster_rates_of<true, false>'
+"""
+import argparse
+import collections
+import re
+import subprocess
+import sys
+
+FMA = re.compile(r"^vf(n?)m(add|sub)\d{3}[ps]d$")
+
+
+def symbol_range(binary, function, clone):
+    """Start and end address of the symbol `function ... [clone .clone]`."""
+    out = subprocess.run(["nm", "-C", "-S", binary], capture_output=True, text=True,
+                         check=True).stdout
+    for line in out.splitlines():
+        parts = line.split(maxsplit=3)
+        if len(parts) == 4 and function in parts[3] and parts[3].endswith(f"[clone .{clone}]"):
+            start, size = int(parts[0], 16), int(parts[1], 16)
+            return start, start + size
+    sys.exit(f"loop_instructions: no symbol with {function!r} [clone .{clone}] in {binary}")
+
+
+def disassemble(binary, start, end):
+    """[(address, mnemonic, operands)] of the range."""
+    out = subprocess.run(["objdump", "-d", "--no-show-raw-insn", f"--start-address={start}",
+                          f"--stop-address={end}", binary], capture_output=True, text=True,
+                         check=True).stdout
+    code = []
+    for line in out.splitlines():
+        m = re.match(r"^\s*([0-9a-f]+):\s+(\S+)\s*(.*)$", line)
+        if m:
+            code.append((int(m.group(1), 16), m.group(2), m.group(3)))
+    return code
+
+
+def kind(mnemonic, operands):
+    if not mnemonic.startswith("v"):
+        return "scalar (integer, address, loop)"
+    if mnemonic.startswith(("vmov", "vbroadcast")):
+        if "(%rsp)" in operands:
+            return "vector load/store on the stack" if "zmm" in operands or "ymm" in operands \
+                else "scalar move"
+        if mnemonic.startswith("vbroadcast"):
+            return "broadcast"
+        return "vector move"
+    if mnemonic.endswith(("sd", "ss")):  # one element, not the lanes
+        return "FP: other (logic, integer, scalar)"
+    if FMA.match(mnemonic):
+        return "FP: FMA"
+    for prefix, name in (("vmul", "FP: multiply"), ("vadd", "FP: add/subtract"),
+                         ("vsub", "FP: add/subtract"), ("vdiv", "FP: divide"),
+                         ("vcmp", "FP: compare")):
+        if mnemonic.startswith(prefix):
+            return name
+    return "FP: other (logic, integer, scalar)"
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--bin", default="build/tribosph")
+    p.add_argument("--function", default="cluster_rates_of<false, false>")
+    p.add_argument("--clone", default="avx512f", help="default, avx2 or avx512f")
+    a = p.parse_args()
+    code = disassemble(a.bin, *symbol_range(a.bin, a.function, a.clone))
+    loops = []
+    for i, (address, mnemonic, operands) in enumerate(code):
+        target = re.match(r"^([0-9a-f]+)\b", operands)
+        if mnemonic.startswith("j") and target and int(target.group(1), 16) < address:
+            first = next(k for k, c in enumerate(code) if c[0] == int(target.group(1), 16))
+            loops.append(code[first:i + 1])
+    if not loops:
+        sys.exit("loop_instructions: no loop found")
+    body = max(loops, key=lambda b: sum(kind(m, o).startswith("FP") for _, m, o in b))
+    kinds = collections.Counter(kind(m, o) for _, m, o in body)
+    fp = sum(n for k, n in kinds.items() if k.startswith("FP"))
+    print(f"{a.function} [clone .{a.clone}]: loop {body[0][0]:#x}-{body[-1][0]:#x}, "
+          f"{len(body)} instructions, {fp} floating-point, "
+          f"{sum('1to8' in o for _, _, o in body)} with a broadcast memory operand")
+    for k, n in sorted(kinds.items()):
+        print(f"  {n:4d}  {k}")
+    flops = 2 * kinds["FP: FMA"] + kinds["FP: multiply"] + kinds["FP: add/subtract"] + \
+        kinds["FP: divide"]
+    print(f"flops per lane (an FMA as 2): {flops}")
+
+
+if __name__ == "__main__":
+    main()
