@@ -41,6 +41,7 @@ struct System {
     particles::Rates r;
     sph::SphModel m;
     neighbors::VerletList list;
+    double skin_over_h = 0.1;  ///< Verlet skin of the list, in units of h_max
 
     std::size_t size() const { return s.size(); }
 
@@ -80,7 +81,7 @@ struct System {
         t.own_all();
         sph::update_derived_fields(m, s, t, d);
         const double h_max = *std::max_element(d.h.begin(), d.h.end());
-        list.build(s, t, m.kappa * h_max, 0.1 * h_max, m.cross_body);
+        list.build(s, t, m.kappa * h_max, skin_over_h * h_max, m.cross_body);
         sph::compute_sph_rates(m, s, t, d, list, r);
     }
 };
@@ -503,6 +504,26 @@ TEST(SphRates, InvariantUnderReorderingAndThreadCount) {
     EXPECT_EQ(one.r.drho, two.r.drho);
     EXPECT_EQ(one.r.dsyz, two.r.dsyz);
 #endif
+}
+
+TEST(SphRates, TheSkinChangesTheListButNotOneBitOfTheRates) {
+    // Pairs beyond the cutoff add exact zeros, so a longer list (a larger skin) leaves every sum
+    // as it was: the skin only decides how often the list is rebuilt.
+    System tight = perturbed_block(53, default_model());
+    System wide = tight;
+    tight.skin_over_h = 0.01;
+    wide.skin_over_h = 0.5;
+    tight.evaluate();
+    wide.evaluate();
+    EXPECT_GT(wide.list.total_entries(), tight.list.total_entries() * 5 / 4);
+    EXPECT_EQ(tight.r.drho, wide.r.drho);
+    EXPECT_EQ(tight.r.ax, wide.r.ax);
+    EXPECT_EQ(tight.r.ay, wide.r.ay);
+    EXPECT_EQ(tight.r.az, wide.r.az);
+    EXPECT_EQ(tight.r.du, wide.r.du);
+    EXPECT_EQ(tight.r.du_visc, wide.r.du_visc);
+    EXPECT_EQ(tight.r.dsxx, wide.r.dsxx);
+    EXPECT_EQ(tight.r.dsyz, wide.r.dsyz);
 }
 
 // ---------------------------------------------------------------------------------------------
