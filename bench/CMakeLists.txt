@@ -1,6 +1,7 @@
 # Benchmarks of issue "Performance: benchmarks" (see bench/README.md):
 #   tribosph_bench  Google Benchmark micro-benchmarks of the hot paths of tribosph_core;
-#   tribosph_peak   this machine's FP64 FMA peak, memory bandwidth and time per vectorised exp.
+#   tribosph_peak   this machine's FP64 FMA peak, memory bandwidth and time per vectorised exp;
+#   tribosph_growth the integrators' growth factor per step against the Courant number.
 # bench/run.sh times whole runs of the reference cases and compares them with these peaks.
 find_package(OpenMP REQUIRED)
 find_package(benchmark QUIET)
@@ -19,6 +20,11 @@ if(benchmark_FOUND)
 else()
   message(WARNING "Google Benchmark (Debian: libbenchmark-dev) not found: no tribosph_bench")
 endif()
+
+# The integrators' growth factor per step against the Courant number (BENCHMARKS.md, stability).
+add_executable(tribosph_growth stability/growth_map.cpp)
+target_link_libraries(tribosph_growth PRIVATE tribosph_core OpenMP::OpenMP_CXX)
+target_compile_options(tribosph_growth PRIVATE -Wall -Wextra -Wpedantic)
 
 set(TRIBOSPH_PEAK_SOURCES
     peak/exp_rate.cpp

@@ -1,6 +1,30 @@
 #include "analysis/energy_ledger.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace tribosph::analysis {
+
+double EnergyBalance::error() const {
+    if (!std::isfinite(residual) || !std::isfinite(scale))
+        return std::numeric_limits<double>::quiet_NaN();
+    return std::abs(residual) / std::max(scale, std::numeric_limits<double>::min());
+}
+
+EnergyBalance energy_balance(double d_kinetic, double d_internal, double d_spring,
+                             double work_drive, double work_dissipation, double work_load,
+                             double work_interface) {
+    const double terms[] = {d_kinetic,        d_internal, d_spring,      work_drive,
+                            work_dissipation, work_load,  work_interface};
+    double scale = 0.0;
+    for (const double t : terms) scale = std::max(scale, std::abs(t));  // NaN propagates
+    if (std::any_of(std::begin(terms), std::end(terms), [](double t) { return !std::isfinite(t); }))
+        scale = std::numeric_limits<double>::quiet_NaN();
+    const double stored = d_kinetic + d_internal + d_spring;
+    const double work = work_drive + work_dissipation + work_load + work_interface;
+    return {stored - work, scale};
+}
 
 void EnergyLedger::advance(const Observables& o, double dt) {
     const double half = 0.5 * dt;
@@ -10,6 +34,12 @@ void EnergyLedger::advance(const Observables& o, double dt) {
     work_interface_ += half * (previous_.power_interface + o.power_interface);
     heat_viscosity_ += half * (previous_.power_viscosity + o.power_viscosity);
     previous_ = o;
+}
+
+EnergyBalance EnergyLedger::balance() const {
+    return energy_balance(previous_.kinetic - kinetic_start_, previous_.internal - internal_start_,
+                          previous_.spring - spring_start_, work_drive_, work_dissipation_,
+                          work_load_, work_interface_);
 }
 
 }  // namespace tribosph::analysis

@@ -4,11 +4,27 @@
 
 namespace tribosph::analysis {
 
+/// The energy balance of SPEC §6 over seven terms: the changes of the kinetic, internal and
+/// spring energies and the works of the drive, dissipation, load and interface springs.
+struct EnergyBalance {
+    double residual;  ///< ΔE_kin + ΔE_int + ΔE_spring − ΣW
+    double scale;     ///< the largest |term|
+    /// |residual| / scale: energy_balance_error; NaN if a term is not finite.
+    double error() const;
+};
+EnergyBalance energy_balance(double d_kinetic, double d_internal, double d_spring,
+                             double work_drive, double work_dissipation, double work_load,
+                             double work_interface);
+
 /// Cumulative work of each external force since t = 0, integrated from the powers of successive
-/// observations with the trapezoidal rule (so the budget closes to O(dt²)). Read-only observer.
+/// observations with the trapezoidal rule (so the budget closes to O(dt²)), and the stored
+/// energies at t = 0, so that the balance can be checked as the run goes. Read-only observer.
 class EnergyLedger {
   public:
-    void start(const Observables& o) { previous_ = o; }
+    void start(const Observables& o) {
+        previous_ = o;
+        kinetic_start_ = o.kinetic, internal_start_ = o.internal, spring_start_ = o.spring;
+    }
     /// Adds the work done over the step of length dt that ends at observation `o`.
     void advance(const Observables& o, double dt);
 
@@ -17,17 +33,22 @@ class EnergyLedger {
     double work_load() const { return work_load_; }
     double work_interface() const { return work_interface_; }
     double heat_viscosity() const { return heat_viscosity_; }
+    /// The balance from t = 0 to the last observation.
+    EnergyBalance balance() const;
+    /// E_int(last observation) − E_int(t = 0).
+    double internal_change() const { return previous_.internal - internal_start_; }
 
-    /// The running sums and the previous observation: all a checkpoint needs to continue the
-    /// ledger exactly.
+    /// The running sums, the stored energies at t = 0 and the previous observation: all a
+    /// checkpoint needs to continue the ledger exactly.
     struct Saved {
         Observables previous;
         double work_drive = 0, work_dissipation = 0, work_load = 0, work_interface = 0;
         double heat_viscosity = 0;
+        double kinetic_start = 0, internal_start = 0, spring_start = 0;
     };
     Saved save() const {
-        return {previous_,  work_drive_,     work_dissipation_,
-                work_load_, work_interface_, heat_viscosity_};
+        return {previous_,       work_drive_,    work_dissipation_, work_load_,   work_interface_,
+                heat_viscosity_, kinetic_start_, internal_start_,   spring_start_};
     }
     void restore(const Saved& s) {
         previous_ = s.previous;
@@ -36,12 +57,16 @@ class EnergyLedger {
         work_load_ = s.work_load;
         work_interface_ = s.work_interface;
         heat_viscosity_ = s.heat_viscosity;
+        kinetic_start_ = s.kinetic_start;
+        internal_start_ = s.internal_start;
+        spring_start_ = s.spring_start;
     }
 
   private:
     Observables previous_;
     double work_drive_ = 0, work_dissipation_ = 0, work_load_ = 0, work_interface_ = 0;
     double heat_viscosity_ = 0;
+    double kinetic_start_ = 0, internal_start_ = 0, spring_start_ = 0;
 };
 
 }  // namespace tribosph::analysis

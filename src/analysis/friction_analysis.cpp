@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <span>
 
+#include "analysis/energy_ledger.hpp"
 #include "analysis/signal_stats.hpp"
 #include "analysis/stick_slip.hpp"
 
@@ -82,18 +83,10 @@ void energy_budget(const EnergySeries& e, FrictionSummary& s) {
     s.work_interface_J = change(e.work_interface_J);
     s.heat_viscosity_J = change(e.heat_viscosity_J);
 
-    const double terms[] = {s.delta_kinetic_J, s.delta_internal_J,   s.delta_spring_J,
-                            s.work_drive_J,    s.work_dissipation_J, s.work_load_J,
-                            s.work_interface_J};
-    double scale = 0.0;
-    for (const double t : terms) {
-        if (!std::isfinite(t)) return;  // energy_balance_error stays NaN
-        scale = std::max(scale, std::abs(t));
-    }
-    const double stored = s.delta_kinetic_J + s.delta_internal_J + s.delta_spring_J;
-    const double work = s.work_drive_J + s.work_dissipation_J + s.work_load_J + s.work_interface_J;
     s.energy_balance_error =
-        std::abs(stored - work) / std::max(scale, std::numeric_limits<double>::min());
+        energy_balance(s.delta_kinetic_J, s.delta_internal_J, s.delta_spring_J, s.work_drive_J,
+                       s.work_dissipation_J, s.work_load_J, s.work_interface_J)
+            .error();
 }
 
 /// JSON number, or null for NaN and ±inf.

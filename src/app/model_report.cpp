@@ -26,7 +26,9 @@ nlohmann::json model_json(const model::CgModel& cg, const integrate::TimeStep& t
             {"c_max_m_s", ts.c_max},
             {"dt_s", ts.dt},
             {"auto_dt_s", ts.auto_dt},
-            {"courant", ts.courant}};
+            {"courant", ts.courant},
+            {"dt_limited_by", ts.limited_by},
+            {"omega_spring_rad_s", ts.omega_spring}};
 }
 
 std::string model_table(const model::CgModel& cg, const integrate::TimeStep& ts) {
@@ -46,10 +48,11 @@ std::string model_table(const model::CgModel& cg, const integrate::TimeStep& ts)
     s += fmt::format("fixed particles        {}\n", cg.n_fixed);
     s += fmt::format("h0                     {:.6g} um\n", cg.h0_m * 1e6);
     s += fmt::format("neighbours in cutoff   {}\n", cg.neighbours_in_cutoff);
-    s += fmt::format("c_max                  {:.6g} m/s\n", ts.c_max);
+    s += fmt::format("c_max (longitudinal)   {:.6g} m/s\n", ts.c_max);
+    s += fmt::format("spring frequency       {:.6g} rad/s\n", ts.omega_spring);
     s += fmt::format("dt                     {:.6g} ps (auto: {:.6g} ps)\n", ts.dt * 1e12,
                      ts.auto_dt * 1e12);
-    s += fmt::format("Courant number         {:.4g}\n", ts.courant);
+    s += fmt::format("Courant number         {:.4g} ({})\n", ts.courant, ts.limited_by);
     return s;
 }
 

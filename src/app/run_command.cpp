@@ -56,9 +56,10 @@ void print_start(const RunSetup& setup, long threads, const DecompositionSize& s
                    "decomposition: {:.0f}-{:.0f} particles owned per rank, {} ghost copies\n",
                    split.owned_min, split.owned_max, split.ghosts);
     fmt::print(stderr,
-               "dt = {:.6g} ps ({}), Courant number {:.3g}; {} steps for {:.6g} um of sliding\n",
-               ts.dt * 1e12, config.run.dt_ps ? "fixed" : "auto", ts.courant, setup.steps,
-               setup.steps * ts.dt * config.drive.velocity_m_s * 1e6);
+               "dt = {:.6g} ps ({}, {} integrator), Courant number {:.3g} ({}); {} steps for "
+               "{:.6g} um of sliding\n",
+               ts.dt * 1e12, config.run.dt_ps ? "fixed" : "auto", config.run.integrator, ts.courant,
+               ts.limited_by, setup.steps, setup.steps * ts.dt * config.drive.velocity_m_s * 1e6);
     if (setup.restart)
         fmt::print(stderr, "continuing {} from its checkpoint at step {} (t = {:.6g} ns)\n",
                    setup.dir.string(), setup.sim->steps_done(), setup.sim->state().time * 1e9);
@@ -78,6 +79,9 @@ io::RunInfo run_info(const RunSetup& setup, long threads) {
     info.dt_s = setup.sim->dt();
     info.auto_dt_s = setup.sim->auto_dt();
     info.courant = setup.time_step.courant;
+    info.integrator = setup.config.run.integrator;
+    info.dt_limited_by = setup.time_step.limited_by;
+    info.c_max_m_s = setup.time_step.c_max;
     info.a_cg_m = setup.sim->cg().a_cg_m;
     info.velocity_m_s = setup.config.drive.velocity_m_s;
     info.threads = threads;

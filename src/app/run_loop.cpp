@@ -3,8 +3,33 @@
 #include <fmt/format.h>
 
 #include <csignal>
+#include <optional>
+#include <string>
 
 namespace tribosph::app {
+
+namespace {
+
+/// Empty while the energy budget closes; otherwise what went wrong: a scheme that amplifies its
+/// waves slowly (no bound on speed, displacement or density fires for thousands of steps) shows
+/// first as energy from nowhere, or as internal energy drawn below its start.
+std::optional<std::string> energy_problem(const analysis::EnergyLedger& ledger, double bound) {
+    const analysis::EnergyBalance balance = ledger.balance();
+    const double error = balance.error();
+    if (error > bound)
+        return fmt::format(
+            "the energy balance error is {:.3g} (bound run.max_energy_error = {:.3g}): the scheme "
+            "creates energy; use a smaller run.courant, or run.integrator = \"staggered\"",
+            error, bound);
+    if (ledger.internal_change() < -bound * balance.scale)
+        return fmt::format(
+            "the internal energy fell by {:.3g} J, {:.3g} of the energy budget's largest term "
+            "(bound run.max_energy_error = {:.3g}); use a smaller run.courant",
+            -ledger.internal_change(), -ledger.internal_change() / balance.scale, bound);
+    return std::nullopt;
+}
+
+}  // namespace
 
 LoopEnd run_loop(RunSetup& setup, RunOutputs& outputs, const SignalGuard& signals,
                  io::Progress& progress) {
@@ -15,7 +40,13 @@ LoopEnd run_loop(RunSetup& setup, RunOutputs& outputs, const SignalGuard& signal
             return {"unstable", fmt::format("numerical instability at step {} (t = {:.6g} ns): {}",
                                             n, sim.state().time * 1e9, *problem)};
         const analysis::Observables o = sim.observe();
+        const auto ledger_before = setup.ledger.save();
         setup.ledger.advance(o, sim.dt());
+        if (auto problem = energy_problem(setup.ledger, setup.config.run.max_energy_error)) {
+            setup.ledger.restore(ledger_before);  // the budget of the last good step
+            return {"unstable", fmt::format("numerical instability at step {} (t = {:.6g} ns): {}",
+                                            n, sim.state().time * 1e9, *problem)};
+        }
         outputs.after_step(n, o);
         progress.update(n, sim.state().time, o.cof);
         // A signal may reach the ranks at different steps: they stop together.

@@ -35,6 +35,35 @@ void kick(particles::ParticleState& state, const particles::Rates& rates,
     kick_into(state, rates, tags, tau, evolve_fixed, state);
 }
 
+void kick_velocity(particles::ParticleState& s, const particles::Rates& r,
+                   const particles::ParticleTags& tags, double tau) {
+    const std::size_t n = s.size();
+#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (tags.fixed[i]) continue;
+        s.vx[i] += tau * r.ax[i];
+        s.vy[i] += tau * r.ay[i];
+        s.vz[i] += tau * r.az[i];
+    }
+}
+
+void kick_state(particles::ParticleState& s, const particles::Rates& r,
+                const particles::ParticleTags& tags, double tau, bool evolve_fixed) {
+    const std::size_t n = s.size();
+#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (tags.fixed[i] && !evolve_fixed) continue;
+        s.rho[i] += tau * r.drho[i];
+        s.u[i] += tau * r.du[i];
+        s.sxx[i] += tau * r.dsxx[i];
+        s.syy[i] += tau * r.dsyy[i];
+        s.szz[i] += tau * r.dszz[i];
+        s.sxy[i] += tau * r.dsxy[i];
+        s.sxz[i] += tau * r.dsxz[i];
+        s.syz[i] += tau * r.dsyz[i];
+    }
+}
+
 void drift(particles::ParticleState& s, const particles::ParticleTags& tags, double tau) {
     const std::size_t n = s.size();
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)

@@ -4,6 +4,9 @@
 
 namespace tribosph::integrate {
 
+// The updates of the time integrators (integrate::Simulation::step): kicks of the velocity and
+// of the position-like fields ρ, u, S by their rates, and the drift of the positions.
+
 /// Kick: v += τ a for free particles; ρ, u, S += τ (their rates) for all particles, or for free
 /// particles only when `evolve_fixed` is false. Part of the kick–drift–kick leapfrog (SPEC §5).
 void kick(particles::ParticleState& state, const particles::Rates& rates,
@@ -15,6 +18,15 @@ void kick(particles::ParticleState& state, const particles::Rates& rates,
 void kick_into(const particles::ParticleState& from, const particles::Rates& rates,
                const particles::ParticleTags& tags, double tau, bool evolve_fixed,
                particles::ParticleState& to);
+
+/// Velocity kick of the staggered scheme: v += τ a for free particles (fixed ones keep v).
+void kick_velocity(particles::ParticleState& state, const particles::Rates& rates,
+                   const particles::ParticleTags& tags, double tau);
+
+/// State kick of the staggered scheme: ρ, u, S += τ (their rates) for all particles, or for free
+/// particles only when `evolve_fixed` is false.
+void kick_state(particles::ParticleState& state, const particles::Rates& rates,
+                const particles::ParticleTags& tags, double tau, bool evolve_fixed);
 
 /// Drift: x += τ v for free particles (fixed ones keep x).
 void drift(particles::ParticleState& state, const particles::ParticleTags& tags, double tau);

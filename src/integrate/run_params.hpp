@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include "config/auto_or_number.hpp"
 #include "config/key_constraint.hpp"
 
@@ -7,7 +9,8 @@ namespace tribosph::integrate {
 
 /// [run]: time stepping, run length, output cadence and instability bounds (SPEC §5).
 struct RunParams {
-    config::AutoOrNumber dt_ps;  ///< empty = "auto" (Courant-limited)
+    std::string integrator = "kdk";  ///< integrate::Simulation::step
+    config::AutoOrNumber dt_ps;      ///< empty = "auto" (Courant-limited)
     double courant = 0.1;
     double courant_warn = 0.3;
     double sliding_um = 8.55;
@@ -19,10 +22,16 @@ struct RunParams {
     double max_speed_m_s = 1.0e4;
     double max_displacement_a_cg = 5.0;
     double max_density_ratio = 2.0;
+    double max_energy_error = 1e-3;
 
     template <class Visitor>
     void visit(Visitor& v) {
         using config::Range;
+        v.choice("integrator", integrator, {"staggered", "kdk"},
+                 "time integrator [choice]: \"staggered\" (v kicked by the accelerations of S^n, "
+                 "then rho, u, S advanced from the half-step velocity, then the accelerations of "
+                 "S^n+1; two pair passes per step) or \"kdk\" (kick-drift-kick leapfrog with a "
+                 "predicted full step, SPEC section 5; one pass)");
         v.auto_or_number(
             "dt_ps", dt_ps, "ps",
             "time step: \"auto\" (courant * min h / c_max) or a fixed value, e.g. 285.0");
@@ -49,6 +58,10 @@ struct RunParams {
                  "displacement");
         v.number("max_density_ratio", max_density_ratio, Range::positive, "1",
                  "instability bound: rho/rho0 outside [1/r, r]");
+        v.number("max_energy_error", max_energy_error, Range::positive, "1",
+                 "instability bound: the energy balance error since t = 0 (|dE - W| over the "
+                 "budget's largest term), or a fall of the internal energy by more than this "
+                 "fraction of that term");
     }
 };
 

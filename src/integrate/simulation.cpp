@@ -23,7 +23,8 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
       cg_(model::build_cg_model(config.material, config.model, config.sph)),
       sph_(sph::SphModel::from(config.sph, config.material.shear_modulus_GPa,
                                config.material.density_g_cm3)),
-      forces_(forces::ForceModel::from(config.drive, config.interface, config.load, cg_.a_cg_m)) {
+      forces_(forces::ForceModel::from(config.drive, config.interface, config.load, cg_.a_cg_m)),
+      integrator_(config.run.integrator == "kdk" ? Integrator::kdk : Integrator::staggered) {
     // Every rank builds the whole model, then keeps its part.
     model::build_lattice(cg_, config.model, state_, tags_);
     const std::size_t n = state_.size();
@@ -49,7 +50,8 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
     }
     const std::size_t local = state_.size();
     last_good_ = state_;
-    particles::for_each_kicked_field(half_, [local](auto& v) { v.assign(local, 0.0); });
+    if (integrator_ == Integrator::kdk)
+        particles::for_each_kicked_field(half_, [local](auto& v) { v.assign(local, 0.0); });
     list_origin_ = {state_.x, state_.y, state_.z, 0.0};
     rates_.resize(local);
     adopt_local_particles();
@@ -64,7 +66,7 @@ parallel::LocalParticles Simulation::local_particles() {
     parallel::LocalParticles p;
     auto add = [&](auto& v) { p.fields.add(v); };
     particles::for_each_field(state_, add);
-    particles::for_each_kicked_field(half_, add);
+    if (integrator_ == Integrator::kdk) particles::for_each_kicked_field(half_, add);
     particles::for_each_field(last_good_, add);
     particles::for_each_field(tags_, add);
     particles::for_each_field(rates_, add);
@@ -95,10 +97,12 @@ void Simulation::configure_periodic_y() {
 }
 
 double Simulation::max_signal_speed() const {
-    double c = std::sqrt(sph_.shear_modulus / cg_.rho0);
+    double c2 = 0.0;  // longitudinal: c_L² = c_i² + (4/3) μ/ρ_i
     for (std::size_t i = 0; i < derived_.c.size(); ++i)
-        if (tags_.owned[i]) c = std::max(c, derived_.c[i]);
-    return comm().max(c);
+        if (tags_.owned[i])
+            c2 = std::max(
+                c2, derived_.c[i] * derived_.c[i] + 4.0 / 3.0 * sph_.shear_modulus / state_.rho[i]);
+    return comm().max(std::sqrt(c2));
 }
 
 double Simulation::min_smoothing_length() const {
@@ -120,6 +124,13 @@ double Simulation::courant() const {
 }
 
 void Simulation::evaluate_rates(bool force_rebuild) {
+    prepare_pair_pass(force_rebuild);
+    sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_);
+    hold_fixed_layers_state(sph::RatePass::all);
+    add_forces();
+}
+
+void Simulation::prepare_pair_pass(bool force_rebuild) {
     {
         parallel::FieldSet current;
         particles::for_each_field(state_, [&](auto& v) { current.add(v); });
@@ -129,15 +140,21 @@ void Simulation::evaluate_rates(bool force_rebuild) {
     const double kappa_h = kappa_h_max();
     if (force_rebuild || list_.needs_rebuild(state_, tags_, kappa_h, comm()))
         rebuild_neighbourhood(kappa_h);
-    sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_);
-    if (!config_.model.fixed_layers_evolve_state) {
-        for (std::size_t i = 0; i < state_.size(); ++i) {
-            if (!tags_.fixed[i]) continue;
-            rates_.drho[i] = rates_.du[i] = rates_.du_visc[i] = 0.0;
-            rates_.dsxx[i] = rates_.dsyy[i] = rates_.dszz[i] = 0.0;
-            rates_.dsxy[i] = rates_.dsxz[i] = rates_.dsyz[i] = 0.0;
-        }
+}
+
+void Simulation::hold_fixed_layers_state(sph::RatePass pass) {
+    if (config_.model.fixed_layers_evolve_state) return;
+    for (std::size_t i = 0; i < state_.size(); ++i) {
+        if (!tags_.fixed[i]) continue;
+        rates_.du[i] = rates_.du_visc[i] = 0.0;
+        if (pass == sph::RatePass::accelerations) continue;
+        rates_.drho[i] = 0.0;
+        rates_.dsxx[i] = rates_.dsyy[i] = rates_.dszz[i] = 0.0;
+        rates_.dsxy[i] = rates_.dsxz[i] = rates_.dsyz[i] = 0.0;
     }
+}
+
+void Simulation::add_forces() {
     contacts_ = interface_.apply(forces_, state_, tags_, derived_, rates_, comm());
     forces::add_external_accelerations(forces_, state_, tags_, rates_);
 }
@@ -152,24 +169,6 @@ void Simulation::rebuild_neighbourhood(double kappa_h) {
     adopt_local_particles();
     sph::update_derived_fields(sph_, state_, tags_, derived_);
     list_.build(state_, tags_, kappa_h, skin_, sph_.cross_body, sph_.periodic);
-}
-
-void Simulation::step() {
-    copy_state(state_, last_good_);
-    const bool evolve_fixed = config_.model.fixed_layers_evolve_state;
-    const double half = 0.5 * dt_;
-    kick(state_, rates_, tags_, half, evolve_fixed);
-    drift(state_, tags_, dt_);
-    // the predicted full-step v, ρ, u, S go to half_ and are swapped in: the rates are evaluated
-    // at the prediction while half_ keeps the half-step values, which the second kick starts from
-    kick_into(state_, rates_, tags_, half, evolve_fixed, half_);
-    swap_kicked_fields(state_, half_);
-    state_.time = last_good_.time + dt_;
-    evaluate_rates();
-    swap_kicked_fields(state_, half_);
-    kick(state_, rates_, tags_, half, evolve_fixed);
-    project_traceless(state_);
-    ++steps_done_;
 }
 
 void Simulation::restore(const particles::ParticleState& whole, long steps_done) {

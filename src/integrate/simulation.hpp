@@ -15,12 +15,24 @@
 #include "parallel/decomposition.hpp"
 #include "particles/particle_state.hpp"
 #include "sph/sph_model.hpp"
+#include "sph/sph_rates.hpp"
 
 namespace tribosph::integrate {
 
-/// Owns the particle state and advances it with the kick–drift–kick leapfrog (SPEC §5):
-/// half-kick v, ρ, u, S with the current rates; drift x; predict the full-step v, ρ, u, S;
-/// evaluate the rates there; second half-kick from the half-step values.
+/// The time integrators of run.integrator (SPEC §5).
+enum class Integrator {
+    /// Kick–drift–kick leapfrog with a predicted full step: half-kick v, ρ, u, S with the
+    /// current rates; drift x; predict the full-step v, ρ, u, S; evaluate all rates there;
+    /// second half-kick from the half-step values. One pair pass per step.
+    kdk,
+    /// Störmer–Verlet with ρ, u, S as position-like fields: half-kick v with the accelerations
+    /// of S^n; drift x; ρ, S (and a first u) advanced by dt from the rates at the half-step
+    /// velocity; the accelerations (and the energy rate) at the new ρ, u, S; second half-kick of
+    /// v; u advanced with the mean of both energy rates. Two pair passes per step.
+    staggered
+};
+
+/// Owns the particle state and advances it by one of the Integrator schemes.
 ///
 /// With a communicator of several ranks, each Simulation holds its rank's part of the model
 /// (parallel::Decomposition: owned particles and ghosts, sorted by global id); state(), tags(),
@@ -34,8 +46,10 @@ class Simulation {
     explicit Simulation(const config::Config& config,
                         parallel::Communicator comm = parallel::Communicator::serial());
 
-    /// One time step. The state before it is kept as the last good state.
+    /// One time step of the run's integrator. The state before it is kept as the last good
+    /// state.
     void step();
+    Integrator integrator() const { return integrator_; }
 
     /// Replaces the evolved state with `whole` (every particle of the model, by global id) and
     /// re-evaluates the rates there, e.g. to impose an initial condition or to continue from a
@@ -69,9 +83,10 @@ class Simulation {
     const forces::ForceModel& force_model() const { return forces_; }
 
     double dt() const { return dt_; }
-    /// dt that run.dt_ps = "auto" gives: courant · min h / c_max.
+    /// dt that run.dt_ps = "auto" gives (integrate::choose_time_step).
     double auto_dt() const { return auto_dt_; }
-    /// Courant number of dt: c_max dt / min h, c_max = max(c_shear, max c_i). Collective.
+    /// Courant number of dt against the present state's waves: c_max dt / min h, c_max the
+    /// largest longitudinal speed sqrt(c_i² + 4μ/(3ρ_i)). Collective.
     double courant() const;
     long steps_done() const { return steps_done_; }
     std::size_t contacts() const { return contacts_; }
@@ -88,6 +103,16 @@ class Simulation {
     /// Brings the ghosts up to date, then evaluates the rates (rebuilding the neighbour list,
     /// and with it the decomposition, when needed or when `force_rebuild`).
     void evaluate_rates(bool force_rebuild = false);
+    /// What precedes a pass over the pairs: the ghosts updated, the derived fields, the
+    /// neighbour list checked (rebuilt when needed or when `force_rebuild`).
+    void prepare_pair_pass(bool force_rebuild);
+    /// Zeroes the state rates of the fixed particles that `pass` wrote, unless
+    /// model.fixed_layers_evolve_state.
+    void hold_fixed_layers_state(sph::RatePass pass);
+    /// The interface springs (12) and the external forces (10), (11) and the load.
+    void add_forces();
+    void step_kdk();
+    void step_staggered();
     /// Redistributes the particles at the current positions and rebuilds the Verlet list.
     void rebuild_neighbourhood(double kappa_h_max);
     /// After the decomposition changed this rank's particles: the layer lists and array sizes.
@@ -109,7 +134,11 @@ class Simulation {
     model::CgModel cg_;
     sph::SphModel sph_;
     forces::ForceModel forces_;
+    Integrator integrator_;
+    /// half_: the half-step values of the kicked fields during a kdk step (empty otherwise).
     particles::ParticleState state_, half_, last_good_;
+    /// The first pass's energy rates during a staggered step.
+    std::vector<double> first_du_, first_du_visc_;
     particles::ParticleTags tags_;
     particles::DerivedFields derived_;
     particles::Rates rates_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "forces/force_model.hpp"
 #include "sph/equation_of_state.hpp"
 
 namespace tribosph::integrate {
@@ -10,13 +11,21 @@ namespace tribosph::integrate {
 TimeStep choose_time_step(const config::Config& config, const model::CgModel& cg) {
     const auto sph = sph::SphModel::from(config.sph, config.material.shear_modulus_GPa,
                                          config.material.density_g_cm3);
-    const double c_shear = std::sqrt(sph.shear_modulus / cg.rho0);
+    const auto forces =
+        forces::ForceModel::from(config.drive, config.interface, config.load, cg.a_cg_m);
     const double c_eos = sph::equation_of_state(sph, cg.rho0, config.sph.u0_J_kg).c;
+    const double k_max =
+        std::max({forces.k_interface[0], forces.k_interface[1], forces.k_interface[2]});
     TimeStep ts{};
-    ts.c_max = std::max(c_shear, c_eos);
-    ts.auto_dt = config.run.courant * cg.h0_m / ts.c_max;
+    ts.c_max = std::sqrt(c_eos * c_eos + 4.0 / 3.0 * sph.shear_modulus / cg.rho0);
+    ts.omega_spring = std::sqrt((forces.K + k_max) / cg.m_cg_kg);
+    const double wave_rate = ts.c_max / cg.h0_m;  // 1 / (the wave's crossing time of h0)
+    const bool springs = ts.omega_spring > wave_rate;
+    ts.limited_by = springs ? "springs" : "longitudinal wave";
+    const double rate = springs ? ts.omega_spring : wave_rate;
+    ts.auto_dt = config.run.courant / rate;
     ts.dt = config.run.dt_ps ? *config.run.dt_ps * 1e-12 : ts.auto_dt;
-    ts.courant = ts.c_max * ts.dt / cg.h0_m;
+    ts.courant = rate * ts.dt;
     ts.warn = config.run.dt_ps.has_value() && ts.courant > config.run.courant_warn;
     return ts;
 }

@@ -1,20 +1,28 @@
 #pragma once
 
+#include <string>
+
 #include "config/config.hpp"
 #include "model/cg_model.hpp"
 
 namespace tribosph::integrate {
 
 /// The time step of a run (SPEC §5), fixed for the whole run and set from the initial state
-/// (uniform h0 and the EOS sound speed at ρ0, u0):
-///   auto_dt = run.courant · h0 / c_max,  c_max = max(c_shear, c(ρ0, u0)),  c_shear = sqrt(μ/ρ0),
-/// dt = run.dt_ps if numeric, else auto_dt; courant = c_max dt / h0.
+/// (uniform h0, ρ0, u0). The Courant number is measured against the fastest elastic wave, the
+/// longitudinal one,
+///   c_L = sqrt((K + 4μ/3)/ρ0),  K = ρ0 c_eos² (ideal gas: K = h_cr p; linear EOS: K_bulk),
+/// and the springs' oscillation is bounded by the same number: with the stiffest spring a
+/// particle can feel, ω_spring = sqrt((K_PT + max k_α)/M_CG),
+///   auto_dt = run.courant · min(h0 / c_L, 1 / ω_spring),
+/// dt = run.dt_ps if numeric, else auto_dt; courant = dt · max(c_L / h0, ω_spring).
 struct TimeStep {
     double auto_dt;
     double dt;
     double courant;
-    double c_max;
-    bool warn;  ///< a numeric dt whose Courant number exceeds run.courant_warn
+    double c_max;            ///< c_L [m/s]
+    double omega_spring;     ///< [rad/s]
+    std::string limited_by;  ///< "longitudinal wave" or "springs": what sets the Courant number
+    bool warn;               ///< a numeric dt whose Courant number exceeds run.courant_warn
 };
 
 TimeStep choose_time_step(const config::Config& config, const model::CgModel& cg);

@@ -16,7 +16,7 @@ namespace tribosph::io {
 namespace {
 
 constexpr const char* kFormat = "tribosph checkpoint";
-constexpr std::int64_t kFormatVersion = 1;
+constexpr std::int64_t kFormatVersion = 2;  // 2: the ledger holds the energies at t = 0
 
 using State = particles::ParticleState;
 using Rates = particles::Rates;
@@ -92,6 +92,9 @@ void visit_fields(C& c, F& f) {
     f.scalar("/ledger", "work_load_J", l.work_load);
     f.scalar("/ledger", "work_interface_J", l.work_interface);
     f.scalar("/ledger", "heat_viscosity_J", l.heat_viscosity);
+    f.scalar("/ledger", "kinetic_start_J", l.kinetic_start);
+    f.scalar("/ledger", "internal_start_J", l.internal_start);
+    f.scalar("/ledger", "spring_start_J", l.spring_start);
     for (const auto& [name, field] : kObservedFields)
         f.scalar("/ledger", (std::string("previous_") + name).c_str(), l.previous.*field);
 }

@@ -13,6 +13,9 @@ nlohmann::json RunInfo::to_json() const {
             {"dt_s", dt_s},
             {"auto_dt_s", auto_dt_s},
             {"courant", courant},
+            {"integrator", integrator},
+            {"dt_limited_by", dt_limited_by},
+            {"c_max_m_s", c_max_m_s},
             {"a_cg_m", a_cg_m},
             {"velocity_m_s", velocity_m_s},
             {"wall_s", wall_s},
@@ -33,6 +36,9 @@ RunInfo RunInfo::from_json(const nlohmann::json& j) {
     r.dt_s = j.value("dt_s", 0.0);
     r.auto_dt_s = j.value("auto_dt_s", 0.0);
     r.courant = j.value("courant", 0.0);
+    r.integrator = j.value("integrator", std::string());
+    r.dt_limited_by = j.value("dt_limited_by", std::string());
+    r.c_max_m_s = j.value("c_max_m_s", 0.0);
     r.a_cg_m = j.value("a_cg_m", 0.0);
     r.velocity_m_s = j.value("velocity_m_s", 0.0);
     r.wall_s = j.value("wall_s", 0.0);

@@ -11,7 +11,10 @@ struct RunInfo {
     long n_particles = 0;
     long steps = 0;  ///< steps completed
     long steps_planned = 0;
+    std::string integrator;  ///< run.integrator
     double dt_s = 0, auto_dt_s = 0, courant = 0;
+    std::string dt_limited_by;  ///< what the Courant number is measured against
+    double c_max_m_s = 0;       ///< the fastest (longitudinal) wave speed
     double a_cg_m = 0;
     double velocity_m_s = 0;
     double wall_s = 0;

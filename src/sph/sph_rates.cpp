@@ -42,12 +42,15 @@ struct ClusterLanes {
 /// The pair loop of one cluster against its list: eqs. (1), (2), (3) with (5), and the velocity
 /// gradient of (8)–(9), each member in its own lane, summed over the list in its order. Pairs
 /// beyond the cutoff (and a member with itself) contribute exact zeros. Then (7) per member.
-template <bool MeanKernel, bool PeriodicY>
+/// `Pass` selects the sums (RatePass): the energy sums (3) are in every pass.
+template <RatePass Pass, bool MeanKernel, bool PeriodicY>
 [[gnu::always_inline]] inline void cluster_rates(const SphModel& m, const PairInputs& in,
                                                  const particles::ParticleState& s,
                                                  const neighbors::Cluster& cl,
                                                  const std::uint32_t* nb, std::size_t count,
                                                  particles::Rates& r) {
+    constexpr bool state_rates = Pass != RatePass::accelerations;
+    constexpr bool accelerations = Pass != RatePass::state;
     const ArtificialViscosity viscosity{m.av_A, m.av_B, m.av_eps};
     const double kappa2 = m.kappa * m.kappa;
     const double ly = m.periodic.length, inv_ly = PeriodicY ? 1.0 / ly : 0.0;
@@ -74,7 +77,6 @@ template <bool MeanKernel, bool PeriodicY>
             const Lanes Fij = SuperGaussianKernel::derivative_over_r(r2, hij);
             F = where(r2 < kappa2 * hij * hij, Fij, zero);
         }
-        const Lanes gx = F * dx, gy = F * dy, gz = F * dz;
         const Lanes dvx = I.vx - in.vx[j], dvy = I.vy - in.vy[j], dvz = I.vz - in.vz[j];
         const double mj = in.mass[j];
         // What does not need the kernel is formed from r_ij, so that little waits for the exp:
@@ -95,31 +97,37 @@ template <bool MeanKernel, bool PeriodicY>
         const Lanes tz = txz * dx + tyz * dy + tzz * dz;
         const Lanes t_dot_dv = tx * dvx + ty * dvy + tz * dvz;
         const Lanes mF = mj * F;
-        // (1) continuity: dρ/dt += m_j v_ij·∇W
-        drho += m.continuity_sign * (mF * vr);
-        // (2) momentum: a^α += m_j T^αβ ∇^β W
-        ax += mF * tx;
-        ay += mF * ty;
-        az += mF * tz;
+        if constexpr (state_rates)  // (1) continuity: dρ/dt += m_j v_ij·∇W
+            drho += m.continuity_sign * (mF * vr);
+        if constexpr (accelerations) {  // (2) momentum: a^α += m_j T^αβ ∇^β W
+            ax += mF * tx;
+            ay += mF * ty;
+            az += mF * tz;
+        }
         // (3) energy: du += ½ m_j T^αβ (v_j − v_i)^α ∇^β W, and its viscous part ½ m_j Π v_ij·∇W
         // (the ½ applied after the loop)
         twice_du -= mF * t_dot_dv;
         twice_du_visc += mF * (pi_ij * vr);
-        // (8)-(9): G^αβ += (m_j/ρ_j)(v_j − v_i)^α ∇^β W
-        const double vol = in.vol[j];
-        const Lanes wx = -vol * dvx, wy = -vol * dvy, wz = -vol * dvz;
-        g0 += wx * gx, g1 += wx * gy, g2 += wx * gz;
-        g3 += wy * gx, g4 += wy * gy, g5 += wy * gz;
-        g6 += wz * gx, g7 += wz * gy, g8 += wz * gz;
+        if constexpr (state_rates) {  // (8)-(9): G^αβ += (m_j/ρ_j)(v_j − v_i)^α ∇^β W
+            const double vol = in.vol[j];
+            const Lanes gx = F * dx, gy = F * dy, gz = F * dz;
+            const Lanes wx = -vol * dvx, wy = -vol * dvy, wz = -vol * dvz;
+            g0 += wx * gx, g1 += wx * gy, g2 += wx * gz;
+            g3 += wy * gx, g4 += wy * gy, g5 += wy * gz;
+            g6 += wz * gx, g7 += wz * gy, g8 += wz * gz;
+        }
     }
     for (std::uint32_t l = 0; l < cl.count; ++l) {
         const std::size_t i = cl.first + l;
-        r.drho[i] = drho[l];
         r.du[i] = 0.5 * twice_du[l];
         r.du_visc[i] = 0.5 * twice_du_visc[l];
-        r.ax[i] = ax[l];
-        r.ay[i] = ay[l];
-        r.az[i] = az[l];
+        if constexpr (accelerations) {
+            r.ax[i] = ax[l];
+            r.ay[i] = ay[l];
+            r.az[i] = az[l];
+        }
+        if constexpr (!state_rates) continue;
+        r.drho[i] = drho[l];
         // (7) Jaumann-rotated Hooke's law
         const Mat9 G{g0[l], g1[l], g2[l], g3[l], g4[l], g5[l], g6[l], g7[l], g8[l]};
         const Sym6 S{s.sxx[i], s.syy[i], s.szz[i], s.sxy[i], s.sxz[i], s.syz[i]};
@@ -133,25 +141,47 @@ template <bool MeanKernel, bool PeriodicY>
     }
 }
 
-/// One cluster's rates, compiled for each instruction set, per model option.
+/// One cluster's rates, compiled for each instruction set, per pass and model option.
 using ClusterRates = void (*)(const SphModel&, const PairInputs&, const particles::ParticleState&,
                               const neighbors::Cluster&, const std::uint32_t*, std::size_t,
                               particles::Rates&);
 
-template <bool MeanKernel, bool PeriodicY>
+template <RatePass Pass, bool MeanKernel, bool PeriodicY>
 TRIBOSPH_TARGET_CLONES void cluster_rates_of(const SphModel& m, const PairInputs& in,
                                              const particles::ParticleState& s,
                                              const neighbors::Cluster& cl, const std::uint32_t* nb,
                                              std::size_t count, particles::Rates& r) {
-    cluster_rates<MeanKernel, PeriodicY>(m, in, s, cl, nb, count, r);
+    cluster_rates<Pass, MeanKernel, PeriodicY>(m, in, s, cl, nb, count, r);
 }
 
-/// The cluster rates matching the model's options.
-ClusterRates select_cluster_rates(const SphModel& m) {
+template <RatePass Pass>
+ClusterRates select_for_pass(const SphModel& m) {
     const bool mean_kernel = m.smoothing == PairSmoothing::mean_kernel;
     if (m.periodic.enabled())
-        return mean_kernel ? cluster_rates_of<true, true> : cluster_rates_of<false, true>;
-    return mean_kernel ? cluster_rates_of<true, false> : cluster_rates_of<false, false>;
+        return mean_kernel ? cluster_rates_of<Pass, true, true>
+                           : cluster_rates_of<Pass, false, true>;
+    return mean_kernel ? cluster_rates_of<Pass, true, false> : cluster_rates_of<Pass, false, false>;
+}
+
+/// The cluster rates matching the pass and the model's options.
+ClusterRates select_cluster_rates(const SphModel& m, RatePass pass) {
+    switch (pass) {
+        case RatePass::state:
+            return select_for_pass<RatePass::state>(m);
+        case RatePass::accelerations:
+            return select_for_pass<RatePass::accelerations>(m);
+        default:
+            return select_for_pass<RatePass::all>(m);
+    }
+}
+
+/// Zeroes what `pass` writes of particle i.
+void clear_rates(particles::Rates& r, std::size_t i, RatePass pass) {
+    r.du[i] = r.du_visc[i] = 0.0;
+    if (pass != RatePass::state) r.ax[i] = r.ay[i] = r.az[i] = 0.0;
+    if (pass == RatePass::accelerations) return;
+    r.drho[i] = 0.0;
+    r.dsxx[i] = r.dsyy[i] = r.dszz[i] = r.dsxy[i] = r.dsxz[i] = r.dsyz[i] = 0.0;
 }
 
 }  // namespace
@@ -178,14 +208,14 @@ void update_derived_fields(const SphModel& m, const particles::ParticleState& s,
 
 void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
                        const particles::ParticleTags& tags, const particles::DerivedFields& d,
-                       const neighbors::VerletList& list, particles::Rates& r) {
+                       const neighbors::VerletList& list, particles::Rates& r, RatePass pass) {
     static_assert(neighbors::Cluster::capacity == lane_count);
     const std::size_t n = s.size();
     const PairInputs in{s.x.data(),   s.y.data(),   s.z.data(),       s.vx.data(),  s.vy.data(),
                         s.vz.data(),  s.rho.data(), tags.mass.data(), d.h.data(),   d.c.data(),
                         d.vol.data(), d.txx.data(), d.tyy.data(),     d.tzz.data(), d.txy.data(),
                         d.txz.data(), d.tyz.data()};
-    const ClusterRates rates_of = select_cluster_rates(m);
+    const ClusterRates rates_of = select_cluster_rates(m, pass);
     const std::size_t clusters = list.cluster_count();
 #pragma omp parallel if (n >= particles::parallel_threshold)
     {
@@ -195,11 +225,8 @@ void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
             rates_of(m, in, s, list.cluster(c), nb, static_cast<std::size_t>(list.end(c) - nb), r);
         }
 #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {  // ghosts: no rates
-            if (tags.owned[i]) continue;
-            r.drho[i] = r.du[i] = r.du_visc[i] = r.ax[i] = r.ay[i] = r.az[i] = 0.0;
-            r.dsxx[i] = r.dsyy[i] = r.dszz[i] = r.dsxy[i] = r.dsxz[i] = r.dsyz[i] = 0.0;
-        }
+        for (std::size_t i = 0; i < n; ++i)  // ghosts: no rates
+            if (!tags.owned[i]) clear_rates(r, i, pass);
     }
 }
 

@@ -80,6 +80,9 @@ std::vector<std::string> analysis_keys(const nlohmann::json& summary) {
                                                     "particle_steps_per_s",
                                                     "neighbour_rebuilds",
                                                     "threads",
+                                                    "integrator",
+                                                    "dt_limited_by",
+                                                    "c_max_m_s",
                                                     "state",
                                                     "message"};
     std::vector<std::string> keys;
@@ -323,9 +326,13 @@ TEST_F(CliShortRun, SummaryHasSpecKeys) {
     EXPECT_EQ(s.at("steps").get<long>(), 20);
     EXPECT_EQ(s.at("state").get<std::string>(), "completed");
     EXPECT_NEAR(s.at("a_cg_m").get<double>(), 0.855e-6, 1e-12 * 0.855e-6);
-    // dt = "auto": Courant number run.courant = 0.1 (SPEC §5): dt = 0.1 h0 / c_shear ≈ 39.95 ps
+    // dt = "auto": Courant number run.courant = 0.1 (SPEC §5) on the longitudinal wave,
+    // c_L = sqrt(4/3) c_shear with p = 0: dt = 0.1 h0 / c_L ≈ 34.60 ps
     EXPECT_NEAR(s.at("courant").get<double>(), 0.1, 1e-9);
-    EXPECT_NEAR(s.at("dt_s").get<double>(), 0.1 * 1.03259e-6 / 2584.4, 1e-3 * 3.9955e-11);
+    EXPECT_NEAR(s.at("c_max_m_s").get<double>(), std::sqrt(4.0 / 3.0) * 2584.4, 0.5);
+    EXPECT_EQ(s.at("dt_limited_by").get<std::string>(), "longitudinal wave");
+    EXPECT_NEAR(s.at("dt_s").get<double>(), 0.1 * 1.03259e-6 / (std::sqrt(4.0 / 3.0) * 2584.4),
+                1e-3 * 3.460e-11);
     EXPECT_GT(s.at("wall_s").get<double>(), 0.0);
     EXPECT_GT(s.at("particle_steps_per_s").get<double>(), 0.0);
     EXPECT_GE(s.at("neighbour_rebuilds").get<long>(), 1);
@@ -457,8 +464,9 @@ TEST(CliCourant, PaperDtWarns) {
     EXPECT_TRUE(Contains(r.err, "285"));
     EXPECT_TRUE(Contains(r.err, "auto"));
     const nlohmann::json s = read_json(out / "summary.json");
-    // C = c_shear dt / h0 = sqrt(52.5e9/7860) · 285e-12 / 1.03259e-6 ≈ 0.713 (SPEC §5: 0.71)
-    EXPECT_NEAR(s.at("courant").get<double>(), 0.7133, 0.002);
+    // C = c_L dt / h0 = sqrt(4/3 · 52.5e9/7860) · 285e-12 / 1.03259e-6 ≈ 0.824 (SPEC §5 gives
+    // 0.71 on the shear wave)
+    EXPECT_NEAR(s.at("courant").get<double>(), 0.8237, 0.002);
     EXPECT_NEAR(s.at("dt_s").get<double>(), 285e-12, 1e-9 * 285e-12);
 
     // The reference (auto dt) does not warn.
