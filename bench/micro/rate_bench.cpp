@@ -1,5 +1,6 @@
-// One full SPH rate evaluation, sph::update_derived_fields + sph::compute_sph_rates (eqs. 1–3,
-// 5, 7–9), on the reference cases, with the neighbour list fixed (not rebuilt).
+// One SPH rate evaluation, sph::update_derived_fields + sph::compute_sph_rates (eqs. 1–3, 5,
+// 7–9), on the reference cases, with the neighbour list fixed (not rebuilt): all rates, or one
+// of the staggered scheme's two passes.
 #include <benchmark/benchmark.h>
 
 #include "reference_case.hpp"
@@ -13,11 +14,14 @@ namespace {
 /// more than there are); lane_pairs/s = pairs the cluster loop computes (list entries × 8 lanes,
 /// both directions, beyond the cutoff and padding lanes included); list_per_particle = cluster
 /// list entries per particle; lanes_used = N n̄ / lane pairs.
+template <sph::RatePass Pass>
 void sph_rates(benchmark::State& state, ReferenceCase& rc) {
     for (auto _ : state) {
-        sph::update_derived_fields(rc.sph, rc.state, rc.tags, rc.derived);
-        sph::compute_sph_rates(rc.sph, rc.state, rc.tags, rc.derived, rc.list, rc.rates);
+        sph::update_derived_fields(rc.sph, rc.state, rc.tags, rc.derived,
+                                   Pass == sph::RatePass::accelerations);
+        sph::compute_sph_rates(rc.sph, rc.state, rc.tags, rc.derived, rc.list, rc.rates, Pass);
         benchmark::DoNotOptimize(rc.rates.ax.data());
+        benchmark::DoNotOptimize(rc.rates.dsxx.data());
         benchmark::ClobberMemory();
     }
     const auto n = static_cast<double>(rc.size());
@@ -32,7 +36,13 @@ void sph_rates(benchmark::State& state, ReferenceCase& rc) {
     state.counters["lanes_used"] = n * n_bar / lane_pairs;
 }
 
-[[maybe_unused]] const bool registered = (register_case_benchmark("SphRates", sph_rates), true);
+// SphRates: every rate (the kdk scheme's one pass); SphRatesState and SphRatesAccelerations:
+// the staggered scheme's two passes (RatePass).
+[[maybe_unused]] const bool registered =
+    (register_case_benchmark("SphRates", sph_rates<sph::RatePass::all>),
+     register_case_benchmark("SphRatesState", sph_rates<sph::RatePass::state>),
+     register_case_benchmark("SphRatesAccelerations", sph_rates<sph::RatePass::accelerations>),
+     true);
 
 }  // namespace
 }  // namespace tribosph::bench

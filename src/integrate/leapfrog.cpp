@@ -47,14 +47,21 @@ void kick_velocity(particles::ParticleState& s, const particles::Rates& r,
     }
 }
 
-void kick_state(particles::ParticleState& s, const particles::Rates& r,
-                const particles::ParticleTags& tags, double tau, bool evolve_fixed) {
+void kick_internal_energy(particles::ParticleState& s, const particles::Rates& r,
+                          const particles::ParticleTags& tags, double tau, bool evolve_fixed) {
+    const std::size_t n = s.size();
+#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
+    for (std::size_t i = 0; i < n; ++i)
+        if (evolve_fixed || !tags.fixed[i]) s.u[i] += tau * r.du[i];
+}
+
+void kick_density_and_stress(particles::ParticleState& s, const particles::Rates& r,
+                             const particles::ParticleTags& tags, double tau, bool evolve_fixed) {
     const std::size_t n = s.size();
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         if (tags.fixed[i] && !evolve_fixed) continue;
         s.rho[i] += tau * r.drho[i];
-        s.u[i] += tau * r.du[i];
         s.sxx[i] += tau * r.dsxx[i];
         s.syy[i] += tau * r.dsyy[i];
         s.szz[i] += tau * r.dszz[i];

@@ -23,10 +23,12 @@ void kick_into(const particles::ParticleState& from, const particles::Rates& rat
 void kick_velocity(particles::ParticleState& state, const particles::Rates& rates,
                    const particles::ParticleTags& tags, double tau);
 
-/// State kick of the staggered scheme: ρ, u, S += τ (their rates) for all particles, or for free
-/// particles only when `evolve_fixed` is false.
-void kick_state(particles::ParticleState& state, const particles::Rates& rates,
-                const particles::ParticleTags& tags, double tau, bool evolve_fixed);
+/// Kicks of the staggered scheme's position-like fields, for all particles or for free ones only
+/// when `evolve_fixed` is false: ρ, S += τ (their rates); u += τ du.
+void kick_density_and_stress(particles::ParticleState& state, const particles::Rates& rates,
+                             const particles::ParticleTags& tags, double tau, bool evolve_fixed);
+void kick_internal_energy(particles::ParticleState& state, const particles::Rates& rates,
+                          const particles::ParticleTags& tags, double tau, bool evolve_fixed);
 
 /// Drift: x += τ v for free particles (fixed ones keep x).
 void drift(particles::ParticleState& state, const particles::ParticleTags& tags, double tau);

@@ -25,10 +25,11 @@ enum class Integrator {
     /// current rates; drift x; predict the full-step v, ρ, u, S; evaluate all rates there;
     /// second half-kick from the half-step values. One pair pass per step.
     kdk,
-    /// Störmer–Verlet with ρ, u, S as position-like fields: half-kick v with the accelerations
-    /// of S^n; drift x; ρ, S (and a first u) advanced by dt from the rates at the half-step
-    /// velocity; the accelerations (and the energy rate) at the new ρ, u, S; second half-kick of
-    /// v; u advanced with the mean of both energy rates. Two pair passes per step.
+    /// Störmer–Verlet with ρ, S (and u) as position-like fields: half-kick v with the
+    /// accelerations of S^n; drift x; ρ, S advanced by dt from the rates at the half-step
+    /// velocity; the accelerations at the new ρ, S, and the energy rate with the stress
+    /// averaged over the step; u advanced by dt; second half-kick of v. Two pair passes per
+    /// step, the first without stresses or viscosity.
     staggered
 };
 
@@ -137,8 +138,8 @@ class Simulation {
     Integrator integrator_;
     /// half_: the half-step values of the kicked fields during a kdk step (empty otherwise).
     particles::ParticleState state_, half_, last_good_;
-    /// The first pass's energy rates during a staggered step.
-    std::vector<double> first_du_, first_du_visc_;
+    /// The last step's du during a staggered step (its predictor of u for the second pass).
+    std::vector<double> previous_du_;
     particles::ParticleTags tags_;
     particles::DerivedFields derived_;
     particles::Rates rates_;

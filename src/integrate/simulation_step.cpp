@@ -38,15 +38,19 @@ void Simulation::step_staggered() {
     kick_velocity(state_, rates_, tags_, half);
     drift(state_, tags_, dt_);
     state_.time = last_good_.time + dt_;
-    // first pass at (x^{n+1}, v^{n+1/2}, ρ^n, u^n, S^n): dρ (1), du (3), dS (7)–(9)
+    // first pass at (x^{n+1}, v^{n+1/2}, h^n): dρ (1), dS (7)–(9); ρ^{n+1}, S^{n+1}
     prepare_pair_pass(false);
     sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_, sph::RatePass::state);
     hold_fixed_layers_state(sph::RatePass::state);
-    kick_state(state_, rates_, tags_, dt_, evolve_fixed);  // ρ^{n+1}, S^{n+1}, u* = u^n + dt du
+    kick_density_and_stress(state_, rates_, tags_, dt_, evolve_fixed);
     project_traceless(state_);
-    first_du_.assign(rates_.du.begin(), rates_.du.end());
-    first_du_visc_.assign(rates_.du_visc.begin(), rates_.du_visc.end());
-    // second pass at (x^{n+1}, v^{n+1/2}, ρ^{n+1}, u*, S^{n+1}): a^{n+1} (2), du (3)
+    // second pass at (x^{n+1}, v^{n+1/2}, ρ^{n+1}, S^{n+1}, u*): a^{n+1} (2); du (3) with the
+    // bracket averaged over the step, so that the energy gained matches the work of the
+    // half-kicks with a^n and a^{n+1} (eqs. 2–3 share their bracket). u* = u^n + dt du^{n−1}
+    // (the last step's rate) is u^{n+1} to O(dt²): with u^n instead, the pressure of a^{n+1}
+    // would lag by dt du and the budget drift at first order.
+    previous_du_.assign(rates_.du.begin(), rates_.du.end());
+    kick_internal_energy(state_, rates_, tags_, dt_, evolve_fixed);  // u*
     {
         parallel::FieldSet updated;
         updated.add(state_.rho), updated.add(state_.u);
@@ -54,22 +58,16 @@ void Simulation::step_staggered() {
         updated.add(state_.sxy), updated.add(state_.sxz), updated.add(state_.syz);
         decomposition_.update_ghosts(updated);
     }
-    sph::update_derived_fields(sph_, state_, tags_, derived_);
+    sph::update_derived_fields(sph_, state_, tags_, derived_, /*step_mean=*/true);
     sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_,
                            sph::RatePass::accelerations);
     hold_fixed_layers_state(sph::RatePass::accelerations);
     add_forces();
-    // u^{n+1} = u^n + dt/2 (du_first + du_second): the energy rate of the step matches the mean
-    // of the accelerations a^n and a^{n+1} that the two half-kicks of v apply (eqs. 2–3 share
-    // their bracket), which keeps the total energy of the SPH part to O(dt²)
+    // u^{n+1} = u^n + dt du^n = u* + dt (du^n − du^{n−1})
     const std::size_t n = state_.size();
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i) {
-        const double second = rates_.du[i];
-        rates_.du[i] = 0.5 * (first_du_[i] + second);
-        rates_.du_visc[i] = 0.5 * (first_du_visc_[i] + rates_.du_visc[i]);
-        state_.u[i] += half * (second - first_du_[i]);  // 0 for held fixed particles
-    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (evolve_fixed || !tags_.fixed[i]) state_.u[i] += dt_ * (rates_.du[i] - previous_du_[i]);
     kick_velocity(state_, rates_, tags_, half);  // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
 }
 

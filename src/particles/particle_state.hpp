@@ -52,6 +52,8 @@ struct DerivedFields {
     std::vector<double> vol;  ///< particle volume m/ρ (eqs. 8–9)
     /// σ/ρ² = (−p δ + S)/ρ², the per-particle factor of eqs. (2)–(3)
     std::vector<double> txx, tyy, tzz, txy, txz, tyz;
+    /// ½(σ/ρ² at the step's start + now): the energy bracket of the staggered scheme (eq. 3)
+    std::vector<double> mxx, myy, mzz, mxy, mxz, myz;
 
     void resize(std::size_t n);
 };

@@ -6,16 +6,19 @@
 
 namespace tribosph::sph {
 
-/// Fills h, p, c and σ/ρ² from the state (EOS, smoothing length; eq. 6).
+/// Fills h, p, c and σ/ρ² from the state (EOS, smoothing length; eq. 6). With `step_mean`, the
+/// σ/ρ² the fields held before (the step's start) is averaged with the new one into m*, the
+/// energy bracket of the staggered scheme's accelerations pass.
 void update_derived_fields(const SphModel& model, const particles::ParticleState& state,
-                           const particles::ParticleTags& tags, particles::DerivedFields& derived);
+                           const particles::ParticleTags& tags, particles::DerivedFields& derived,
+                           bool step_mean = false);
 
 /// Which rates a pass over the pairs evaluates (integrate::Integrator):
 /// - all: every rate below (the kick–drift–kick leapfrog, and the initial evaluation);
-/// - state: dρ (1), du and du_visc (3), dS (7)–(9) — the rates of the position-like fields of
-///   the staggered scheme, evaluated at the half-step velocity; accelerations untouched;
-/// - accelerations: a (2), du and du_visc (3) — evaluated at the updated ρ, u, S; dρ and dS
-///   untouched.
+/// - state: dρ (1) and dS (7)–(9) — the rates of the position-like fields of the staggered
+///   scheme, evaluated at the half-step velocity; the rest untouched;
+/// - accelerations: a (2) with (5) at the updated ρ, S, and du, du_visc (3) with the step-mean
+///   bracket (derived m*, update_derived_fields with step_mean); dρ and dS untouched.
 enum class RatePass { all, state, accelerations };
 
 /// Evaluates the SPH rates of every particle over its neighbour list: continuity (1),
