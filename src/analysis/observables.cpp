@@ -34,7 +34,7 @@ Observables observe(const forces::ForceModel& m, const particles::ParticleState&
                     const particles::ParticleTags& tags, const particles::Rates& r,
                     const parallel::Communicator& comm) {
     CompensatedSum sum[n_sums];
-    const double drive_offset = m.velocity * s.time;
+    const double drive_offset = m.drive_travel(s.time), drive_velocity = m.drive_velocity(s.time);
     const double load_each = forces::load_per_particle(m);
     for (std::size_t i = 0; i < s.size(); ++i) {
         if (!tags.owned[i]) continue;
@@ -47,7 +47,7 @@ Observables observe(const forces::ForceModel& m, const particles::ParticleState&
         if (tags.fixed[i]) continue;
         const bool slider = tags.is_slider(i);
         const auto f_dis = forces::dissipation_force(
-            tags.mass[i], m.gamma_dis, slider ? m.velocity : 0.0, s.vx[i], s.vy[i], s.vz[i]);
+            tags.mass[i], m.gamma_dis, slider ? drive_velocity : 0.0, s.vx[i], s.vy[i], s.vz[i]);
         sum[power_dissipation].add(f_dis[0] * s.vx[i] + f_dis[1] * s.vy[i] + f_dis[2] * s.vz[i]);
         if (!slider) continue;
         const auto f = forces::pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i],
@@ -55,7 +55,7 @@ Observables observe(const forces::ForceModel& m, const particles::ParticleState&
         const double dx = tags.x0[i] + drive_offset - s.x[i], dy = tags.y0[i] - s.y[i],
                      dz = tags.z0[i] - s.z[i];
         sum[spring].add(0.5 * m.K * (dx * dx + dy * dy + dz * dz));
-        sum[power_drive].add(m.velocity * f[0]);
+        sum[power_drive].add(drive_velocity * f[0]);
         if (forces::carries_load(m, tags, i)) sum[power_load].add(-load_each * s.vz[i]);
     }
     for (const std::uint32_t i : tags.slider_bottom) {  // owned particles only

@@ -20,9 +20,9 @@ struct Observables {
     double bottom_vx = 0;  ///< mean x-velocity of the slider's lowest layer [m/s]
     double kinetic = 0;    ///< Σ ½ m v² [J]
     double internal = 0;   ///< Σ m u [J]
-    double spring = 0;     ///< PT spring energy Σ ½ K |x0 + V t − x|² [J]
+    double spring = 0;     ///< PT spring energy Σ ½ K |x0 + D(t) − x|² [J], D(t) = ∫ V_d
     // Powers [W] for the energy budget (SPEC §6)
-    double power_drive = 0;        ///< work rate of the moving spring anchors: V Σ F_spr^x
+    double power_drive = 0;        ///< work rate of the moving spring anchors: V_d(t) Σ F_spr^x
     double power_dissipation = 0;  ///< Σ F_dis · v, eq. (10)
     double power_load = 0;         ///< Σ F_load · v
     double power_interface = 0;    ///< Σ F_int · v, eq. (12)

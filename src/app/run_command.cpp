@@ -58,7 +58,7 @@ void print_start(const RunSetup& setup, long threads, const DecompositionSize& s
     fmt::print(stderr,
                "dt = {:.6g} ps ({}), Courant number {:.3g}; {} steps for {:.6g} um of sliding\n",
                ts.dt * 1e12, config.run.dt_ps ? "fixed" : "auto", ts.courant, setup.steps,
-               setup.steps * ts.dt * config.drive.velocity_m_s * 1e6);
+               setup.sim->force_model().drive_travel(setup.steps * ts.dt) * 1e6);
     if (setup.restart)
         fmt::print(stderr, "continuing {} from its checkpoint at step {} (t = {:.6g} ns)\n",
                    setup.dir.string(), setup.sim->steps_done(), setup.sim->state().time * 1e9);
@@ -80,6 +80,8 @@ io::RunInfo run_info(const RunSetup& setup, long threads) {
     info.courant = setup.time_step.courant;
     info.a_cg_m = setup.sim->cg().a_cg_m;
     info.velocity_m_s = setup.config.drive.velocity_m_s;
+    const auto& forces = setup.sim->force_model();
+    info.start_travel_m = forces.drive_travel(forces.start_duration());
     info.threads = threads;
     info.ranks = setup.sim->comm().size();
     return info;

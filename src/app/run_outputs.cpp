@@ -60,8 +60,8 @@ void RunOutputs::after_step(long n, const analysis::Observables& o) {
 void RunOutputs::write_row(long n, const analysis::Observables& o) {
     if (!root_) return;
     const auto& sim = *setup_.sim;
-    series_->write(n, sim.state().time, setup_.config.drive.velocity_m_s, o, setup_.ledger,
-                   sim.contacts());
+    const double time = sim.state().time;
+    series_->write(n, time, sim.force_model().drive_travel(time), o, setup_.ledger, sim.contacts());
 }
 
 void RunOutputs::write_checkpoint() {

@@ -19,7 +19,7 @@ void add_external_accelerations(const ForceModel& m, const particles::ParticleSt
                                 const particles::ParticleTags& tags, particles::Rates& r) {
     const std::size_t n = s.size();
     const double load_each = load_per_particle(m);
-    const double drive_offset = m.velocity * s.time;
+    const double drive_offset = m.drive_travel(s.time), drive_velocity = m.drive_velocity(s.time);
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         if (tags.fixed[i]) {
@@ -27,8 +27,8 @@ void add_external_accelerations(const ForceModel& m, const particles::ParticleSt
             continue;
         }
         const bool slider = tags.is_slider(i);
-        Vec3 f = dissipation_force(tags.mass[i], m.gamma_dis, slider ? m.velocity : 0.0, s.vx[i],
-                                   s.vy[i], s.vz[i]);
+        Vec3 f = dissipation_force(tags.mass[i], m.gamma_dis, slider ? drive_velocity : 0.0,
+                                   s.vx[i], s.vy[i], s.vz[i]);
         if (slider) {
             const Vec3 spring = pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i],
                                                 tags.z0[i], s.x[i], s.y[i], s.z[i]);

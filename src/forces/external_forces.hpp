@@ -6,9 +6,10 @@
 namespace tribosph::forces {
 
 /// Adds to the accelerations, for every particle, (F_dis + F_spr + F_load + F_int)/m:
-/// dissipation (10) on all particles, the PT spring (11) on slider particles with the anchor
-/// moved by V t, the normal load L spread evenly (−z), and the interface force (12) already in
-/// rates.f*_int. Fixed particles get no acceleration at all (position and velocity are held).
+/// dissipation (10) on all particles (V_dis of the slider: the drive velocity V_d(t)), the PT
+/// spring (11) on slider particles with the anchor moved by D(t) (V t without a ramp), the normal
+/// load L spread evenly (−z), and the interface force (12) already in rates.f*_int. Fixed particles
+/// get no acceleration at all (position and velocity are held).
 void add_external_accelerations(const ForceModel& model, const particles::ParticleState& state,
                                 const particles::ParticleTags& tags, particles::Rates& rates);
 

@@ -8,6 +8,8 @@ ForceModel ForceModel::from(const DriveParams& d, const InterfaceParams& i, cons
     m.velocity = d.velocity_m_s;
     m.K = d.K_N_m;
     m.gamma_dis = d.gamma_dis_per_s;
+    m.start_velocity = d.slider_initial_velocity == "drive" ? d.velocity_m_s : 0.0;
+    m.ramp_duration = d.ramp_ns * 1e-9;
     const double kx = i.kx_over_K * d.K_N_m;
     m.k_interface = {kx, i.ky_over_kx * kx, i.kz_over_kx * kx};
     m.range = i.cutoff == "a_cg" ? InterfaceRange::a_cg : InterfaceRange::pair_h;

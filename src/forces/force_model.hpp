@@ -14,7 +14,11 @@ enum class InterfaceRange { pair_h, a_cg };
 /// External and interface force constants in SI units, derived once from [drive],
 /// [interface] and [load].
 struct ForceModel {
-    double velocity;   ///< V [m/s]
+    double velocity;  ///< V [m/s], the drive velocity after the start
+    /// The start: a slider started at rest (start_velocity 0) with ramp_duration > 0 sees the
+    /// drive velocity rise linearly from start_velocity to V over ramp_duration [s]; with
+    /// ramp_duration 0 (or a slider started at V) the drive moves at V from t = 0.
+    double start_velocity = 0, ramp_duration = 0;
     double K;          ///< [N/m]
     double gamma_dis;  ///< [1/s]
     Vec3 k_interface;  ///< (k_x, k_y, k_z) [N/m]
@@ -28,6 +32,25 @@ struct ForceModel {
 
     static ForceModel from(const DriveParams& d, const InterfaceParams& i, const LoadParams& l,
                            double a_cg_m);
+
+    /// Length of the start (the ramp) [s]: 0 when there is none.
+    double start_duration() const { return start_velocity == velocity ? 0.0 : ramp_duration; }
+
+    /// V_d(t): the velocity of the anchors of eq. (11) and the reference V_dis of the slider in
+    /// eq. (10) at time t.
+    double drive_velocity(double t) const {
+        const double ramp = start_duration();
+        if (t >= ramp) return velocity;
+        return start_velocity + (velocity - start_velocity) * (t / ramp);
+    }
+
+    /// D(t) = ∫_0^t V_d: how far the anchors of eq. (11) have moved, x0 + D(t) (V t without a
+    /// ramp, to the last bit).
+    double drive_travel(double t) const {
+        const double ramp = start_duration();
+        if (t >= ramp) return 0.5 * (start_velocity + velocity) * ramp + velocity * (t - ramp);
+        return start_velocity * t + 0.5 * (velocity - start_velocity) * (t * t / ramp);
+    }
 };
 
 }  // namespace tribosph::forces

@@ -12,6 +12,8 @@ struct DriveParams {
     double K_N_m = 0.051;             ///< PT spring constant K
     double gamma_dis_per_s = 1000.0;  ///< γ_dis of eq. (10)
     std::string slider_initial_velocity = "drive";
+    double ramp_ns = 0.0;  ///< drive velocity ramp after the start (see ForceModel::drive_velocity)
+    std::string slider_start_height = "lattice";
 
     template <class Visitor>
     void visit(Visitor& v) {
@@ -23,6 +25,13 @@ struct DriveParams {
                  "dissipation rate gamma_dis of eq. (10)");
         v.choice("slider_initial_velocity", slider_initial_velocity, {"drive", "rest"},
                  "slider starts at (V,0,0) (\"drive\") or at rest [choice]");
+        v.number("ramp_ns", ramp_ns, Range::non_negative, "ns",
+                 "a slider started at rest: the drive velocity (anchors of eq. (11), reference "
+                 "of eq. (10)) rises linearly from 0 to V over this time; 0: V from t = 0");
+        v.choice("slider_start_height", slider_start_height, {"lattice", "equilibrium"},
+                 "slider starts on its lattice (at its anchors) or shifted in z to where the "
+                 "interface (12), its springs (11) and the load balance (at rest: at its initial "
+                 "place; started at V: averaged over one a_CG of sliding)");
     }
 };
 

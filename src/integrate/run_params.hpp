@@ -31,7 +31,7 @@ struct RunParams {
         v.number("courant_warn", courant_warn, Range::positive, "1",
                  "warn at start when a numeric dt exceeds this Courant number");
         v.number("sliding_um", sliding_um, Range::positive, "um",
-                 "drive travel V t: the run length");
+                 "drive travel after the start (the ramp drive.ramp_ns): the run length");
         v.integer("steps", steps, 0, "1", "if > 0, the number of steps (overrides sliding_um)");
         v.integer("output_every", output_every, 1, "steps",
                   "time-series row every this many steps");

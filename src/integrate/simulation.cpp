@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "config/config_error.hpp"
+#include "forces/equilibrium_height.hpp"
 #include "forces/external_forces.hpp"
 #include "integrate/leapfrog.hpp"
 #include "integrate/time_step.hpp"
@@ -36,6 +37,7 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
     forces::distribute_load(forces_, tags_);
     skin_ = config.neighbors.skin_h * cg_.h0_m;
     if (config.model.periodic_y) configure_periodic_y();
+    if (config.drive.slider_start_height == "equilibrium") lift_slider_to_equilibrium(moving);
     decomposition_ = parallel::Decomposition(
         comm, parallel::SlabCuts::balanced(state_.x, tags_.body, comm.size()), sph_.cross_body,
         sph_.periodic);
@@ -58,6 +60,15 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
     auto_dt_ = ts.auto_dt;
     dt_ = ts.dt;
     last_good_ = state_;
+}
+
+void Simulation::lift_slider_to_equilibrium(bool moving) {
+    const double range = forces_.range == forces::InterfaceRange::pair_h ? cg_.h0_m : forces_.a_cg;
+    const double lift =
+        forces::equilibrium_lift(forces_, state_, tags_, range,
+                                 moving ? forces::Balance::sliding : forces::Balance::at_rest);
+    for (std::size_t i = 0; i < state_.size(); ++i)
+        if (tags_.is_slider(i)) state_.z[i] += lift;
 }
 
 parallel::LocalParticles Simulation::local_particles() {
@@ -219,7 +230,7 @@ std::optional<std::string> Simulation::check_stability() const {
         const double fields[] = {s.x[i],   s.y[i],   s.z[i],   s.vx[i],  s.vy[i],
                                  s.vz[i],  s.rho[i], s.u[i],   s.sxx[i], s.syy[i],
                                  s.szz[i], s.sxy[i], s.sxz[i], s.syz[i]};
-        const double v_drive = tags_.is_slider(i) ? forces_.velocity : 0.0;
+        const double v_drive = tags_.is_slider(i) ? forces_.drive_velocity(s.time) : 0.0;
         const double dvx = s.vx[i] - v_drive;
         const double* d = mean.data() + 4 * static_cast<std::size_t>(tags_.body[i]);
         const double dx = s.x[i] - tags_.x0[i] - d[0], dy = s.y[i] - tags_.y0[i] - d[1],

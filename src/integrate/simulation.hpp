@@ -96,6 +96,9 @@ class Simulation {
     parallel::LocalParticles local_particles();
     /// Sets the y period (model.periodic_y) in the SPH and force models; checks it is wide enough.
     void configure_periodic_y();
+    /// drive.slider_start_height = "equilibrium": shifts the slider (the whole model, before the
+    /// decomposition; its anchors stay) to forces::equilibrium_lift, balanced as it starts.
+    void lift_slider_to_equilibrium(bool moving);
     double max_signal_speed() const;
     double min_smoothing_length() const;
     double kappa_h_max() const;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "forces/force_model.hpp"
 #include "sph/equation_of_state.hpp"
 
 namespace tribosph::integrate {
@@ -26,7 +27,9 @@ long total_steps(const config::Config& config, double dt) {
     const double travel = config.run.sliding_um * 1e-6;
     const double v = std::abs(config.drive.velocity_m_s);
     if (v == 0.0) return 0;
-    return static_cast<long>(std::ceil(travel / (v * dt) - 1e-9));
+    const double start =
+        forces::ForceModel::from(config.drive, config.interface, config.load, 0.0).start_duration();
+    return static_cast<long>(std::ceil(start / dt + travel / (v * dt) - 1e-9));
 }
 
 RunLength run_length(const config::Config& config) {

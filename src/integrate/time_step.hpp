@@ -19,7 +19,8 @@ struct TimeStep {
 
 TimeStep choose_time_step(const config::Config& config, const model::CgModel& cg);
 
-/// Steps needed for the run: run.steps if > 0, else ceil(sliding / (V dt)).
+/// Steps needed for the run: run.steps if > 0, else ceil((t_ramp + sliding / V) / dt), t_ramp
+/// the drive's ramp (drive.ramp_ns, for a slider started at rest): sliding is the travel after it.
 long total_steps(const config::Config& config, double dt);
 
 /// The time step and the step count of the run that `config` describes (its CG model built

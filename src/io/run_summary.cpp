@@ -15,6 +15,7 @@ nlohmann::json RunInfo::to_json() const {
             {"courant", courant},
             {"a_cg_m", a_cg_m},
             {"velocity_m_s", velocity_m_s},
+            {"start_travel_m", start_travel_m},
             {"wall_s", wall_s},
             {"particle_steps_per_s", particle_steps_per_s},
             {"neighbour_rebuilds", neighbour_rebuilds},
@@ -35,6 +36,7 @@ RunInfo RunInfo::from_json(const nlohmann::json& j) {
     r.courant = j.value("courant", 0.0);
     r.a_cg_m = j.value("a_cg_m", 0.0);
     r.velocity_m_s = j.value("velocity_m_s", 0.0);
+    r.start_travel_m = j.value("start_travel_m", 0.0);
     r.wall_s = j.value("wall_s", 0.0);
     r.particle_steps_per_s = j.value("particle_steps_per_s", 0.0);
     r.neighbour_rebuilds = j.value("neighbour_rebuilds", 0L);
@@ -57,6 +59,7 @@ nlohmann::json write_summary(const std::filesystem::path& dir, const RunInfo& in
                              table.column("W_interface_J"),   table.column("Q_viscosity_J")};
     analysis::AnalysisParams params;
     params.a_cg_m = info.a_cg_m;
+    if (info.start_travel_m != 0.0) params.steady_start_m = info.start_travel_m + info.a_cg_m;
     const auto result = analysis::analyze_friction(f, e, params, info.velocity_m_s);
     nlohmann::json summary = info.to_json();
     summary.update(analysis::to_json(result));

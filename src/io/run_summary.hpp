@@ -14,6 +14,7 @@ struct RunInfo {
     double dt_s = 0, auto_dt_s = 0, courant = 0;
     double a_cg_m = 0;
     double velocity_m_s = 0;
+    double start_travel_m = 0;  ///< drive travel at the end of the start (the ramp)
     double wall_s = 0;
     double particle_steps_per_s = 0;
     long neighbour_rebuilds = 0;

@@ -24,14 +24,13 @@ TimeseriesWriter::~TimeseriesWriter() {
     std::fclose(file_);
 }
 
-void TimeseriesWriter::write(long step, double time, double velocity,
-                             const analysis::Observables& o, const analysis::EnergyLedger& e,
-                             std::size_t contacts) {
+void TimeseriesWriter::write(long step, double time, double sliding, const analysis::Observables& o,
+                             const analysis::EnergyLedger& e, std::size_t contacts) {
     fmt::print(
         file_,
         "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},"
         "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
-        step, time, velocity * time, o.F_fri, o.F_nor, o.cof, o.F_fri_spring, o.F_fri_interface,
+        step, time, sliding, o.F_fri, o.F_nor, o.cof, o.F_fri_spring, o.F_fri_interface,
         o.F_nor_spring, o.F_nor_interface, o.bottom_vx, contacts, o.kinetic, o.internal, o.spring,
         e.work_drive(), e.work_dissipation(), e.work_load(), e.work_interface(),
         e.heat_viscosity());

@@ -18,7 +18,8 @@ class TimeseriesWriter {
     TimeseriesWriter(const TimeseriesWriter&) = delete;
     TimeseriesWriter& operator=(const TimeseriesWriter&) = delete;
 
-    void write(long step, double time, double velocity, const analysis::Observables& o,
+    /// One row; `sliding` is the drive travel D(t) of the sliding_m column.
+    void write(long step, double time, double sliding, const analysis::Observables& o,
                const analysis::EnergyLedger& ledger, std::size_t contacts);
 
     /// The column names, in order (shared with the reader of `tribosph analyze`).

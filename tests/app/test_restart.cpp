@@ -88,6 +88,32 @@ TEST_F(RestartSplit, AtStep23GivesBitIdenticalSeries) {
     split_at(23);
 }
 
+TEST(RestartRamp, ASplitInsideTheDrivesRampGivesBitIdenticalSeries) {
+    // The start (a slider at rest at its equilibrium height, the drive ramped over 0.6 ns = 15
+    // steps) is a function of the time and the configuration alone: split at step 7, inside the
+    // ramp, the run continues as the one that never stopped.
+    TempDir dir("restart_ramp_");
+    const std::string start =
+        " --set drive.slider_initial_velocity='\"rest\"' --set drive.ramp_ns=0.6"
+        " --set drive.slider_start_height='\"equilibrium\"' --set interface.kx_over_K=200.0"
+        " --quiet";
+    const fs::path whole = dir.root / "whole", run = dir.root / "split", io = dir.root / "io";
+    auto run_steps = [&](const fs::path& out, int steps) {
+        return run_tribosph("run " + quote(kReference16k) + " --out " + quote(out) +
+                                " --set run.steps=" + std::to_string(steps) + start,
+                            io, out.filename().string());
+    };
+    Result r = run_steps(whole, 20);
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = run_steps(run, 7);
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = run_tribosph("run --restart " + quote(run) + " --set run.steps=20 --quiet", io, "rest");
+    ASSERT_EQ(r.status, 0) << r.err;
+    expect_same_rows(read_text(whole / "timeseries.csv"), read_text(run / "timeseries.csv"));
+    EXPECT_EQ(read_json(whole / "summary.json")["start_travel_m"],
+              read_json(run / "summary.json")["start_travel_m"]);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad restarts: exit status 2, a message naming the file, nothing in the run directory touched.
 

@@ -4,6 +4,10 @@
 // against the analytic damped oscillator. With ξ = x − x0 − V t:
 //   m ξ'' = −K ξ − m γ ξ',   ξ(t) = e^{−γt/2} (ξ0 cos ω_d t + (γ ξ0 / 2ω_d) sin ω_d t),
 //   ω_d = sqrt(K/m − γ²/4),  for ξ(0) = ξ0, x'(0) = V.
+// And the drive's ramp (drive.ramp_ns): a particle started at rest at its anchor while the
+// anchor's velocity rises from 0 to V over t_r (acceleration a = V/t_r) follows, with ξ = x − x0
+// − D(t) and γ = 0, m ξ'' = −K ξ − m a: ξ = −(a/ω²)(1 − cos ωt); after the ramp it oscillates
+// about its anchor with the amplitude (2a/ω²)|sin(ω t_r/2)|, zero for a ramp of one period.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +16,8 @@
 #include <sstream>
 #include <string>
 
+#include "analysis/energy_ledger.hpp"
+#include "analysis/observables.hpp"
 #include "forces/external_forces.hpp"
 #include "forces/force_model.hpp"
 #include "integrate/leapfrog.hpp"
@@ -180,6 +186,139 @@ TEST(PtOscillator, SecondOrderInDt) {
     RecordProperty("error_T200_T400_T800", sci(e1) + " " + sci(e2) + " " + sci(e3));
     EXPECT_NEAR(e1 / e2, 4.0, 0.4) << "e(T/200) = " << e1 << ", e(T/400) = " << e2;
     EXPECT_NEAR(e2 / e3, 4.0, 0.4) << "e(T/400) = " << e2 << ", e(T/800) = " << e3;
+}
+
+TEST(DriveRamp, VelocityAndTravel) {
+    ForceModel m{};
+    m.velocity = 10.0;
+    m.start_velocity = 0.0;
+    m.ramp_duration = 2.0;
+    EXPECT_DOUBLE_EQ(m.start_duration(), 2.0);
+    EXPECT_DOUBLE_EQ(m.drive_velocity(0.0), 0.0);
+    EXPECT_DOUBLE_EQ(m.drive_velocity(1.0), 5.0);
+    EXPECT_DOUBLE_EQ(m.drive_velocity(3.0), 10.0);
+    EXPECT_DOUBLE_EQ(m.drive_travel(1.0), 2.5);  // ½ a t², a = 5
+    EXPECT_DOUBLE_EQ(m.drive_travel(2.0), 10.0);
+    EXPECT_DOUBLE_EQ(m.drive_travel(3.0), 20.0);
+    // A slider started at V has nothing to ramp; without a ramp the travel is V t, bit for bit.
+    m.start_velocity = 10.0;
+    EXPECT_DOUBLE_EQ(m.start_duration(), 0.0);
+    EXPECT_DOUBLE_EQ(m.drive_velocity(0.5), 10.0);
+    m.start_velocity = 0.0;
+    m.ramp_duration = 0.0;
+    for (const double t : {0.0, 1e-9, 3.7e-7, 1.234567e-5}) {
+        EXPECT_EQ(m.drive_travel(t), m.velocity * t);
+        EXPECT_EQ(m.drive_velocity(t), m.velocity);
+    }
+}
+
+/// One slider particle started at rest at its anchor with the drive ramped from 0 to o.V over
+/// `ramp`, integrated as above, with the run's energy ledger (analysis::observe +
+/// EnergyLedger) after every step.
+struct RampRun {
+    double amplitude_after;  ///< largest |ξ| after the ramp [m]
+    double balance_error;    ///< max_t |ΔE_kin + ΔE_spring − W_drive − W_dis| / max_t |term|
+};
+
+RampRun run_ramp(const Oscillator& o, double ramp, double dt, long steps) {
+    const SingleThread single_thread;
+    particles::ParticleState s, half;
+    s.resize(1);
+    particles::ParticleTags tags;
+    tags.mass = {o.mass};
+    tags.x0 = {kX0};
+    tags.y0 = {kY0};
+    tags.z0 = {kZ0};
+    tags.body = {particles::Body::slider};
+    tags.layer = {0};
+    tags.fixed = {0};
+    tags.slider_bottom = {0};
+    tags.slider_top = {0};
+    tags.own_all();
+    particles::Rates r;
+    r.resize(1);
+    s.rho = {7860.0};
+    s.x = {kX0};
+    s.y = {kY0};
+    s.z = {kZ0};
+
+    ForceModel m{};
+    m.velocity = o.V;
+    m.start_velocity = 0.0;
+    m.ramp_duration = ramp;
+    m.K = o.K;
+    m.gamma_dis = o.gamma;
+    m.k_interface = {0, 0, 0};
+    m.range = InterfaceRange::pair_h;
+    distribute_load(m, tags);
+
+    auto evaluate = [&] {
+        r.ax = {0.0};
+        r.ay = {0.0};
+        r.az = {0.0};
+        add_external_accelerations(m, s, tags, r);
+    };
+    evaluate();
+    const analysis::Observables first = analysis::observe(m, s, tags, r);
+    analysis::EnergyLedger ledger;
+    ledger.start(first);
+    RampRun result{0.0, 0.0};
+    double worst_miss = 0, scale = 0;
+    for (long n = 1; n <= steps; ++n) {
+        const double t0 = s.time;
+        integrate::kick(s, r, tags, 0.5 * dt, true);
+        integrate::drift(s, tags, dt);
+        integrate::kick_into(s, r, tags, 0.5 * dt, true, half);
+        integrate::swap_kicked_fields(s, half);
+        s.time = t0 + dt;
+        evaluate();
+        integrate::swap_kicked_fields(s, half);
+        integrate::kick(s, r, tags, 0.5 * dt, true);
+
+        const analysis::Observables now = analysis::observe(m, s, tags, r);
+        ledger.advance(now, dt);
+        const double terms[] = {now.kinetic - first.kinetic, now.spring - first.spring,
+                                ledger.work_drive(), ledger.work_dissipation()};
+        for (const double term : terms) scale = std::max(scale, std::abs(term));
+        worst_miss = std::max(worst_miss, std::abs(terms[0] + terms[1] - terms[2] - terms[3]));
+        if (s.time > ramp)
+            result.amplitude_after =
+                std::max(result.amplitude_after, std::abs(s.x[0] - kX0 - m.drive_travel(s.time)));
+    }
+    result.balance_error = worst_miss / scale;
+    return result;
+}
+
+TEST(DriveRamp, ARampOfOnePeriodLeavesNoOscillation) {
+    Oscillator o{5.0076e-15, 0.051, 0.0, 100.0, 0.0};
+    const double T = 2.0 * std::numbers::pi / o.omega0();
+    const double a = o.V / T, w2 = o.K / o.mass;
+    const double dt = T / 2000.0;
+    // Two periods after a ramp of one: the particle rides on its anchor.
+    const RampRun whole = run_ramp(o, T, dt, 3 * 2000);
+    // A ramp of half a period leaves the largest oscillation, 2a/ω² for that a.
+    const double a_half = o.V / (0.5 * T);
+    const RampRun half = run_ramp(o, 0.5 * T, dt, 5 * 1000);
+    EXPECT_NEAR(half.amplitude_after, 2.0 * a_half / w2, 1e-3 * 2.0 * a_half / w2);
+    EXPECT_LT(whole.amplitude_after, 1e-4 * 2.0 * a / w2);
+    RecordProperty("amplitude_after_one_period_ramp_m", sci(whole.amplitude_after));
+}
+
+TEST(DriveRamp, EnergyBalanceClosesThroughTheRampAndIsSecondOrder) {
+    // With dissipation (ζ = 0.1, relative to the ramping drive velocity) and a ramp that does
+    // not end on a step: the ledger's drive work V_d(t) F^x and spring energy ½K|x0 + D − x|²
+    // balance the kinetic energy to O(dt²) (with V t in place of D(t) and V for V_d they miss
+    // by the whole spring energy).
+    const Oscillator o = underdamped(100.0);
+    const double T = o.period();
+    const double ramp = 1.2345 * T;
+    const RampRun coarse = run_ramp(o, ramp, T / 400.0, 3 * 400);
+    const RampRun fine = run_ramp(o, ramp, T / 800.0, 3 * 800);
+    RecordProperty("balance_error_T400_T800",
+                   sci(coarse.balance_error) + " " + sci(fine.balance_error));
+    EXPECT_LT(fine.balance_error, 1e-5);
+    EXPECT_GT(coarse.balance_error, 1e-9);  // measurable, so the ratio means something
+    EXPECT_NEAR(coarse.balance_error / fine.balance_error, 4.0, 0.6);
 }
 
 }  // namespace
