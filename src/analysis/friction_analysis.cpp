@@ -4,6 +4,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <span>
+#include <tuple>
+#include <utility>
 
 #include "analysis/signal_stats.hpp"
 #include "analysis/stick_slip.hpp"
@@ -96,6 +98,51 @@ void energy_budget(const EnergySeries& e, FrictionSummary& s) {
         std::abs(stored - work) / std::max(scale, std::numeric_limits<double>::min());
 }
 
+/// Change of a column from row b to row e; NaN when the column is missing.
+double change(const std::vector<double>& column, std::size_t n_rows, std::size_t b, std::size_t e) {
+    return column.size() == n_rows ? column[e] - column[b] : kNaN;
+}
+
+/// The energy per a_CG of sliding from row b to row e (see FrictionSummary).
+void energy_per_a_cg(const EnergySeries& e, std::span<const double> sliding, std::size_t b,
+                     std::size_t end, double a_cg, FrictionSummary& s) {
+    const std::size_t n = sliding.size();
+    if (end <= b || !(a_cg > 0.0)) return;
+    const double periods = (sliding[end] - sliding[b]) / a_cg;
+    if (!(periods > 0.0)) return;
+    const auto per = [&](const std::vector<double>& column) {
+        return change(column, n, b, end) / periods;
+    };
+    const double heat = per(e.heat_viscosity_J);
+    s.drive_work_per_a_cg_J = per(e.work_drive_J);
+    s.load_work_per_a_cg_J = per(e.work_load_J);
+    s.interface_loss_per_a_cg_J = -per(e.work_interface_J);
+    s.damping_loss_per_a_cg_J = -per(e.work_dissipation_J);
+    s.viscous_heat_per_a_cg_J = heat;
+    s.stored_per_a_cg_J = per(e.kinetic_J) + per(e.spring_J) + per(e.internal_J) - heat;
+}
+
+/// Mean of x over the window cut into blocks of `length` in sliding distance (see
+/// FrictionSummary::mean_cof_stderr): the standard error and the number of blocks.
+std::pair<double, std::size_t> block_standard_error(std::span<const double> sliding,
+                                                    std::span<const double> x, double start,
+                                                    double end, double length, double tol) {
+    if (x.size() != sliding.size() || !(length > 0.0)) return {kNaN, 0};
+    const auto blocks = static_cast<std::size_t>(std::floor((end - start) / length + 1e-9));
+    std::vector<double> means;
+    for (std::size_t k = 0; k < blocks; ++k) {
+        const double from = start + static_cast<double>(k) * length;
+        const std::size_t b = first_row_at(sliding, from, tol);
+        const std::size_t e = first_row_at(sliding, from + length, tol);
+        if (e <= b) return {kNaN, 0};
+        means.push_back(mean(x.subspan(b, e - b)));
+    }
+    if (means.size() < 2) return {kNaN, means.size()};
+    const double m = static_cast<double>(means.size());
+    const double sample_sd = standard_deviation(means) * std::sqrt(m / (m - 1.0));
+    return {sample_sd / std::sqrt(m), means.size()};
+}
+
 /// JSON number, or null for NaN and ±inf.
 nlohmann::json number(double v) {
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
@@ -160,6 +207,17 @@ FrictionSummary analyze_friction(const FrictionSeries& series, const EnergySerie
     s.bottom_vx_min_m_s = vx.min;
     s.bottom_vx_max_m_s = vx.max;
     s.stick_slip = vx.min < 0.5 * drive_velocity_m_s && s.n_peaks >= 2;
+    const std::span<const double> bottom_vx = cut(series.bottom_vx_m_s);
+    if (!bottom_vx.empty())
+        s.stick_fraction = static_cast<double>(std::count_if(
+                               bottom_vx.begin(), bottom_vx.end(),
+                               [&](double v) { return v < 0.5 * drive_velocity_m_s; })) /
+                           static_cast<double>(bottom_vx.size());
+
+    const double block = period > 0.0 ? period : params.a_cg_m;
+    std::tie(s.mean_cof_stderr, s.mean_cof_periods) =
+        block_standard_error(sliding, series.cof, s.window_start_m, s.window_end_m, block, tol);
+    energy_per_a_cg(energy, sliding, window.begin, std::min(window.end, n - 1), params.a_cg_m, s);
 
     // Autocorrelation needs uniform samples: leave out an irregular last row.
     const RowRange uniform{window.begin, std::min(window.end, uniform_rows(sliding))};
@@ -189,6 +247,15 @@ nlohmann::json to_json(const FrictionSummary& s) {
         {"bottom_vx_min_m_s", number(s.bottom_vx_min_m_s)},
         {"bottom_vx_max_m_s", number(s.bottom_vx_max_m_s)},
         {"stick_slip", s.stick_slip},
+        {"stick_fraction", number(s.stick_fraction)},
+        {"mean_cof_stderr", number(s.mean_cof_stderr)},
+        {"mean_cof_periods", s.mean_cof_periods},
+        {"drive_work_per_a_cg_J", number(s.drive_work_per_a_cg_J)},
+        {"load_work_per_a_cg_J", number(s.load_work_per_a_cg_J)},
+        {"interface_loss_per_a_cg_J", number(s.interface_loss_per_a_cg_J)},
+        {"damping_loss_per_a_cg_J", number(s.damping_loss_per_a_cg_J)},
+        {"viscous_heat_per_a_cg_J", number(s.viscous_heat_per_a_cg_J)},
+        {"stored_per_a_cg_J", number(s.stored_per_a_cg_J)},
         {"delta_kinetic_J", number(s.delta_kinetic_J)},
         {"delta_internal_J", number(s.delta_internal_J)},
         {"delta_spring_J", number(s.delta_spring_J)},

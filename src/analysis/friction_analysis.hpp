@@ -63,6 +63,25 @@ struct FrictionSummary {
     /// True if bottom_vx_min < 0.5 V_drive and there are >= 2 peaks (the slider bottom stops and
     /// jumps); false for a smooth modulation at nearly constant velocity.
     bool stick_slip = false;
+    /// Fraction of the window's rows (of its time: rows are evenly spaced in time) in which the
+    /// lowest layer's mean x-velocity is below V_drive / 2.
+    double stick_fraction = kNaN;
+    /// Standard error of mean_cof over periods: the window is cut into mean_cof_periods blocks
+    /// of one period (stick_slip_period_m, or a_CG when none was found), and this is the sample
+    /// standard deviation of the blocks' mean CoF over sqrt(mean_cof_periods); NaN with fewer
+    /// than two blocks. It takes the blocks as independent: a slower oscillation (e.g. of the
+    /// drive springs, period 2π sqrt(M_CG/K)) makes it an underestimate over few of its periods.
+    double mean_cof_stderr = kNaN;
+    std::size_t mean_cof_periods = 0;
+    /// Where the drive's work goes, per a_CG of sliding over the window (the cumulative columns
+    /// from its first row to its end, divided by the travel / a_CG): the work of the anchors of
+    /// eq. (11) and of the load, what the interface springs (12) and the dissipation (10) take
+    /// (−W), the artificial-viscosity heat, and what stays in the system as kinetic, spring and
+    /// elastic energy (ΔE_kin + ΔE_spring + ΔE_int − heat: elastic waves, oscillations). They
+    /// add up: drive + load = interface + damping + viscous + stored, to energy_balance_error.
+    double drive_work_per_a_cg_J = kNaN, load_work_per_a_cg_J = kNaN,
+           interface_loss_per_a_cg_J = kNaN, damping_loss_per_a_cg_J = kNaN,
+           viscous_heat_per_a_cg_J = kNaN, stored_per_a_cg_J = kNaN;
     /// Energy budget over the whole series (first row to last row).
     double delta_kinetic_J = kNaN, delta_internal_J = kNaN, delta_spring_J = kNaN,
            work_drive_J = kNaN, work_dissipation_J = kNaN, work_load_J = kNaN,
@@ -79,8 +98,9 @@ struct FrictionSummary {
 /// peak-to-peak range of F_fri. When a period T was found, the window is cut at its end to the
 /// whole number floor(len/T) of periods from its first row (kept whole if less than one period
 /// fits), so the means are not biased by a partial period. Means, amplitudes, the bottom-layer
-/// velocity extremes and the autocorrelation period use the cut window; the energy budget uses
-/// the whole series. Empty, short or constant series give NaN fields, never an error.
+/// velocity extremes, the stick fraction, the energy per a_CG and the autocorrelation period use
+/// the cut window; the energy budget uses the whole series. Empty, short or constant series give
+/// NaN fields, never an error.
 FrictionSummary analyze_friction(const FrictionSeries& series, const EnergySeries& energy,
                                  const AnalysisParams& params, double drive_velocity_m_s);
 

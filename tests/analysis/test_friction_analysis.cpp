@@ -237,19 +237,126 @@ TEST(FrictionAnalysis, EnergyBalanceOnSyntheticColumns) {
     EXPECT_DOUBLE_EQ(analyze_friction(s, zero, params(), kV).energy_balance_error, 0.0);
 }
 
+TEST(FrictionAnalysis, StickFractionIsTheShareOfTheWindowBelowHalfTheDriveVelocity) {
+    // The bottom layer is at 10 m/s (< V/2) in 90 of every 100 rows and at 900 m/s in 10.
+    FrictionSeries s = stick_slip_series(1051);
+    EXPECT_DOUBLE_EQ(analyze_friction(s, {}, params(), kV).stick_fraction, 0.9);
+    // Only the cut window counts: rows before it (one a_CG) and after it (half a period, all at
+    // rest here) do not.
+    for (std::size_t i = 0; i < 100; ++i) s.bottom_vx_m_s[i] = 900.0;
+    for (std::size_t i = 1000; i < 1051; ++i) s.bottom_vx_m_s[i] = 0.0;
+    EXPECT_DOUBLE_EQ(analyze_friction(s, {}, params(), kV).stick_fraction, 0.9);
+    // Exactly V/2 is not below it; a faster drive makes all of the window stick.
+    std::fill(s.bottom_vx_m_s.begin(), s.bottom_vx_m_s.end(), 0.5 * kV);
+    EXPECT_DOUBLE_EQ(analyze_friction(s, {}, params(), kV).stick_fraction, 0.0);
+    EXPECT_DOUBLE_EQ(analyze_friction(s, {}, params(), 2.0 * kV + 1e-9).stick_fraction, 1.0);
+    s.bottom_vx_m_s.clear();
+    EXPECT_TRUE(std::isnan(analyze_friction(s, {}, params(), kV).stick_fraction));
+}
+
+TEST(FrictionAnalysis, MeanCofStandardErrorOverPeriods) {
+    // The CoF of each period of the window (rows 100 + 100 k …) is the tooth shifted by +d for
+    // even k and −d for odd k: 9 period means base ± d, 5 of them +d. Their sample standard
+    // deviation is d sqrt(10/9), so the standard error is d sqrt(10/9) / 3 = d sqrt(10) / 9.
+    FrictionSeries s = stick_slip_series(1051);
+    const double d = 0.01;
+    for (std::size_t i = 100; i < s.cof.size(); ++i) s.cof[i] += ((i - 100) / 100) % 2 ? -d : d;
+    const FrictionSummary r = analyze_friction(s, {}, params(), kV);
+    ASSERT_NEAR(r.stick_slip_period_m, kACg, 1e-9 * kACg);
+    EXPECT_EQ(r.mean_cof_periods, 9u);
+    EXPECT_NEAR(r.mean_cof_stderr, d * std::sqrt(10.0) / 9.0, 1e-12);
+    EXPECT_NEAR(r.mean_cof, mean_of(s.cof, 100, 1000), 1e-15);
+
+    // A regular tooth has the same mean in every period: no error.
+    EXPECT_NEAR(analyze_friction(stick_slip_series(1051), {}, params(), kV).mean_cof_stderr, 0.0,
+                1e-15);
+    // Without a period the blocks are a_CG long; under two blocks there is no error.
+    FrictionSeries flat = stick_slip_series(1001);
+    std::fill(flat.F_fri_N.begin(), flat.F_fri_N.end(), 3e-7);
+    const FrictionSummary no_period = analyze_friction(flat, {}, params(), kV);
+    ASSERT_TRUE(std::isnan(no_period.stick_slip_period_m));
+    EXPECT_EQ(no_period.mean_cof_periods, 9u);  // rows 100 … 1000: 9 whole a_CG
+    const FrictionSummary short_run = analyze_friction(stick_slip_series(250), {}, params(), kV);
+    EXPECT_EQ(short_run.mean_cof_periods, 1u);
+    EXPECT_TRUE(std::isnan(short_run.mean_cof_stderr));
+}
+
+TEST(FrictionAnalysis, EnergyPerACgSplitsTheDrivesWorkOverTheWindow) {
+    // Per a_CG of sliding in the window: the drive puts in 5.0, the load 0.1; the interface takes
+    // 2.0 and the dissipation 1.0; the viscous heat is 0.5 of E_int's rise of 0.8, and
+    // E_kin + E_spring rise by 0.4 + 0.9, so 0.4 + 0.9 + 0.3 = 1.6 stays (×1e-15 J). Before the
+    // window (a transient) every column jumps: it must not count.
+    const FrictionSeries s = stick_slip_series(1051);
+    EnergySeries e;
+    for (const double x : s.sliding_m) {
+        const double p = x / kACg, jump = x < kACg ? 0.0 : 7e-15;
+        e.kinetic_J.push_back(1e-14 + 0.4e-15 * p + jump);
+        e.internal_J.push_back(0.8e-15 * p + jump);
+        e.spring_J.push_back(0.9e-15 * p - jump);
+        e.work_drive_J.push_back(5e-15 * p + jump);
+        e.work_dissipation_J.push_back(-1e-15 * p);
+        e.work_load_J.push_back(0.1e-15 * p);
+        e.work_interface_J.push_back(-2e-15 * p);
+        e.heat_viscosity_J.push_back(0.5e-15 * p - 3.0 * jump);
+    }
+    const FrictionSummary r = analyze_friction(s, e, params(), kV);
+    ASSERT_EQ(r.window_samples, 900u);  // rows [100, 1000): 9 a_CG
+    const double tol = 1e-12 * 1e-15;
+    EXPECT_NEAR(r.drive_work_per_a_cg_J, 5e-15, tol);
+    EXPECT_NEAR(r.load_work_per_a_cg_J, 0.1e-15, tol);
+    EXPECT_NEAR(r.interface_loss_per_a_cg_J, 2e-15, tol);
+    EXPECT_NEAR(r.damping_loss_per_a_cg_J, 1e-15, tol);
+    EXPECT_NEAR(r.viscous_heat_per_a_cg_J, 0.5e-15, tol);
+    EXPECT_NEAR(r.stored_per_a_cg_J, 1.6e-15, tol);
+    EXPECT_NEAR(r.drive_work_per_a_cg_J + r.load_work_per_a_cg_J,
+                r.interface_loss_per_a_cg_J + r.damping_loss_per_a_cg_J +
+                    r.viscous_heat_per_a_cg_J + r.stored_per_a_cg_J,
+                tol);
+    // Without the energy columns, or with no window, the split is undefined.
+    EXPECT_TRUE(std::isnan(analyze_friction(s, {}, params(), kV).stored_per_a_cg_J));
+    EXPECT_TRUE(
+        std::isnan(analyze_friction(stick_slip_series(50), e, params(), kV).drive_work_per_a_cg_J));
+}
+
 TEST(FrictionAnalysis, JsonHasExactlyTheSummaryFieldsWithNullForNaN) {
     const FrictionSummary r = analyze_friction(stick_slip_series(1051), {}, params(), kV);
     const nlohmann::json j = to_json(r);
-    const std::set<std::string> expected{
-        "window_start_m",    "window_end_m",        "window_samples",
-        "mean_cof",          "ratio_of_means_cof",  "mean_abs_cof",
-        "mean_F_fri_N",      "mean_F_nor_N",        "cof_amplitude",
-        "F_fri_amplitude_N", "stick_slip_period_m", "stick_slip_period_spread_m",
-        "n_peaks",           "autocorr_period_m",   "period_over_a_cg",
-        "bottom_vx_min_m_s", "bottom_vx_max_m_s",   "stick_slip",
-        "delta_kinetic_J",   "delta_internal_J",    "delta_spring_J",
-        "work_drive_J",      "work_dissipation_J",  "work_load_J",
-        "work_interface_J",  "heat_viscosity_J",    "energy_balance_error"};
+    const std::set<std::string> expected{"window_start_m",
+                                         "window_end_m",
+                                         "window_samples",
+                                         "mean_cof",
+                                         "ratio_of_means_cof",
+                                         "mean_abs_cof",
+                                         "mean_F_fri_N",
+                                         "mean_F_nor_N",
+                                         "cof_amplitude",
+                                         "F_fri_amplitude_N",
+                                         "stick_slip_period_m",
+                                         "stick_slip_period_spread_m",
+                                         "n_peaks",
+                                         "autocorr_period_m",
+                                         "period_over_a_cg",
+                                         "bottom_vx_min_m_s",
+                                         "bottom_vx_max_m_s",
+                                         "stick_slip",
+                                         "delta_kinetic_J",
+                                         "delta_internal_J",
+                                         "delta_spring_J",
+                                         "work_drive_J",
+                                         "work_dissipation_J",
+                                         "work_load_J",
+                                         "work_interface_J",
+                                         "heat_viscosity_J",
+                                         "energy_balance_error",
+                                         "stick_fraction",
+                                         "mean_cof_stderr",
+                                         "mean_cof_periods",
+                                         "drive_work_per_a_cg_J",
+                                         "load_work_per_a_cg_J",
+                                         "interface_loss_per_a_cg_J",
+                                         "damping_loss_per_a_cg_J",
+                                         "viscous_heat_per_a_cg_J",
+                                         "stored_per_a_cg_J"};
     ASSERT_TRUE(j.is_object());
     std::set<std::string> keys;
     for (const auto& [key, value] : j.items()) keys.insert(key);
