@@ -158,6 +158,24 @@ Expansion expand_list(const fs::path& file, const toml::node& list) {
     return ex;
 }
 
+/// [[case]] and [grid] together: every listed case with every grid point, the list varying
+/// slowest; a key may be in only one of them.
+Expansion cross(const Expansion& list, const Expansion& grid) {
+    for (const auto& v : grid.cases.front())
+        if (std::find(list.keys.begin(), list.keys.end(), v.key) != list.keys.end())
+            throw ConfigError(
+                fmt::format("{}: [grid] {} is also set by a [[case]]", v.where, v.key));
+    Expansion ex;
+    for (const auto& c : list.cases)
+        for (const auto& g : grid.cases) {
+            auto& values = ex.cases.emplace_back(c);
+            values.insert(values.end(), g.begin(), g.end());
+        }
+    ex.keys = list.keys;
+    ex.keys.insert(ex.keys.end(), grid.keys.begin(), grid.keys.end());
+    return ex;
+}
+
 /// Adds the [tie] values to every case (after the swept ones) and the tied keys to `keys`.
 void apply_ties(const fs::path& file, const toml::table& ties,
                 const std::vector<SweepAssignment>& set, Expansion& ex) {
@@ -290,13 +308,12 @@ SweepSpec parse_sweep(std::string_view text, const fs::path& file) {
 
     const toml::table* grid = section_table(file, root, "grid");
     const toml::node* list = root.get("case");
-    if (grid && list)
-        throw ConfigError(fmt::format("{}: [[case]] and [grid] together: use one of them",
-                                      where(file, list->source())));
     if (!grid && !list)
         throw ConfigError(
             fmt::format("{}: nothing to sweep: add [grid] or [[case]]", file.string()));
-    Expansion ex = grid ? expand_grid(file, *grid) : expand_list(file, *list);
+    Expansion ex = grid && list ? cross(expand_list(file, *list), expand_grid(file, *grid))
+                   : grid       ? expand_grid(file, *grid)
+                                : expand_list(file, *list);
     for (const auto& s : spec.set)
         if (std::find(ex.keys.begin(), ex.keys.end(), s.key) != ex.keys.end())
             throw ConfigError(fmt::format("{}: [set] {} is also swept", s.where, s.key));

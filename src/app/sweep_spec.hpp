@@ -22,6 +22,9 @@
 //     "interface.kx_over_K" = 0.1
 //     "run.dt_ps" = 285.0
 //
+// or both: every [[case]] with every point of the [grid] (the list varying slowest; a key may be
+// in only one of them).
+//
 // Keys are configuration keys "section.key" (quoted, or as nested tables: [grid.load]
 // normal_load_uN = [...] is the same key). Values are TOML values of any type ("auto", arrays,
 // ...), passed to `tribosph run` as `--set section.key=value`. The grid's first key varies

@@ -130,6 +130,31 @@ base = "reference-16k.toml"
     EXPECT_TRUE(spec.overrides(spec.cases[3]).empty());
 }
 
+TEST(SweepSpec, CaseListCrossedWithTheGridListVaryingSlowest) {
+    const SweepSpec spec = parse_sweep(R"(
+base = "reference-16k.toml"
+[[case]]
+"drive.velocity_m_s" = 100.0
+"run.sliding_um" = 30.0
+[[case]]
+"drive.velocity_m_s" = 1.0
+[grid]
+"interface.kz_over_kx" = [1.0, 0.1]
+[tie]
+"interface.ky_over_kx" = "interface.kz_over_kx"
+)",
+                                       kVirtualSweep);
+    EXPECT_EQ(spec.swept_keys, (Strings{"drive.velocity_m_s", "run.sliding_um",
+                                        "interface.kz_over_kx", "interface.ky_over_kx"}));
+    EXPECT_EQ(names(spec), (Strings{"case-001_velocity_m_s=100.0_sliding_um=30.0_kz_over_kx=1.0",
+                                    "case-002_velocity_m_s=100.0_sliding_um=30.0_kz_over_kx=0.1",
+                                    "case-003_velocity_m_s=1.0_kz_over_kx=1.0",
+                                    "case-004_velocity_m_s=1.0_kz_over_kx=0.1"}));
+    EXPECT_EQ(spec.overrides(spec.cases[3]),
+              (Strings{"drive.velocity_m_s=1.0", "interface.kz_over_kx=0.1",
+                       "interface.ky_over_kx=0.1"}));
+}
+
 TEST(SweepSpec, DirectoryNamesAreSanitizedPaddedAndBounded) {
     const auto value = [](std::string key, std::string label) {
         return SweepAssignment{std::move(key), "", std::move(label), ""};
@@ -166,9 +191,9 @@ TEST(SweepSpec, BadSpecsNameFileLineAndKey) {
         {"no base", grid, {"base"}},
         {"base not a string", "base = 3\n" + grid, {":1", "base"}},
         {"nothing swept", base, {"[grid]", "[[case]]"}},
-        {"grid and case",
+        {"a key in both [grid] and [[case]]",
          base + grid + "[[case]]\n\"load.normal_load_uN\" = 0.2\n",
-         {":4", "[grid]", "[[case]]"}},
+         {":3", "load.normal_load_uN", "[grid]", "[[case]]"}},
         {"grid value not an array",
          base + "[grid]\n\"load.normal_load_uN\" = 0.1\n",
          {":3", "load.normal_load_uN", "array"}},
