@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -469,6 +470,59 @@ TEST(SweepCli, InterruptedCaseResumesFromItsCheckpointAndTheTableStaysCurrent) {
     ASSERT_EQ(rows.size(), 2u);
     EXPECT_EQ(rows[1].at("state"), "completed");
     EXPECT_EQ(rows[1].at("mean_F_nor_N"), read_table(whole / "sweep.csv")[1].at("mean_F_nor_N"));
+}
+
+TEST(SweepCli, TwoStartsTabulateTheStickSlipFields) {
+    // The slider started at V and at rest (the drive ramped over 0.2 ns, 5 steps) at 2500 m/s:
+    // 3 um of travel after the start, so a window of more than two a_CG. Started at V the
+    // lowest layer never drops below V/2; started at rest it cannot reach V/2 (its springs
+    // stretch by at most 3.3 um: K 3.3 um / M_CG = 3.4e7 m/s^2 for 1.4 ns, 0.05 m/s).
+    TempDir dir;
+    const fs::path sweep = write_sweep(dir, R"(
+[set]
+"run.sliding_um" = 3.0
+"run.threads" = 1
+"drive.velocity_m_s" = 2500.0
+"drive.ramp_ns" = 0.2
+[grid]
+"drive.slider_initial_velocity" = ["drive", "rest"]
+)");
+    const fs::path out = dir.work / "out";
+    const Result r = run_tribosph("sweep " + quote(sweep) + " --out " + quote(out), dir.io);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = read_table(out / "sweep.csv");
+    ASSERT_EQ(rows.size(), 2u);
+    const auto value = [&](std::size_t k, const char* key) {
+        const std::string& cell = rows[k].at(key);
+        EXPECT_FALSE(cell.empty()) << key << " of case " << k + 1;
+        return cell.empty() ? NAN : std::stod(cell);
+    };
+    const double a_cg = 0.855e-6, travel_in_ramp = 0.5 * 2500.0 * 0.2e-9;
+    EXPECT_EQ(value(0, "start_travel_m"), 0.0);
+    EXPECT_NEAR(value(1, "start_travel_m"), travel_in_ramp, 1e-12 * travel_in_ramp);
+    EXPECT_EQ(value(0, "stick_fraction"), 0.0);
+    EXPECT_EQ(value(1, "stick_fraction"), 1.0);
+    EXPECT_LT(value(1, "bottom_vx_max_m_s"), 1.0);
+    for (std::size_t k = 0; k < 2; ++k) {
+        SCOPED_TRACE("case " + std::to_string(k + 1));
+        // The window starts one a_CG after the start, and takes two periods (a_CG: the regular
+        // modulation at V; no period at rest, so blocks of a_CG).
+        EXPECT_GE(value(k, "window_start_m"), value(k, "start_travel_m") + a_cg - 1e-12);
+        EXPECT_EQ(value(k, "mean_cof_periods"), 2.0);
+        EXPECT_GE(value(k, "mean_cof_stderr"), 0.0);
+        const double in = value(k, "drive_work_per_a_cg_J") + value(k, "load_work_per_a_cg_J");
+        const double out_ = value(k, "interface_loss_per_a_cg_J") +
+                            value(k, "damping_loss_per_a_cg_J") +
+                            value(k, "viscous_heat_per_a_cg_J") + value(k, "stored_per_a_cg_J");
+        // To the rounding of the energies, 1e-16 of the slider's kinetic energy at V (1e-19 J:
+        // started at V nothing changes but round-off).
+        const double kinetic = 0.5 * 4000 * 5.00757e-15 * 2500.0 * 2500.0;
+        EXPECT_NEAR(in, out_, 1e-3 * std::max(std::abs(in), std::abs(out_)) + 1e-15 * kinetic);
+    }
+    // At rest the drive's work goes into the stretching springs: all of it stays.
+    EXPECT_GT(value(1, "drive_work_per_a_cg_J"), 0.0);
+    EXPECT_NEAR(value(1, "stored_per_a_cg_J"), value(1, "drive_work_per_a_cg_J"),
+                1e-3 * value(1, "drive_work_per_a_cg_J"));
 }
 
 TEST(SweepCli, UnstableCaseExitsThreeAndIsTabulated) {
