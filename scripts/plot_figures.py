@@ -1,11 +1,13 @@
 #!/usr/bin/python3
-"""Draws figures/fig2.png ... fig5.png and dt_convergence.png from the sweeps of `make reproduce`.
+"""Draws figures/fig2.png ... fig5.png, dt_convergence.png and stick_slip_map.png from the sweeps
+of `make reproduce`.
 
 Usage: /usr/bin/python3 scripts/plot_figures.py RESULTS_DIR [--out FIGURES_DIR]
 
 RESULTS_DIR holds one directory per sweep (fig2, fig3, fig4-16k, fig4-432k, fig5-16k, fig5-432k,
-dt-convergence), each with the sweep.csv that `tribosph sweep` writes and one directory per case.
-A missing sweep is skipped with a note, so a partial study still draws what it has.
+dt-convergence, stick-slip-map), each with the sweep.csv that `tribosph sweep` writes and one
+directory per case. A missing sweep is skipped with a note, so a partial study still draws what
+it has.
 """
 import argparse
 import csv
@@ -19,6 +21,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import stick_slip_estimates  # noqa: E402
 
 SYSTEMS = {3000: "16 000 particles (N_l = 3000)", 1000: "432 000 particles (N_l = 1000)"}
 
@@ -181,8 +186,68 @@ def dt_convergence(results, out):
     save(fig, out, "dt_convergence.png")
 
 
-def save(fig, out, name):
-    fig.tight_layout()
+STARTS = [("drive", "slider started at V"), ("rest", "slider started at rest, anchors ramped")]
+
+
+def stick_slip_map(results, out):
+    """Velocity x stiffness for each start, coloured by the stick fraction, the mean CoF written
+    at each case, the estimates of scripts/stick_slip_estimates.py as lines, the paper's point."""
+    rows = read_sweep(results, "stick-slip-map")
+    if not rows:
+        return
+    model = stick_slip_estimates.load(os.path.join(rows[0]["_dir"], "config.toml"))
+    ks = np.geomspace(0.05, 2e4, 60)
+    lines = model.summary(ks)
+    v_ke = np.array([c["v_ke_m_s"] for c in lines["cases"]])
+    v_ke_one = np.array([c["v_ke_one_particle_m_s"] for c in lines["cases"]])
+    k_eta = lines["eta_boundary_kx_over_K"]
+    v_lo = 0.1
+    fig, axes = plt.subplots(1, 2, figsize=(13, 7), sharey=True, layout="constrained")
+    for ax, (start, title) in zip(axes, STARTS):
+        subset = [r for r in rows if r.get("drive.slider_initial_velocity") == start]
+        k = np.array([num(r, "interface.kx_over_K") for r in subset])
+        v = np.array([num(r, "drive.velocity_m_s") for r in subset])
+        f = np.array([num(r, "stick_fraction") for r in subset])
+        done = np.array([r.get("state") == "completed" for r in subset], dtype=bool)
+        sc = ax.scatter(k[done], v[done], c=f[done], cmap="viridis_r", vmin=0, vmax=1, s=520,
+                        marker="s", edgecolors="0.3", zorder=3)
+        if (~done).any():
+            ax.scatter(k[~done], v[~done], marker="x", s=120, c="tab:red", zorder=4,
+                       label="unstable")
+        for r, kk, vv, ok in zip(subset, k, v, done):
+            if ok:
+                ax.annotate(f"{num(r, 'mean_cof'):.2g}", (kk, vv), fontsize=6, ha="center",
+                            va="center", color="w" if num(r, "stick_fraction") > 0.5 else "k",
+                            zorder=5)
+        ax.plot(ks, v_ke, "k-", lw=1.2, label="V_KE: slider's KE = the barriers of eq. (12)")
+        ax.plot(ks, v_ke_one, color="0.5", ls=":", lw=1.0,
+                label="the same for one particle's KE alone")
+        if k_eta:  # the quasi-static criterion: only where the drive is slower than a passage
+            ax.vlines(k_eta, v_lo, lines["v_resp_m_s"], color="tab:purple", ls="--", lw=1.2,
+                      label=f"PT parameter = 1 (k_x = {k_eta:.3g} K), below V_resp")
+        ax.axhline(lines["v_resp_m_s"], color="tab:orange", ls=":", lw=1.4,
+                   label=f"V_resp: a_CG/V = 2π sqrt(M_CG/K) ({lines['v_resp_m_s']:.2g} m/s)")
+        if start == "rest":
+            ax.axhline(lines["v_fit_m_s"], color="tab:brown", ls="-.", lw=1.0,
+                       label=f"ramp fits on the substrate below {lines['v_fit_m_s']:.3g} m/s")
+        ax.plot([0.2], [100.0], marker="o", ms=30, mfc="none", mec="tab:red", mew=1.5, ls="",
+                zorder=6, label="the paper's V = 100 m/s, k_x = 0.2 K")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlim(0.05, 2e4)
+        ax.set_ylim(v_lo, 300)
+        ax.set_xlabel("k_x / K  (k_y = k_z = 0.1 k_x)")
+        ax.set_title(f"{title}\n(colour: stick fraction, number: mean CoF)", fontsize=10)
+        ax.legend(fontsize=7.5, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2,
+                  markerscale=0.5)
+    axes[0].set_ylabel("sliding velocity V (m/s)")
+    fig.colorbar(sc, ax=axes, label="stick fraction (lowest layer below V/2)", shrink=0.9)
+    save(fig, out, "stick_slip_map.png", tight=False)
+
+
+def save(fig, out, name, tight=True):
+    if tight:
+        fig.tight_layout()
     path = os.path.join(out, name)
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -198,7 +263,7 @@ def main():
         print(f"plot_figures: {args.results}: not a directory", file=sys.stderr)
         return 2
     os.makedirs(args.out, exist_ok=True)
-    for draw in (fig2, fig3, fig4, fig5, dt_convergence):
+    for draw in (fig2, fig3, fig4, fig5, dt_convergence, stick_slip_map):
         draw(args.results, args.out)
     return 0
 

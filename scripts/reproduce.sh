@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs the paper's studies (configs/paper/sweeps/*.toml) and draws figures/*.png.
 # Resumable: finished cases are skipped on a second call.
-#   SWEEPS="fig2 fig3"   run only these sweeps (default: all, 16k first)
+#   SWEEPS="fig2 fig3"   run only these sweeps (default: the paper's, 16k first; the
+#                        stick-slip map, about 3 h with the staggered integrator, only when
+#                        named: SWEEPS=stick-slip-map)
 #   RESULTS=dir          where the sweeps go (default results/reproduce)
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Prints the numbers quoted in REPRODUCTION.md, as Markdown tables, from the sweeps of
 `make reproduce`: one table per sweep, then the 432 000-particle cases of fig4 and fig5 against
-the 16 000-particle ones.
+the 16 000-particle ones, then the stick-slip map (its estimates, the stick fraction and mean CoF
+per velocity and stiffness, where the drive's work goes).
 
 Usage: /usr/bin/python3 scripts/summarize_reproduction.py [RESULTS_DIR]   (default results/reproduce)
        /usr/bin/python3 scripts/summarize_reproduction.py --terms CASE_DIR
@@ -9,8 +10,12 @@ Usage: /usr/bin/python3 scripts/summarize_reproduction.py [RESULTS_DIR]   (defau
          over its steady window (from one a_CG of sliding on)
 """
 import csv
+import math
 import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import stick_slip_estimates  # noqa: E402
 
 COLUMNS = [
     ("state", "state", None),
@@ -124,6 +129,104 @@ def compare_systems(results, name):
             f"{f(l1, 'mean_abs_cof') / f(l0, 'mean_abs_cof') - 1:+.3%}"]) + " |")
 
 
+MAP_COLUMNS = [
+    ("state", "state", None),
+    ("steps", "steps", None),
+    ("stick_fraction", "stick fraction", "{:.3f}"),
+    ("mean_cof", "mean CoF", "{:.3g}"),
+    ("mean_cof_stderr", "stderr", "{:.2g}"),
+    ("mean_cof_periods", "periods", None),
+    ("mean_abs_cof", "mean abs CoF", "{:.3g}"),
+    ("bottom_vx_min_m_s", "vx min", "{:.3g}"),
+    ("bottom_vx_max_m_s", "vx max", "{:.3g}"),
+    ("drive_work_per_a_cg_J", "drive W/a_CG (J)", "{:.3e}"),
+    ("interface_loss_per_a_cg_J", "interface", "{:.3e}"),
+    ("damping_loss_per_a_cg_J", "damping", "{:.3e}"),
+    ("viscous_heat_per_a_cg_J", "viscous", "{:.3e}"),
+    ("stored_per_a_cg_J", "stored", "{:.3e}"),
+    ("energy_balance_error", "energy err", "{:.1e}"),
+    ("wall_s", "wall (s)", "{:.0f}"),
+]
+START_KEY, V_KEY, K_KEY = "drive.slider_initial_velocity", "drive.velocity_m_s", "interface.kx_over_K"
+
+
+def value(row, key):
+    try:
+        return float(row.get(key, "") or "nan")
+    except ValueError:
+        return math.nan
+
+
+def g(x, fmt):
+    """x formatted, or a dash when it is not a number."""
+    return "–" if math.isnan(x) else fmt.format(x)
+
+
+def stick_slip_map(results):
+    """The stick-slip map: the estimates for its configuration, per start a velocity x stiffness
+    table of stick fraction and mean CoF (+- its standard error), every case's energy per a_CG,
+    and the summary numbers (where it sticks, the mean friction there, the paper's point)."""
+    path = os.path.join(results, "stick-slip-map", "sweep.csv")
+    if not os.path.isfile(path):
+        return
+    rows, _ = read_sweep(path)
+    done = [r for r in rows if r.get("state") == "completed"]
+    print(f"\n### stick-slip map: {len(done)} of {len(rows)} cases completed\n")
+    if not rows:
+        return
+    case_dir = os.path.join(results, "stick-slip-map", rows[0]["dir"])
+    config = os.path.join(case_dir, "config.toml")
+    ks = sorted({value(r, K_KEY) for r in rows})
+    vs = sorted({value(r, V_KEY) for r in rows}, reverse=True)
+    if os.path.isfile(config):
+        print("Estimates (`scripts/stick_slip_estimates.py` on the cases' configuration):\n")
+        stick_slip_estimates.print_table(stick_slip_estimates.load(config).summary(ks))
+    for start in sorted({r.get(START_KEY, "") for r in rows}):
+        print(f"\nstart = {start}: stick fraction / mean CoF +- stderr (rows V in m/s, columns k_x/K)\n")
+        print("| V \\ k_x/K | " + " | ".join(f"{k:g}" for k in ks) + " |")
+        print("|---|" + "---|" * len(ks))
+        for v in vs:
+            cells = []
+            for k in ks:
+                match = [r for r in rows if r.get(START_KEY) == start and value(r, V_KEY) == v
+                         and value(r, K_KEY) == k]
+                if not match or match[0].get("state") != "completed":
+                    cells.append(match[0].get("state") or "–" if match else "–")
+                    continue
+                r = match[0]
+                cells.append(f"{g(value(r, 'stick_fraction'), '{:.2f}')} / "
+                             f"{g(value(r, 'mean_cof'), '{:.3g}')} ± "
+                             f"{g(value(r, 'mean_cof_stderr'), '{:.2g}')}")
+            print(f"| {v:g} | " + " | ".join(cells) + " |")
+    print("\nEvery case (energies per a_CG of sliding over the window; drive W = interface + "
+          "damping + viscous + stored):\n")
+    head = ["V (m/s)", "k_x/K", "start"] + [c[1] for c in MAP_COLUMNS]
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+    for r in rows:
+        print("| " + " | ".join([r.get(V_KEY, ""), r.get(K_KEY, ""), r.get(START_KEY, "")] +
+                                [cell(r, k, f) for k, _, f in MAP_COLUMNS]) + " |")
+    if not done:
+        return
+    sticking = [r for r in done if value(r, "stick_fraction") >= 0.5]
+    print(f"\nCases with stick fraction >= 0.5: {len(sticking)} of {len(done)}")
+    for r in sticking:
+        print(f"  {r[START_KEY]}, V = {r[V_KEY]} m/s, k_x = {r[K_KEY]} K: stick fraction "
+              f"{value(r, 'stick_fraction'):.2f}, mean CoF {value(r, 'mean_cof'):.3g} ± "
+              f"{g(value(r, 'mean_cof_stderr'), '{:.2g}')}, mean |CoF| "
+              f"{value(r, 'mean_abs_cof'):.3g}")
+    errors = [value(r, "energy_balance_error") for r in done]
+    errors = [e for e in errors if not math.isnan(e)]
+    if errors:
+        print(f"Energy balance error over the completed cases: {min(errors):.1e} … {max(errors):.1e}")
+    for r in done:
+        if value(r, V_KEY) == 100.0 and value(r, K_KEY) == 0.2:
+            print(f"The paper's point (V = 100 m/s, k_x = 0.2 K), {r[START_KEY]}: stick fraction "
+                  f"{value(r, 'stick_fraction'):.3f}, mean CoF {value(r, 'mean_cof'):.3g} ± "
+                  f"{g(value(r, 'mean_cof_stderr'), '{:.2g}')}, bottom layer {value(r, 'bottom_vx_min_m_s'):.4g}"
+                  f" … {value(r, 'bottom_vx_max_m_s'):.4g} m/s")
+
+
 def main():
     if len(sys.argv) == 3 and sys.argv[1] == "--terms":
         return force_terms(sys.argv[2])
@@ -145,6 +248,7 @@ def main():
                                     [cell(r, k, f) for k, _, f in COLUMNS]) + " |")
     for name in ("fig4", "fig5"):
         compare_systems(results, name)
+    stick_slip_map(results)
     return 0
 
 
