@@ -18,7 +18,9 @@ lowest layer crosses once per a_CG (only k_x enters it; k_z sets the height).
 1. Height: the slider's anchors hold it at the initial gap a_CG in z with N K (eq. 11); the
    interface pushes up and the load L down. The height where they balance,
      N_f <f_z>_X (g) = N K (g - a_CG) + L,
-   averaged over one a_CG of sliding (the slider at V) or at X = 0 (at rest). At high k_x the
+   averaged over one a_CG of sliding (the slider at V) or at the starting phase X0 (at rest;
+   model.slider_x_offset_um modulo a_CG: 0 over the substrate's particles, a_CG/2 over its
+   hollows). At high k_x the
    initial gap a_CG is far below it: the slider is launched (SPEC-literal start), which
    `model.start_height = "equilibrium"` avoids.
 2. Barrier vs kinetic energy: the barrier per particle of the lowest layer is
@@ -32,7 +34,10 @@ lowest layer crosses once per a_CG (only k_x enters it; k_z sets the height).
    layers above (a chain of n_z layers of N_f particles, each held by N_f K, coupled by
    N_f mu a_CG). eta > 1: the quasi-static drive has several equilibria per a_CG, the slider
    sticks and slips (the boundary k_x*). The same for one particle alone, held by K + its
-   coupling mu a_CG: eta_1 (far below 1: the lowest layer cannot stick on its own).
+   coupling mu a_CG: eta_1 (far below 1: the lowest layer cannot stick on its own). Below
+   eta = 1 a quasi-statically driven slider follows its anchors smoothly, at the velocity
+   V K_eff / (K_eff + N_f U''): slowest, V / (1 + eta_plus), where U'' is largest
+   (eta_plus = N_f max U'' / K_eff), so below V/2 (counted as sticking) once eta_plus > 1.
 4. Drive response: tau_PT = 2 pi sqrt(M_CG/K) (the same for the whole slider, N M_CG on N K)
    against the passage time a_CG/V; equal at V_resp = a_CG / tau_PT. Above V_resp the drive is
    too slow to follow the corrugation (inertial sliding); a slider started at rest needs about
@@ -57,7 +62,7 @@ DEFAULTS = {
     "material": {"shear_modulus_GPa": 52.5, "density_g_cm3": 7.86, "a_bcc_angstrom": 2.85,
                  "atomic_mass_g_mol": 55.845},
     "model": {"n_l": 3000, "slider_um": [17.1, 17.1, 8.55], "substrate_um": [51.3, 17.1, 8.55],
-              "gap_a_cg": 1.0},
+              "gap_a_cg": 1.0, "slider_x_offset_um": 0.0},
     "sph": {"eta": 1.2},
     "drive": {"velocity_m_s": 100.0, "K_N_m": 0.051, "gamma_dis_per_s": 1000.0},
     "interface": {"kx_over_K": 0.2, "ky_over_kx": 0.1, "kz_over_kx": 0.1},
@@ -86,8 +91,10 @@ class Model:
         self.n_f = cells[0] * cells[1]
         self.n_z = cells[2]
         self.n = self.n_f * self.n_z
-        self.free_travel = mod["substrate_um"][0] * 1e-6 - mod["slider_um"][0] * 1e-6
+        self.free_travel = (mod["substrate_um"][0] - mod["slider_um"][0]
+                            - mod["slider_x_offset_um"]) * 1e-6
         self.gap0 = mod["gap_a_cg"] * self.a
+        self.phase0 = (mod["slider_x_offset_um"] * 1e-6) % self.a  # X of the start
         d = c["drive"]
         self.K = d["K_N_m"]
         self.gamma = d["gamma_dis_per_s"]
@@ -123,8 +130,9 @@ class Model:
         return np.linspace(0.0, self.a, n)
 
     def equilibrium_gap(self, kx_over_K, sliding=True):
-        """Height g where N_f <f_z> = N K (g - gap0) + L (bisection)."""
-        X = self.phases(257)[:-1] if sliding else np.zeros(1)
+        """Height g where N_f <f_z> = N K (g - gap0) + L (bisection): averaged over one a_CG, or
+        at the starting phase."""
+        X = self.phases(257)[:-1] if sliding else np.full(1, self.phase0)
 
         def net(g):
             return self.n_f * self.f_z(kx_over_K, X, g).mean() - self.n * self.K * (g - self.gap0) - self.load
@@ -141,11 +149,12 @@ class Model:
         U = self.u_x(kx_over_K, self.phases(), g)
         return U.max() - U.min()
 
-    def max_negative_curvature(self, kx_over_K, g):
+    def curvature_range(self, kx_over_K, g):
+        """Largest negative and largest positive curvature of U over one a_CG."""
         X = self.phases(4001)
         U = self.u_x(kx_over_K, X, g)
         d2 = np.gradient(np.gradient(U, X), X)
-        return max(0.0, -d2.min())
+        return max(0.0, -d2.min()), max(0.0, d2.max())
 
     def stiffness_at_bottom(self):
         """Stiffness of the whole slider against a rigid x-displacement of its lowest layer: a
@@ -166,9 +175,9 @@ class Model:
         g_static = self.equilibrium_gap(kx_over_K, sliding=False)
         g = self.equilibrium_gap(kx_over_K, sliding=True)
         dU = self.barrier(kx_over_K, g)
-        curvature = self.max_negative_curvature(kx_over_K, g)
+        curvature, positive = self.curvature_range(kx_over_K, g)
         k_eff = self.stiffness_at_bottom()
-        launch = self.n_f * self.f_z(kx_over_K, np.zeros(1), self.gap0)[0]
+        launch = self.n_f * self.f_z(kx_over_K, np.full(1, self.phase0), self.gap0)[0]
         return {
             "kx_over_K": kx_over_K,
             "launch_force_N": launch,
@@ -179,6 +188,7 @@ class Model:
             "v_ke_m_s": math.sqrt(2 * self.n_f * dU / (self.n * self.M)),
             "v_ke_one_particle_m_s": math.sqrt(2 * dU / self.M),
             "eta": self.n_f * curvature / k_eff,
+            "eta_plus": self.n_f * positive / k_eff,
             "eta_one_particle": curvature / (self.K + self.mu * self.a),
         }
 
@@ -230,13 +240,14 @@ def print_table(s):
     print(f"PT parameter eta = 1 at k_x = {kb:.4g} K" if kb else "eta < 1 over the whole range")
     print()
     print("| k_x/K | launch force at gap a_CG (N) | gap at rest (a_CG) | gap sliding (a_CG) | "
-          "overlap h-g (a_CG) | barrier dU (J) | V_KE (m/s) | V_KE one particle (m/s) | eta | eta one particle |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "overlap h-g (a_CG) | barrier dU (J) | V_KE (m/s) | V_KE one particle (m/s) | eta | eta_plus | "
+          "eta one particle |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for c in s["cases"]:
         print(f"| {c['kx_over_K']:g} | {c['launch_force_N']:.3e} | {c['gap_static_a_cg']:.5f} | "
               f"{c['gap_sliding_a_cg']:.5f} | {c['overlap_sliding_a_cg']:.5f} | {c['barrier_J']:.3e} | "
               f"{c['v_ke_m_s']:.3g} | {c['v_ke_one_particle_m_s']:.3g} | {c['eta']:.3g} | "
-              f"{c['eta_one_particle']:.2e} |")
+              f"{c['eta_plus']:.3g} | {c['eta_one_particle']:.2e} |")
 
 
 def main():
