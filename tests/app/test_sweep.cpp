@@ -523,6 +523,22 @@ TEST(SweepCli, TwoStartsTabulateTheStickSlipFields) {
     EXPECT_GT(value(1, "drive_work_per_a_cg_J"), 0.0);
     EXPECT_NEAR(value(1, "stored_per_a_cg_J"), value(1, "drive_work_per_a_cg_J"),
                 1e-3 * value(1, "drive_work_per_a_cg_J"));
+
+    // `tribosph analyze` recomputes them from the time series and the run's facts (here from a
+    // summary that has lost them all but start_travel_m).
+    const fs::path rest = out / rows[1].at("dir");
+    const auto before = nlohmann::json::parse(read_text(rest / "summary.json"));
+    const char* recomputed[] = {"window_start_m",    "stick_fraction",
+                                "mean_cof_stderr",   "mean_cof_periods",
+                                "stored_per_a_cg_J", "interface_loss_per_a_cg_J"};
+    auto stripped = before;
+    for (const char* key : recomputed) stripped.erase(key);
+    write_text(rest / "summary.json", stripped.dump());
+    const Result again = run_tribosph("analyze " + quote(rest), dir.io, "analyze");
+    ASSERT_EQ(again.status, 0) << again.err;
+    const auto after = nlohmann::json::parse(read_text(rest / "summary.json"));
+    for (const char* key : recomputed) EXPECT_EQ(after.at(key), before.at(key)) << key;
+    EXPECT_EQ(after.at("start_travel_m"), before.at("start_travel_m"));
 }
 
 TEST(SweepCli, UnstableCaseExitsThreeAndIsTabulated) {
