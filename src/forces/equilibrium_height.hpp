@@ -16,9 +16,10 @@ enum class Balance { at_rest, sliding };
 /// `range`: h_ij = h0 at the initial density, or a_CG), its springs (11) and the load. With
 /// Balance::sliding the interface force is averaged over x-shifts of the slider spread evenly
 /// over one a_CG (what a slider at V meets on average); with Balance::at_rest it is taken at the
-/// initial place. The slider is treated as rigid: its elastic compression under these forces is
-/// below 1e-4 of the interface overlap in the paper's geometry. `state` and `tags` are the whole
-/// model at t = 0 (model::build_lattice). Found by bisection; throws config::ConfigError when
+/// initial place. The slider is treated as rigid: its elastic compression under these forces
+/// (the interface pushes its lowest layer, springs and load act on all of it) is of order 1e-3
+/// of the interface overlap or less in the 16k model up to k_x = 2000 K. `state` and `tags` are the
+/// whole model at t = 0 (model::build_lattice). Found by bisection; throws config::ConfigError when
 /// nothing balances (no spring holds the slider and the load does not press it down).
 double equilibrium_lift(const ForceModel& model, const particles::ParticleState& state,
                         const particles::ParticleTags& tags, double range, Balance balance);
