@@ -17,6 +17,7 @@ struct RunInfo {
     double c_max_m_s = 0;       ///< the fastest (longitudinal) wave speed
     double a_cg_m = 0;
     double velocity_m_s = 0;
+    double start_travel_m = 0;  ///< drive travel at the end of the start (the ramp)
     double wall_s = 0;
     double particle_steps_per_s = 0;
     long neighbour_rebuilds = 0;
