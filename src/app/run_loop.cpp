@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <csignal>
 #include <optional>
 #include <string>
@@ -12,8 +13,13 @@ namespace {
 
 /// Empty while the energy budget closes; otherwise what went wrong: a scheme that amplifies its
 /// waves slowly (no bound on speed, displacement or density fires for thousands of steps) shows
-/// first as energy from nowhere, or as internal energy drawn below its start.
-std::optional<std::string> energy_problem(const analysis::EnergyLedger& ledger, double bound) {
+/// first as energy from nowhere, or as internal energy drawn below its start. Checked from step
+/// sqrt(10 / bound) on (100 steps at the default 1e-3): over the first n steps of a power that
+/// rises from zero (a start, a ramp) the trapezoidal works themselves are off by up to ~1/n² of
+/// the budget (measured: 0.5, 0.04, 0.01, 8e-5 after 1, 5, 10, 50 steps).
+std::optional<std::string> energy_problem(const analysis::EnergyLedger& ledger, double bound,
+                                          long step) {
+    if (static_cast<double>(step) < std::sqrt(10.0 / bound)) return std::nullopt;
     const analysis::EnergyBalance balance = ledger.balance();
     const double error = balance.error();
     if (error > bound)
@@ -42,7 +48,7 @@ LoopEnd run_loop(RunSetup& setup, RunOutputs& outputs, const SignalGuard& signal
         const analysis::Observables o = sim.observe();
         const auto ledger_before = setup.ledger.save();
         setup.ledger.advance(o, sim.dt());
-        if (auto problem = energy_problem(setup.ledger, setup.config.run.max_energy_error)) {
+        if (auto problem = energy_problem(setup.ledger, setup.config.run.max_energy_error, n)) {
             setup.ledger.restore(ledger_before);  // the budget of the last good step
             return {"unstable", fmt::format("numerical instability at step {} (t = {:.6g} ns): {}",
                                             n, sim.state().time * 1e9, *problem)};

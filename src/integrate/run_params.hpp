@@ -61,7 +61,7 @@ struct RunParams {
         v.number("max_energy_error", max_energy_error, Range::positive, "1",
                  "instability bound: the energy balance error since t = 0 (|dE - W| over the "
                  "budget's largest term), or a fall of the internal energy by more than this "
-                 "fraction of that term");
+                 "fraction of that term; checked from step sqrt(10 / bound) on");
     }
 };
 
