@@ -162,27 +162,32 @@ def dt_convergence(results, out):
         return
     rows.sort(key=lambda r: num(r, "courant"))
     fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharex=True)
-    c = np.array([num(r, "courant") for r in rows])
-    stable = np.array([r.get("state") == "completed" for r in rows])
-    panels = [("mean_cof", "mean CoF"), ("cof_amplitude", "CoF amplitude"),
+    panels = [("mean_abs_cof", "mean |CoF|"), ("cof_amplitude", "CoF amplitude"),
               ("period_over_a_cg", "period / a_CG"), ("energy_balance_error", "energy balance error")]
-    for ax, (key, label) in zip(axes.flat, panels):
-        y = np.array([num(r, key) for r in rows])
-        ax.plot(c[stable], y[stable], "o-", label="completed")
-        shown = ~stable & np.isfinite(y)
-        if shown.any():
-            ax.plot(c[shown], y[shown], "rx", ms=9, label="unstable (value up to the stop)")
-        ax.set_ylabel(label)
-        if key == "energy_balance_error":
-            ax.set_yscale("log")
-        ax.axvline(0.713, color="0.6", ls=":", lw=0.8)
-    for r in rows:
-        if r.get("state") != "completed":
-            axes[0, 0].annotate(f"{int(num(r, 'steps'))} steps", (num(r, "courant"), num(r, "mean_cof")),
-                                fontsize=7, textcoords="offset points", xytext=(4, 4))
-    axes[0, 0].legend(fontsize=8)
+    schemes = sorted({r.get("run.integrator", "kdk") for r in rows})
+    for scheme, marker in zip(schemes, ["o-", "s--"]):
+        subset = [r for r in rows if r.get("run.integrator", "kdk") == scheme]
+        c = np.array([num(r, "courant") for r in subset])
+        stable = np.array([r.get("state") == "completed" for r in subset])
+        for ax, (key, label) in zip(axes.flat, panels):
+            y = np.array([num(r, key) for r in subset])
+            ax.plot(c[stable], y[stable], marker, label=f"{scheme}: completed")
+            shown = ~stable & np.isfinite(y)
+            if shown.any():
+                ax.plot(c[shown], y[shown], "x", ms=9, label=f"{scheme}: unstable (up to the stop)")
+            ax.set_ylabel(label)
+            if key == "energy_balance_error":
+                ax.set_yscale("log")
+        for r in subset:
+            if r.get("state") != "completed" and np.isfinite(num(r, "mean_abs_cof")):
+                axes[0, 0].annotate(f"{int(num(r, 'steps'))} steps",
+                                    (num(r, "courant"), num(r, "mean_abs_cof")),
+                                    fontsize=7, textcoords="offset points", xytext=(4, 4))
+    for ax in axes.flat:
+        ax.axvline(0.824, color="0.6", ls=":", lw=0.8)
+    axes[0, 0].legend(fontsize=7)
     for ax in axes[1]:
-        ax.set_xlabel("Courant number c_shear dt / h0  (dotted: the paper's 285 ps)")
+        ax.set_xlabel("Courant number c_L dt / h0  (dotted: the paper's 285 ps)")
     save(fig, out, "dt_convergence.png")
 
 

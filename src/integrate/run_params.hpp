@@ -9,10 +9,10 @@ namespace tribosph::integrate {
 
 /// [run]: time stepping, run length, output cadence and instability bounds (SPEC §5).
 struct RunParams {
-    std::string integrator = "kdk";  ///< integrate::Simulation::step
-    config::AutoOrNumber dt_ps;      ///< empty = "auto" (Courant-limited)
-    double courant = 0.1;
-    double courant_warn = 0.3;
+    std::string integrator = "staggered";  ///< integrate::Simulation::step
+    config::AutoOrNumber dt_ps;            ///< empty = "auto" (Courant-limited)
+    double courant = 0.8;
+    double courant_warn = 1.0;
     double sliding_um = 8.55;
     long steps = 0;
     long output_every = 1;
@@ -36,7 +36,9 @@ struct RunParams {
             "dt_ps", dt_ps, "ps",
             "time step: \"auto\" (courant * min h / c_max) or a fixed value, e.g. 285.0");
         v.number("courant", courant, Range::positive, "1",
-                 "Courant number used by dt_ps = \"auto\" [choice]");
+                 "Courant number c_L dt / h0 used by dt_ps = \"auto\", on the longitudinal wave "
+                 "[choice]; 0.8 is 1.5x below the staggered scheme's measured limit; kdk needs "
+                 "<= 0.115 (its former default, 0.1 on the shear wave)");
         v.number("courant_warn", courant_warn, Range::positive, "1",
                  "warn at start when a numeric dt exceeds this Courant number");
         v.number("sliding_um", sliding_um, Range::positive, "um",

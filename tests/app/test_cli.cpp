@@ -326,13 +326,14 @@ TEST_F(CliShortRun, SummaryHasSpecKeys) {
     EXPECT_EQ(s.at("steps").get<long>(), 20);
     EXPECT_EQ(s.at("state").get<std::string>(), "completed");
     EXPECT_NEAR(s.at("a_cg_m").get<double>(), 0.855e-6, 1e-12 * 0.855e-6);
-    // dt = "auto": Courant number run.courant = 0.1 (SPEC §5) on the longitudinal wave,
-    // c_L = sqrt(4/3) c_shear with p = 0: dt = 0.1 h0 / c_L ≈ 34.60 ps
-    EXPECT_NEAR(s.at("courant").get<double>(), 0.1, 1e-9);
+    // dt = "auto": Courant number run.courant = 0.8 on the longitudinal wave,
+    // c_L = sqrt(4/3) c_shear with p = 0: dt = 0.8 h0 / c_L ≈ 276.8 ps
+    EXPECT_NEAR(s.at("courant").get<double>(), 0.8, 1e-9);
+    EXPECT_EQ(s.at("integrator").get<std::string>(), "staggered");
     EXPECT_NEAR(s.at("c_max_m_s").get<double>(), std::sqrt(4.0 / 3.0) * 2584.4, 0.5);
     EXPECT_EQ(s.at("dt_limited_by").get<std::string>(), "longitudinal wave");
-    EXPECT_NEAR(s.at("dt_s").get<double>(), 0.1 * 1.03259e-6 / (std::sqrt(4.0 / 3.0) * 2584.4),
-                1e-3 * 3.460e-11);
+    EXPECT_NEAR(s.at("dt_s").get<double>(), 0.8 * 1.03259e-6 / (std::sqrt(4.0 / 3.0) * 2584.4),
+                1e-3 * 2.768e-10);
     EXPECT_GT(s.at("wall_s").get<double>(), 0.0);
     EXPECT_GT(s.at("particle_steps_per_s").get<double>(), 0.0);
     EXPECT_GE(s.at("neighbour_rebuilds").get<long>(), 1);
@@ -452,22 +453,30 @@ TEST(CliThreads, OneAndTwoThreadsGiveSameSeries) {
     for (const auto& k : analysis_keys(sa)) EXPECT_TRUE(SameJson(k, sa.at(k), sb.at(k)));
 }
 
-TEST(CliCourant, PaperDtWarns) {
+TEST(CliCourant, PaperDtRunsAndALargerStepWarns) {
     TempDir dir;
     const fs::path out = dir.work / "paper";
     const Result r = run_tribosph(
         "run " + quote(kPaperDt16k) + " --out " + quote(out) + " --set run.steps=30", dir.io);
-    // Whether 285 ps stays stable is the code's to report; either way it must warn at start.
-    EXPECT_TRUE(r.status == 0 || r.status == 3) << r.status << "\n" << r.err;
-    EXPECT_TRUE(Contains(r.err, "warning"));
-    EXPECT_TRUE(Contains(r.err, "Courant"));
-    EXPECT_TRUE(Contains(r.err, "285"));
-    EXPECT_TRUE(Contains(r.err, "auto"));
+    // The staggered scheme takes the paper's 285 ps (below run.courant_warn = 1.0).
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_FALSE(Contains(r.err, "warning"));
     const nlohmann::json s = read_json(out / "summary.json");
     // C = c_L dt / h0 = sqrt(4/3 · 52.5e9/7860) · 285e-12 / 1.03259e-6 ≈ 0.824 (SPEC §5 gives
     // 0.71 on the shear wave)
     EXPECT_NEAR(s.at("courant").get<double>(), 0.8237, 0.002);
     EXPECT_NEAR(s.at("dt_s").get<double>(), 285e-12, 1e-9 * 285e-12);
+
+    // 400 ps (C = 1.156) is beyond run.courant_warn: it warns, naming C and the auto value.
+    const Result w = run_tribosph("run " + quote(kPaperDt16k) + " --out " +
+                                      quote(dir.work / "large") +
+                                      " --set run.steps=5 --set run.dt_ps=400.0",
+                                  dir.io, "large");
+    EXPECT_TRUE(w.status == 0 || w.status == 3) << w.status << "\n" << w.err;
+    EXPECT_TRUE(Contains(w.err, "warning"));
+    EXPECT_TRUE(Contains(w.err, "Courant"));
+    EXPECT_TRUE(Contains(w.err, "400"));
+    EXPECT_TRUE(Contains(w.err, "auto"));
 
     // The reference (auto dt) does not warn.
     const Result q = run_tribosph(

@@ -4,6 +4,10 @@
 // - run.integrator = "kdk" at the former default dt (Courant number 0.1 on the shear wave =
 //   0.1 sqrt(4/3) on the longitudinal one): tests/data/reference-16k-200steps.csv, produced by
 //   commit 7fa5762 (before the pair loop was vectorised and std::exp replaced); 1e-6.
+// - the default (run.integrator = "staggered", run.courant = 0.8):
+//   tests/data/reference-16k-staggered-200steps.csv, produced by the commit that made it the
+//   default; 1e-9 (what the instruction set, the thread count and the pair loop's summation
+//   order may move: measured ≤ 1e-13 between 1 and 2 threads, AVX2 and AVX-512).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,13 +17,17 @@
 #include <filesystem>
 #include <string>
 
+#include <unistd.h>
+
 #include "io/csv_table.hpp"
 
 namespace {
 
 /// Runs the reference case for 200 steps with `overrides` and compares it with `stored`.
 void expect_reference_series(const std::string& overrides, const char* stored, double tolerance) {
-    const auto dir = std::filesystem::temp_directory_path() / "tribosph-regression-200";
+    // one directory per stored series and process: tests and worktrees run side by side
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("tribosph-regression-" + std::to_string(::getpid()) + "-" + stored);
     std::filesystem::remove_all(dir);
     const std::string cmd = std::string(TRIBOSPH_BINARY) + " run " + TRIBOSPH_SOURCE_DIR +
                             "/configs/paper/reference-16k.toml --out " + dir.string() +
@@ -44,6 +52,10 @@ void expect_reference_series(const std::string& overrides, const char* stored, d
         std::printf("[ regression ] %s: max deviation %s of the column's scale\n", name, dev);
     }
     std::filesystem::remove_all(dir);
+}
+
+TEST(ReferenceSeries, TheDefaultStaggeredSchemeIsUnchanged) {
+    expect_reference_series("", "reference-16k-staggered-200steps.csv", 1e-9);
 }
 
 TEST(ReferenceSeries, KickDriftKickAtTheFormerDefaultStepIsUnchanged) {
