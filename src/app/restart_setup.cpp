@@ -63,7 +63,8 @@ void check_same_model(const io::Checkpoint& c, const fs::path& file, const fs::p
     }
     particles::ParticleState lattice;
     particles::ParticleTags model_tags;  // of the whole model (sim holds this rank's part)
-    model::build_lattice(sim.cg(), config.model, lattice, model_tags);
+    model::build_lattice(sim.cg(), config.model, model::LatticePart::whole(sim.cg()), lattice,
+                         model_tags);
     const std::string tag = first_tag_difference(c.tags, model_tags);
     if (!tag.empty())
         throw io::InputError(fmt::format(

@@ -25,7 +25,7 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
                                config.material.density_g_cm3)),
       forces_(forces::ForceModel::from(config.drive, config.interface, config.load, cg_.a_cg_m)) {
     // Every rank builds the whole model, then keeps its part.
-    model::build_lattice(cg_, config.model, state_, tags_);
+    model::build_lattice(cg_, config.model, model::LatticePart::whole(cg_), state_, tags_);
     const std::size_t n = state_.size();
     const bool moving = config.drive.slider_initial_velocity == "drive";
     for (std::size_t i = 0; i < n; ++i) {

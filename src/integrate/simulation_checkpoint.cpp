@@ -56,7 +56,8 @@ void SimulationCheckpoint::restore(Simulation& sim) const {
     // Every rank holds the whole checkpoint: rebuild the whole model's arrays from it, then keep
     // this rank's part as decomposed at the last list build (the positions there decide it).
     particles::ParticleState lattice;
-    model::build_lattice(sim.cg_, sim.config_.model, lattice, sim.tags_);
+    model::build_lattice(sim.cg_, sim.config_.model, model::LatticePart::whole(sim.cg_), lattice,
+                         sim.tags_);
     sim.state_ = state;
     sim.last_good_ = state;
     particles::for_each_kicked_field(sim.half_, [n](auto& v) { v.assign(n, 0.0); });

@@ -1,53 +1,80 @@
 #include "model/lattice_builder.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cstdint>
-#include <vector>
 
 namespace tribosph::model {
 namespace {
 
-/// Spreads the low 21 bits of v so that two zero bits separate each (for a 3D Morton key).
-std::uint64_t spread_bits(std::uint64_t v) {
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffULL;
-    v = (v | v << 16) & 0x1f0000ff0000ffULL;
-    v = (v | v << 8) & 0x100f00f00f00f00fULL;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-    v = (v | v << 2) & 0x1249249249249249ULL;
-    return v;
+/// Cells of [origin, origin + side) inside [0, n) along one axis.
+long overlap(long origin, long side, long n) {
+    return std::max(0L, std::min(origin + side, n) - origin);
 }
 
-/// The cells of a lattice in Morton (Z-curve) order: lattice neighbours, which are the SPH
-/// neighbours, then lie close together in memory.
-std::vector<std::array<long, 3>> cells_in_morton_order(const BodyLattice& lat) {
-    std::vector<std::pair<std::uint64_t, std::array<long, 3>>> keyed;
-    keyed.reserve(static_cast<std::size_t>(lat.count()));
-    for (long k = 0; k < lat.cells[2]; ++k)
-        for (long j = 0; j < lat.cells[1]; ++j)
-            for (long i = 0; i < lat.cells[0]; ++i) {
-                const auto key = spread_bits(static_cast<std::uint64_t>(i)) |
-                                 spread_bits(static_cast<std::uint64_t>(j)) << 1 |
-                                 spread_bits(static_cast<std::uint64_t>(k)) << 2;
-                keyed.push_back({key, {i, j, k}});
-            }
-    std::sort(keyed.begin(), keyed.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<std::array<long, 3>> cells;
-    cells.reserve(keyed.size());
-    for (const auto& kc : keyed) cells.push_back(kc.second);
-    return cells;
+/// Whether [origin, origin + side) meets [lo, hi).
+bool meets(long origin, long side, long lo, long hi) {
+    return origin < hi && lo < origin + side;
+}
+
+/// Calls emit(gid, i, j, k) for the cells of `block`, in Morton (Z-curve) order of the body's
+/// lattice, with each cell's rank in that order among all the body's cells. Lattice neighbours,
+/// which are the SPH neighbours, then lie close together in memory. The walk descends the
+/// octree of the Morton key (child c: x + c&1, y + (c>>1)&1, z + (c>>2)&1 in ascending c) and
+/// counts the cells of every cube outside the block without visiting them, so it costs the
+/// block's cells, not the body's.
+template <class Emit>
+void morton_walk(const BodyLattice& lat, const CellBlock& block, Emit&& emit) {
+    const auto& n = lat.cells;
+    long side = 1;
+    while (side < std::max({n[0], n[1], n[2]})) side *= 2;
+    std::uint64_t rank = 0;
+    auto visit = [&](auto&& self, long ox, long oy, long oz, long s) -> void {
+        const long cells = overlap(ox, s, n[0]) * overlap(oy, s, n[1]) * overlap(oz, s, n[2]);
+        if (cells == 0) return;
+        if (!meets(ox, s, block.i_lo, block.i_hi) || !meets(oy, s, block.j_lo, block.j_hi)) {
+            rank += static_cast<std::uint64_t>(cells);
+            return;
+        }
+        if (s == 1) {
+            emit(rank++, ox, oy, oz);
+            return;
+        }
+        const long h = s / 2;
+        for (long c = 0; c < 8; ++c)
+            self(self, ox + (c & 1) * h, oy + ((c >> 1) & 1) * h, oz + ((c >> 2) & 1) * h, h);
+    };
+    if (!block.empty()) visit(visit, 0, 0, 0, side);
 }
 
 }  // namespace
 
-void build_lattice(const CgModel& cg, const ModelParams& params, particles::ParticleState& state,
-                   particles::ParticleTags& tags) {
+LatticePart LatticePart::whole(const CgModel& cg) {
+    LatticePart p;
+    p.block[0] = {0, cg.substrate.cells[0], 0, cg.substrate.cells[1]};
+    p.block[1] = {0, cg.slider.cells[0], 0, cg.slider.cells[1]};
+    return p;
+}
+
+std::size_t LatticePart::count(const CgModel& cg) const {
+    std::size_t n = 0;
+    const BodyLattice* lattices[2] = {&cg.substrate, &cg.slider};
+    for (std::size_t b = 0; b < 2; ++b) {
+        const CellBlock& c = block[b];
+        if (c.empty()) continue;
+        n +=
+            static_cast<std::size_t>((c.i_hi - c.i_lo) * (c.j_hi - c.j_lo) * lattices[b]->cells[2]);
+    }
+    return n;
+}
+
+void build_lattice(const CgModel& cg, const ModelParams& params, const LatticePart& part,
+                   particles::ParticleState& state, particles::ParticleTags& tags) {
     using particles::Body;
-    const std::size_t n = static_cast<std::size_t>(cg.n_cg);
+    const std::size_t n = part.count(cg);
     state.resize(n);
     tags = particles::ParticleTags{};
+    tags.gid.resize(n);
+    tags.owned.assign(n, 1);
     tags.mass.assign(n, cg.m_cg_kg);
     tags.body.resize(n);
     tags.layer.resize(n);
@@ -58,23 +85,27 @@ void build_lattice(const CgModel& cg, const ModelParams& params, particles::Part
     const double slider_x0 = params.slider_x_offset_um * 1e-6 + 0.5 * a;
 
     std::size_t idx = 0;
-    auto place = [&](const BodyLattice& lat, Body body, double x_start, double z_start) {
-        for (const auto& [i, j, k] : cells_in_morton_order(lat)) {
-            state.x[idx] = x_start + static_cast<double>(i) * a;
-            state.y[idx] = (static_cast<double>(j) + 0.5) * a;
-            state.z[idx] = z_start + static_cast<double>(k) * a;
-            tags.body[idx] = body;
-            tags.layer[idx] = static_cast<std::int32_t>(k);
-            if (body == Body::substrate && k < params.fixed_substrate_layers) tags.fixed[idx] = 1;
-            ++idx;
-        }
+    auto place = [&](const BodyLattice& lat, Body body, std::uint64_t first_gid, double x_start,
+                     double z_start) {
+        morton_walk(lat, part.block[static_cast<std::size_t>(body)],
+                    [&](std::uint64_t rank, long i, long j, long k) {
+                        tags.gid[idx] = static_cast<std::uint32_t>(first_gid + rank);
+                        state.x[idx] = x_start + static_cast<double>(i) * a;
+                        state.y[idx] = (static_cast<double>(j) + 0.5) * a;
+                        state.z[idx] = z_start + static_cast<double>(k) * a;
+                        tags.body[idx] = body;
+                        tags.layer[idx] = static_cast<std::int32_t>(k);
+                        if (body == Body::substrate && k < params.fixed_substrate_layers)
+                            tags.fixed[idx] = 1;
+                        ++idx;
+                    });
     };
-    place(cg.substrate, Body::substrate, 0.5 * a, 0.5 * a);
-    place(cg.slider, Body::slider, slider_x0, slider_z0);
+    place(cg.substrate, Body::substrate, 0, 0.5 * a, 0.5 * a);
+    place(cg.slider, Body::slider, static_cast<std::uint64_t>(cg.substrate.count()), slider_x0,
+          slider_z0);
     tags.x0 = state.x;
     tags.y0 = state.y;
     tags.z0 = state.z;
-    tags.own_all();
     list_layers(cg, tags);
 }
 

@@ -161,7 +161,7 @@ TEST(Lattice, ReferenceLayoutAndTags) {
     const CgModel cg = build_cg_model(MaterialParams{}, p, sph::SphParams{});
     particles::ParticleState s;
     particles::ParticleTags t;
-    build_lattice(cg, p, s, t);
+    build_lattice(cg, p, LatticePart::whole(cg), s, t);
     const double a = cg.a_cg_m;
     ASSERT_EQ(s.size(), 16000u);
     ASSERT_EQ(t.body.size(), 16000u);
@@ -252,7 +252,7 @@ TEST(Lattice, OffsetAndFixedLayers) {
     const CgModel cg = build_cg_model(MaterialParams{}, p, sph::SphParams{});
     particles::ParticleState s;
     particles::ParticleTags t;
-    build_lattice(cg, p, s, t);
+    build_lattice(cg, p, LatticePart::whole(cg), s, t);
     const double a = cg.a_cg_m;
     double sl_min_x = 1e300;
     long n_fixed = 0;
