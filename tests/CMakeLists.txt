@@ -12,16 +12,16 @@ target_compile_definitions(tribosph_tests PRIVATE
 add_dependencies(tribosph_tests tribosph)
 gtest_discover_tests(tribosph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# Multi-rank tests: the same executable under mpirun with 1, 2 and 3 ranks (3: an uneven split).
-# OpenMPI refuses to run as root (CI) unless told that it is meant. Under the asan preset the
-# leak check is off for processes that load OpenMPI: its plugins' allocations live until exit
-# and are reported from unloaded modules, which no suppression can name (tribosph's own code is
-# leak-checked by the serial tests).
+# Multi-rank tests: the same executable under mpirun with 1 to 4 ranks (3: an uneven split, 4: a
+# 2 x 2 grid). OpenMPI refuses to run as root (CI) unless told that it is meant. Under the asan
+# preset the leak check is off for processes that load OpenMPI: its plugins' allocations live
+# until exit and are reported from unloaded modules, which no suppression can name (tribosph's
+# own code is leak-checked by the serial tests).
 if(TRIBOSPH_ENABLE_MPI)
   file(GLOB TRIBOSPH_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
   add_executable(tribosph_mpi_tests ${TRIBOSPH_MPI_TEST_SOURCES})
   target_link_libraries(tribosph_mpi_tests PRIVATE tribosph_core GTest::gtest)
-  foreach(ranks 1 2 3)
+  foreach(ranks 1 2 3 4)
     add_test(NAME mpi.decomposition.np${ranks}
              COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
                      $<TARGET_FILE:tribosph_mpi_tests>)

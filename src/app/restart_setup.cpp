@@ -1,6 +1,8 @@
 // `tribosph run --restart DIR`: every check before anything in DIR is touched.
 #include <fmt/format.h>
 
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 #include "app/config_match.hpp"
@@ -12,27 +14,37 @@
 #include "io/snapshot_writer.hpp"
 #include "io/timeseries_resume.hpp"
 #include "model/cg_model.hpp"
-#include "model/lattice_builder.hpp"
 
 namespace tribosph::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// The first per-particle tag that differs, or an empty string.
-std::string first_tag_difference(const particles::ParticleTags& a,
-                                 const particles::ParticleTags& b) {
-    auto check = [](const char* name, const auto& x, const auto& y) -> std::string {
-        for (std::size_t i = 0; i < x.size(); ++i)
-            if (x[i] != y[i]) return fmt::format("tag {} of particle {}", name, i);
-        return {};
-    };
-    for (const std::string& d :
-         {check("mass", a.mass, b.mass), check("x0", a.x0, b.x0), check("y0", a.y0, b.y0),
-          check("z0", a.z0, b.z0), check("body", a.body, b.body), check("layer", a.layer, b.layer),
-          check("fixed", a.fixed, b.fixed)})
-        if (!d.empty()) return d;
-    return {};
+/// The first per-particle tag of this rank's owned particles in `model` that differs from
+/// their rows of the checkpoint's `saved` tags (by global id), over every rank (collective): an
+/// empty string if none.
+std::string first_tag_difference(const particles::ParticleTags& saved,
+                                 const particles::ParticleTags& model,
+                                 const parallel::Communicator& comm) {
+    constexpr const char* names[] = {"mass", "x0", "y0", "z0", "body", "layer", "fixed"};
+    std::uint64_t first = std::numeric_limits<std::uint64_t>::max();  // gid · 8 + tag
+    for (std::size_t i = 0;
+         i < model.gid.size() && first == std::numeric_limits<std::uint64_t>::max(); ++i) {
+        if (!model.owned[i]) continue;
+        const std::size_t g = model.gid[i];
+        const bool differs[] = {saved.mass[g] != model.mass[i],  saved.x0[g] != model.x0[i],
+                                saved.y0[g] != model.y0[i],      saved.z0[g] != model.z0[i],
+                                saved.body[g] != model.body[i],  saved.layer[g] != model.layer[i],
+                                saved.fixed[g] != model.fixed[i]};
+        for (std::uint64_t t = 0; t < 7; ++t)
+            if (differs[t]) {
+                first = 8 * static_cast<std::uint64_t>(g) + t;
+                break;
+            }
+    }
+    first = comm.min(first);
+    if (first == std::numeric_limits<std::uint64_t>::max()) return {};
+    return fmt::format("tag {} of particle {}", names[first % 8], first / 8);
 }
 
 /// Throws io::InputError unless the checkpoint `c` (read from `file`) was written by a run of
@@ -61,11 +73,7 @@ void check_same_model(const io::Checkpoint& c, const fs::path& file, const fs::p
             "length, the output cadences, the threads and the bounds may change on restart",
             file.string(), config_file.string(), list));
     }
-    particles::ParticleState lattice;
-    particles::ParticleTags model_tags;  // of the whole model (sim holds this rank's part)
-    model::build_lattice(sim.cg(), config.model, model::LatticePart::whole(sim.cg()), lattice,
-                         model_tags);
-    const std::string tag = first_tag_difference(c.tags, model_tags);
+    const std::string tag = first_tag_difference(c.tags, sim.tags(), sim.comm());
     if (!tag.empty())
         throw io::InputError(fmt::format(
             "{}: its particles differ from the model built from {} ({}): written by a different "

@@ -4,6 +4,7 @@
 #include "integrate/run_params.hpp"
 #include "model/model_params.hpp"
 #include "neighbors/neighbor_params.hpp"
+#include "parallel/parallel_params.hpp"
 #include "sph/sph_params.hpp"
 
 namespace tribosph::config {
@@ -19,6 +20,7 @@ struct Config {
     forces::LoadParams load;
     integrate::RunParams run;
     neighbors::NeighborParams neighbors;
+    parallel::ParallelParams parallel;
 
     /// Calls f(section_name, params) for every section, in file order.
     template <class F>
@@ -31,6 +33,7 @@ struct Config {
         f("load", load);
         f("run", run);
         f("neighbors", neighbors);
+        f("parallel", parallel);
     }
 };
 

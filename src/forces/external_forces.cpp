@@ -6,13 +6,15 @@
 
 namespace tribosph::forces {
 
-void distribute_load(ForceModel& m, const particles::ParticleTags& whole_model) {
-    const auto& t = whole_model;
-    m.slider_top_layer = -1;
+void distribute_load(ForceModel& m, const particles::ParticleTags& t,
+                     const parallel::Communicator& comm) {
+    int top = -1;
     for (std::size_t i = 0; i < t.body.size(); ++i)
-        if (t.is_slider(i)) m.slider_top_layer = std::max(m.slider_top_layer, t.layer[i]);
-    m.loaded_count = 0;
-    for (std::size_t i = 0; i < t.body.size(); ++i) m.loaded_count += carries_load(m, t, i);
+        if (t.is_slider(i)) top = std::max(top, static_cast<int>(t.layer[i]));
+    m.slider_top_layer = comm.max(top);
+    std::uint64_t loaded = 0;
+    for (std::size_t i = 0; i < t.body.size(); ++i) loaded += carries_load(m, t, i);
+    m.loaded_count = static_cast<std::size_t>(comm.sum(loaded));
 }
 
 void add_external_accelerations(const ForceModel& m, const particles::ParticleState& s,

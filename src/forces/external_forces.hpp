@@ -1,6 +1,7 @@
 #pragma once
 
 #include "forces/force_model.hpp"
+#include "parallel/communicator.hpp"
 #include "particles/particle_state.hpp"
 
 namespace tribosph::forces {
@@ -13,8 +14,9 @@ void add_external_accelerations(const ForceModel& model, const particles::Partic
                                 const particles::ParticleTags& tags, particles::Rates& rates);
 
 /// Sets which particles carry the normal load and how many they are (model.loaded_count) from
-/// the tags of the whole model (every particle, before any decomposition).
-void distribute_load(ForceModel& model, const particles::ParticleTags& whole_model);
+/// the tags of each rank's owned particles (the whole model on one rank). Collective.
+void distribute_load(ForceModel& model, const particles::ParticleTags& owned,
+                     const parallel::Communicator& comm = parallel::Communicator::serial());
 
 /// Whether particle i carries a share of the load (after distribute_load).
 inline bool carries_load(const ForceModel& m, const particles::ParticleTags& tags, std::size_t i) {

@@ -12,6 +12,7 @@
 #include "integrate/leapfrog.hpp"
 #include "integrate/time_step.hpp"
 #include "model/lattice_builder.hpp"
+#include "parallel/grid_choice.hpp"
 #include "particles/parallel_threshold.hpp"
 #include "particles/particle_fields.hpp"
 #include "sph/sph_rates.hpp"
@@ -24,29 +25,23 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
       sph_(sph::SphModel::from(config.sph, config.material.shear_modulus_GPa,
                                config.material.density_g_cm3)),
       forces_(forces::ForceModel::from(config.drive, config.interface, config.load, cg_.a_cg_m)) {
-    // Every rank builds the whole model, then keeps its part.
-    model::build_lattice(cg_, config.model, model::LatticePart::whole(cg_), state_, tags_);
-    const std::size_t n = state_.size();
+    skin_ = config.neighbors.skin_h * cg_.h0_m;
+    if (config.model.periodic_y) configure_periodic_y();
+    decomposition_ = parallel::Decomposition(
+        comm,
+        parallel::GridCuts(
+            cg_, parallel::choose_grid(cg_, comm.size(), sph_.kappa * cg_.h0_m + skin_,
+                                       config.parallel.decomposition, config.model.periodic_y)),
+        sph_.cross_body, sph_.periodic);
+    // Each rank builds only the particles it owns (their ghosts come from their owners).
+    model::build_lattice(cg_, config.model, decomposition_.cuts().home(comm.rank()), state_, tags_);
     const bool moving = config.drive.slider_initial_velocity == "drive";
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < state_.size(); ++i) {
         state_.rho[i] = cg_.rho0;
         state_.u[i] = config.sph.u0_J_kg;
         if (tags_.is_slider(i) && moving) state_.vx[i] = forces_.velocity;
     }
-    forces::distribute_load(forces_, tags_);
-    skin_ = config.neighbors.skin_h * cg_.h0_m;
-    if (config.model.periodic_y) configure_periodic_y();
-    decomposition_ = parallel::Decomposition(
-        comm, parallel::SlabCuts::balanced(state_.x, tags_.body, comm.size()), sph_.cross_body,
-        sph_.periodic);
-    {  // keep this rank's part before the other arrays exist (start-up memory: state and tags)
-        parallel::LocalParticles whole;
-        particles::for_each_field(state_, [&](auto& v) { whole.fields.add(v); });
-        particles::for_each_field(tags_, [&](auto& v) { whole.fields.add(v); });
-        whole.gid = &tags_.gid, whole.owned = &tags_.owned, whole.body = &tags_.body;
-        whole.x = &state_.x, whole.y = &state_.y, whole.z = &state_.z;
-        decomposition_.keep_owned(whole);
-    }
+    forces::distribute_load(forces_, tags_, comm);
     const std::size_t local = state_.size();
     last_good_ = state_;
     particles::for_each_kicked_field(half_, [local](auto& v) { v.assign(local, 0.0); });

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "integrate/simulation.hpp"
-#include "model/lattice_builder.hpp"
 #include "particles/particle_fields.hpp"
 #include "sph/sph_rates.hpp"
 
@@ -53,21 +52,26 @@ void SimulationCheckpoint::restore(Simulation& sim) const {
         throw std::invalid_argument(fmt::format(
             "the checkpoint's time step is {:.17g} s, the configuration gives {:.17g} s", dt,
             sim.dt_));
-    // Every rank holds the whole checkpoint: rebuild the whole model's arrays from it, then keep
-    // this rank's part as decomposed at the last list build (the positions there decide it).
-    particles::ParticleState lattice;
-    model::build_lattice(sim.cg_, sim.config_.model, model::LatticePart::whole(sim.cg_), lattice,
-                         sim.tags_);
-    sim.state_ = state;
-    sim.last_good_ = state;
-    particles::for_each_kicked_field(sim.half_, [n](auto& v) { v.assign(n, 0.0); });
-    sim.rates_ = rates;
-    sim.list_origin_ = {list_x, list_y, list_z, list_kappa_h_max};
+    // Every rank holds the whole checkpoint: its owned particles (as built) take their rows,
+    // then the decomposition moves each particle to its owner at the last list build (the
+    // positions there decide it) and fetches the ghosts.
+    auto particles = sim.local_particles();
+    sim.decomposition_.drop_ghosts(particles);
+    const std::size_t local = sim.tags_.gid.size();
+    parallel::FieldSet from, to;
+    particles::for_each_field(state, [&](const auto& v) { from.add_read_only(v); });
+    particles::for_each_field(rates, [&](const auto& v) { from.add_read_only(v); });
+    from.add_read_only(list_x), from.add_read_only(list_y), from.add_read_only(list_z);
+    particles::for_each_field(sim.state_, [&](auto& v) { to.add(v); });
+    particles::for_each_field(sim.rates_, [&](auto& v) { to.add(v); });
+    to.add(sim.list_origin_.x), to.add(sim.list_origin_.y), to.add(sim.list_origin_.z);
+    for (std::size_t i = 0; i < local; ++i) to.assign(i, from, sim.tags_.gid[i]);
+    sim.state_.time = state.time;
+    sim.last_good_ = sim.state_;
+    sim.list_origin_.kappa_h_max = list_kappa_h_max;
     sim.steps_done_ = steps_done;
     sim.contacts_ = contacts;
-    auto local = sim.local_particles();
-    sim.decomposition_.keep_owned(local);
-    sim.decomposition_.build_halo(local, list_kappa_h_max + sim.skin_);
+    sim.decomposition_.redistribute(particles, list_kappa_h_max + sim.skin_);
     sim.adopt_local_particles();
 
     particles::ParticleState at_build;  // VerletList::build reads the positions only

@@ -4,6 +4,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "parallel/bounding_box.hpp"
+
 namespace tribosph::parallel {
 namespace {
 
@@ -38,38 +40,38 @@ std::size_t index_of_gid(const std::vector<std::uint32_t>& sorted_gid, std::uint
 
 }  // namespace
 
-std::vector<int> Decomposition::owners(const LocalParticles& p, bool global) const {
+std::vector<int> Decomposition::owners(const LocalParticles& p) const {
     const std::size_t n = p.fields.size();
-    std::vector<double> mean(4, 0.0);  // Σx and count per body
+    std::vector<double> mean(6, 0.0);  // Σx, Σy and count per body
     for (std::size_t i = 0; i < n; ++i) {
-        if (!global && !(*p.owned)[i]) continue;
+        if (!(*p.owned)[i]) continue;
         const auto b = static_cast<std::size_t>((*p.body)[i]);
         mean[b] += (*p.x)[i];
-        mean[2 + b] += 1.0;
+        mean[2 + b] += (*p.y)[i];
+        mean[4 + b] += 1.0;
     }
-    if (!global) comm_.sum(mean);
+    comm_.sum(mean);
     std::vector<int> owner(n);
     for (std::size_t i = 0; i < n; ++i) {
         const auto b = static_cast<std::size_t>((*p.body)[i]);
-        owner[i] = cuts_.owner((*p.body)[i], (*p.x)[i] - mean[b] / std::max(mean[2 + b], 1.0));
+        const double count = std::max(mean[4 + b], 1.0);
+        owner[i] =
+            cuts_.owner((*p.body)[i], (*p.x)[i] - mean[b] / count, (*p.y)[i] - mean[2 + b] / count);
     }
     return owner;
 }
 
-void Decomposition::keep_owned(LocalParticles& p) {
-    const std::vector<int> owner = owners(p, true);
-    keep_if(p.fields, [&](std::size_t i) { return owner[i] == comm_.rank(); });
-    std::fill(p.owned->begin(), p.owned->end(), std::uint8_t{1});
-    const auto ranks = static_cast<std::size_t>(comm_.size());
-    send_.assign(ranks, {});  // no ghosts yet
-    ghost_.assign(ranks, {});
+void Decomposition::drop_ghosts(LocalParticles& p) {
+    keep_if(p.fields, [&](std::size_t i) { return (*p.owned)[i] != 0; });
+    for (auto& v : send_) v.clear();
+    for (auto& v : ghost_) v.clear();
     owned_count_ = p.fields.size();
     ghost_count_ = 0;
 }
 
 void Decomposition::redistribute(LocalParticles& p, double halo_radius) {
-    keep_if(p.fields, [&](std::size_t i) { return (*p.owned)[i] != 0; });
-    const std::vector<int> owner = owners(p, false);
+    drop_ghosts(p);
+    const std::vector<int> owner = owners(p);
     std::vector<std::vector<double>> to(static_cast<std::size_t>(comm_.size()));
     for (std::size_t i = 0; i < owner.size(); ++i)
         if (owner[i] != comm_.rank()) p.fields.pack(i, to[static_cast<std::size_t>(owner[i])]);
@@ -81,44 +83,38 @@ void Decomposition::redistribute(LocalParticles& p, double halo_radius) {
 }
 
 void Decomposition::build_halo(LocalParticles& p, double halo_radius) {
-    keep_if(p.fields, [&](std::size_t i) { return (*p.owned)[i] != 0; });
+    drop_ghosts(p);
     const std::size_t n = p.fields.size();
     const auto ranks = static_cast<std::size_t>(comm_.size());
 
     // Bounding box of this rank's particles of each body at the decomposition positions.
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> box(12);
-    for (int b = 0; b < 2; ++b)
-        for (int k = 0; k < 3; ++k) box[6 * b + k] = inf, box[6 * b + 3 + k] = -inf;
-    for (std::size_t i = 0; i < n; ++i) {
-        double* bb = box.data() + 6 * static_cast<std::size_t>((*p.body)[i]);
-        const double r[3] = {(*p.x)[i], (*p.y)[i], (*p.z)[i]};
-        for (int k = 0; k < 3; ++k)
-            bb[k] = std::min(bb[k], r[k]), bb[3 + k] = std::max(bb[3 + k], r[k]);
-    }
-    const std::vector<double> boxes = comm_.all_gather(box);
+    std::vector<double> mine;
+    BoundingBox own[2];
+    for (std::size_t i = 0; i < n; ++i)
+        own[static_cast<std::size_t>((*p.body)[i])].add((*p.x)[i], (*p.y)[i], (*p.z)[i]);
+    for (const BoundingBox& b : own) b.append_to(mine);
+    const std::vector<double> boxes = comm_.all_gather(mine);
 
     const double r2 = halo_radius * halo_radius;
-    auto near = [&](const double* bb, std::size_t i) {
-        if (bb[0] > bb[3]) return false;  // that rank holds none of the body
-        const double r[3] = {(*p.x)[i], (*p.y)[i], (*p.z)[i]};
-        double d2 = 0;
-        for (int k = 0; k < 3; ++k) {
-            if (k == 1 && periodic_.enabled()) continue;  // any y may be a minimum image
-            const double d = std::max({bb[k] - r[k], 0.0, r[k] - bb[3 + k]});
-            d2 += d * d;
-        }
-        return d2 <= r2;
-    };
     std::vector<std::vector<double>> to(ranks);
     std::vector<std::vector<std::uint32_t>> sent(ranks);
     for (std::size_t r = 0; r < ranks; ++r) {
         if (static_cast<int>(r) == comm_.rank()) continue;
-        const double* rank_boxes = boxes.data() + 12 * r;
+        const BoundingBox theirs[2] = {BoundingBox::from_row(boxes.data() + 12 * r),
+                                       BoundingBox::from_row(boxes.data() + 12 * r + 6)};
+        // Which of their bodies' boxes each of ours may send to (skipping far ranks at once).
+        bool reach[2][2] = {};
+        for (std::size_t a = 0; a < 2; ++a)
+            for (std::size_t b = 0; b < 2; ++b)
+                reach[a][b] =
+                    (cross_body_ || a == b) && own[a].distance2(theirs[b], periodic_) <= r2;
+        if (!reach[0][0] && !reach[0][1] && !reach[1][0] && !reach[1][1]) continue;
         for (std::size_t i = 0; i < n; ++i) {
-            const std::size_t b = static_cast<std::size_t>((*p.body)[i]);
-            const bool needed = cross_body_ ? near(rank_boxes, i) || near(rank_boxes + 6, i)
-                                            : near(rank_boxes + 6 * b, i);
+            const auto a = static_cast<std::size_t>((*p.body)[i]);
+            const BoundingBox at = BoundingBox::point((*p.x)[i], (*p.y)[i], (*p.z)[i]);
+            bool needed = false;
+            for (std::size_t b = 0; b < 2; ++b)
+                needed = needed || (reach[a][b] && at.distance2(theirs[b], periodic_) <= r2);
             if (!needed) continue;
             p.fields.pack(i, to[r]);
             sent[r].push_back((*p.gid)[i]);

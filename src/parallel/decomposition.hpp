@@ -6,7 +6,7 @@
 
 #include "parallel/communicator.hpp"
 #include "parallel/field_set.hpp"
-#include "parallel/slab_cuts.hpp"
+#include "parallel/grid_cuts.hpp"
 #include "particles/periodic_y.hpp"
 
 namespace tribosph::parallel {
@@ -22,24 +22,32 @@ struct LocalParticles {
     const std::vector<double>*x = nullptr, *y = nullptr, *z = nullptr;
 };
 
-/// Domain decomposition (README: Running with MPI). Each rank owns the particles of its slabs
-/// (SlabCuts) and holds ghost copies of the particles of other ranks that lie within the halo
+/// Domain decomposition (README: Running with MPI). Each rank owns the particles of its blocks
+/// (GridCuts) and holds ghost copies of the particles of other ranks that lie within the halo
 /// radius (the neighbour-list radius κ h_max + skin) of the bounding box of its own particles of
-/// the same body (of any body when SPH crosses bodies). A rank's particles, owned and ghosts,
-/// are kept sorted by global id, so that every neighbour list, and with it every per-particle
-/// sum, has the same order on any number of ranks. Ownership and ghosts change only when the
-/// neighbour list is rebuilt (redistribute); in between, update_ghosts copies the owners'
-/// current fields to the ghosts.
+/// the same body (of any body when SPH crosses bodies; the distance in y a minimum image when y
+/// is periodic). A rank's particles, owned and ghosts, are kept sorted by global id, so that
+/// every neighbour list, and with it every per-particle sum, has the same order on any number of
+/// ranks. A rank starts with the particles it owns (model::build_lattice of GridCuts::home, or
+/// its rows of a checkpoint); ownership and ghosts change only when the neighbour list is
+/// rebuilt (redistribute); in between, update_ghosts copies the owners' current fields to the
+/// ghosts. No rank ever holds more than its own particles and their halo.
 class Decomposition {
   public:
     Decomposition() = default;
-    Decomposition(Communicator comm, SlabCuts cuts, bool cross_body, particles::PeriodicY periodic)
-        : comm_(comm), cuts_(std::move(cuts)), cross_body_(cross_body), periodic_(periodic) {}
+    Decomposition(Communicator comm, GridCuts cuts, bool cross_body, particles::PeriodicY periodic)
+        : comm_(comm),
+          cuts_(std::move(cuts)),
+          cross_body_(cross_body),
+          periodic_(periodic),
+          send_(static_cast<std::size_t>(comm.size())),
+          ghost_(static_cast<std::size_t>(comm.size())) {}
 
     const Communicator& comm() const { return comm_; }
+    const GridCuts& cuts() const { return cuts_; }
 
-    /// `p` holds every particle of the model (each rank the same): keeps the ones this rank owns.
-    void keep_owned(LocalParticles& p);
+    /// Drops the ghosts (until the next build_halo). Not collective.
+    void drop_ghosts(LocalParticles& p);
     /// Drops the ghosts, sends every particle whose owner changed to its new owner, and builds
     /// the halo of `halo_radius`. Collective.
     void redistribute(LocalParticles& p, double halo_radius);
@@ -57,11 +65,12 @@ class Decomposition {
     std::size_t arrivals() const { return arrivals_; }
 
   private:
-    /// Owner of each held particle at the decomposition positions.
-    std::vector<int> owners(const LocalParticles& p, bool global) const;
+    /// Owner of each held particle at the decomposition positions (relative to its body's mean
+    /// position over the owned particles of every rank). Collective.
+    std::vector<int> owners(const LocalParticles& p) const;
 
     Communicator comm_ = Communicator::serial();
-    SlabCuts cuts_;
+    GridCuts cuts_;
     bool cross_body_ = false;
     particles::PeriodicY periodic_;
     std::vector<std::vector<std::size_t>> send_;   ///< per rank: local indices of its ghosts here

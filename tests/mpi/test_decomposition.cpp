@@ -1,46 +1,62 @@
-// Domain decomposition on 1, 2 or 3 ranks (run under mpirun by ctest): every particle owned
-// exactly once, the halo complete and up to date, migration conserving particles, and a
-// decomposed Simulation giving the serial run's state bit for bit.
+// Domain decomposition on 1 to 4 ranks (run under mpirun by ctest), as x slabs and as x-y grids:
+// every particle owned exactly once, the halo complete and up to date, migration conserving
+// particles, the model built rank by rank equal to the one-rank model, and a decomposed
+// Simulation giving the serial run's state bit for bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "config/config.hpp"
 #include "integrate/simulation.hpp"
 #include "parallel/communicator.hpp"
 #include "parallel/decomposition.hpp"
+#include "parallel/grid_choice.hpp"
 
 namespace tribosph::parallel {
 namespace {
 
 using particles::Body;
 
-/// Two bodies on unit lattices: a 12 x 4 x 3 substrate and a `slider_nx` x 4 x 2 slider above
-/// it, every rank holding all of them at first.
+/// Two bodies on unit lattices: a 12 x 4 x 3 substrate and a `slider_nx` x 4 x 2 slider above it.
+model::CgModel blocks_model(long slider_nx) {
+    model::CgModel cg;
+    cg.a_cg_m = 1.0;
+    cg.substrate.cells = {12, 4, 3};
+    cg.slider.cells = {slider_nx, 4, 2};
+    return cg;
+}
+
+/// The particles of blocks_model, all of them or those of one rank's cells.
 struct Blocks {
     std::vector<double> x, y, z, value;
     std::vector<std::uint32_t> gid;
     std::vector<std::uint8_t> owned;
     std::vector<Body> body;
 
-    explicit Blocks(int slider_nx = 6) {
-        auto add = [&](int nx, int ny, int nz, double z0, Body b) {
-            for (int k = 0; k < nz; ++k)
-                for (int j = 0; j < ny; ++j)
-                    for (int i = 0; i < nx; ++i) {
-                        gid.push_back(static_cast<std::uint32_t>(x.size()));
+    /// The whole model, or the particles that `cuts` give to `rank`.
+    Blocks(const model::CgModel& cg, const GridCuts* cuts = nullptr, int rank = 0) {
+        auto add = [&](const model::BodyLattice& lat, double z0, Body b) {
+            const auto& n = lat.cells;
+            for (int k = 0; k < n[2]; ++k)
+                for (int j = 0; j < n[1]; ++j)
+                    for (int i = 0; i < n[0]; ++i) {
+                        const auto g = static_cast<std::uint32_t>(gid_count++);
+                        const double xr = i + 0.5 - 0.5 * n[0], yr = j + 0.5 - 0.5 * n[1];
+                        if (cuts && cuts->owner(b, xr, yr) != rank) continue;
+                        gid.push_back(g);
                         x.push_back(i + 0.5), y.push_back(j + 0.5), z.push_back(z0 + k);
                         body.push_back(b);
                         owned.push_back(1);
                         value.push_back(-1.0);
                     }
         };
-        add(12, 4, 3, 0.5, Body::substrate);
-        add(slider_nx, 4, 2, 3.5, Body::slider);
+        add(cg.substrate, 0.5, Body::substrate);
+        add(cg.slider, 3.5, Body::slider);
     }
     LocalParticles view() {
         LocalParticles p;
@@ -50,23 +66,29 @@ struct Blocks {
         p.x = &x, p.y = &y, p.z = &z;
         return p;
     }
+
+  private:
+    std::size_t gid_count = 0;
 };
 
-/// The blocks split over the ranks of MPI_COMM_WORLD: `b` keeps this rank's part of `whole`.
+/// The blocks split over the ranks of MPI_COMM_WORLD as parallel.decomposition = `mode` cuts
+/// them: `b` holds this rank's part.
 struct Split {
     Communicator comm = Communicator::world();
+    const model::CgModel cg;
+    const GridCuts cuts;
     const Blocks whole;
     Blocks b;
     Decomposition d;
     LocalParticles v;
 
-    explicit Split(int slider_nx = 6)
-        : whole(slider_nx),
-          b(slider_nx),
-          d(comm, SlabCuts::balanced(whole.x, whole.body, comm.size()), false, {}),
-          v(b.view()) {
-        d.keep_owned(v);
-    }
+    Split(const std::string& mode, long slider_nx = 6)
+        : cg(blocks_model(slider_nx)),
+          cuts(cg, choose_grid(cg, comm.size(), 1.5, mode, false)),
+          whole(cg),
+          b(cg, &cuts, comm.rank()),
+          d(comm, cuts, false, {}),
+          v(b.view()) {}
     Split(const Split&) = delete;
     Split& operator=(const Split&) = delete;
 
@@ -92,16 +114,21 @@ struct Split {
     }
 };
 
-TEST(Decomposition, EveryParticleIsOwnedExactlyOnce) {
-    Split s;
+class Decomposition : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Decomposition, EveryParticleIsOwnedExactlyOnce) {
+    Split s(GetParam());
     s.expect_each_owned_once();
-    // 12 and 6 x planes per body for at most 3 ranks: no rank is empty.
-    EXPECT_GT(s.d.owned_count(), 0u);
-    EXPECT_EQ(s.comm.sum(static_cast<std::uint64_t>(s.d.owned_count())), s.whole.x.size());
+    // 12 and 6 x planes, 4 y planes per body for at most 4 ranks: no rank is empty.
+    EXPECT_GT(s.b.gid.size(), 0u);
+    const GridShape shape = s.cuts.shape(Body::substrate);
+    EXPECT_EQ(shape.px * shape.py, s.comm.size());
+    if (GetParam() == "slabs_x") EXPECT_EQ(shape.py, 1);
+    if (GetParam() == "grid_xy" && s.comm.size() > 1) EXPECT_GE(shape.py, 2);
 }
 
-TEST(Decomposition, HaloHoldsEveryNeighbourAndGhostsFollowTheirOwners) {
-    Split s;
+TEST_P(Decomposition, HaloHoldsEveryNeighbourAndGhostsFollowTheirOwners) {
+    Split s(GetParam());
     const auto &b = s.b, &whole = s.whole;
     const double radius = 1.5;
     s.d.build_halo(s.v, radius);
@@ -125,54 +152,107 @@ TEST(Decomposition, HaloHoldsEveryNeighbourAndGhostsFollowTheirOwners) {
     s.expect_ghosts_follow_owners();
 }
 
-TEST(Decomposition, MigrationConservesParticlesAndFollowsTheCuts) {
-    Split s;
+TEST_P(Decomposition, MigrationConservesParticlesAndFollowsTheCuts) {
+    Split s(GetParam());
     auto& b = s.b;
     s.d.build_halo(s.v, 1.5);
-    // Squeeze the substrate towards x = 0 (not a rigid shift): its particles change slabs.
+    // Squeeze the substrate towards x = 0 and y = 0 (not a rigid shift): its particles change
+    // blocks, in x and in y.
     for (std::size_t i = 0; i < b.x.size(); ++i)
-        if (b.body[i] == Body::substrate) b.x[i] = 0.25 * b.x[i] * b.x[i];
+        if (b.body[i] == Body::substrate)
+            b.x[i] = 0.25 * b.x[i] * b.x[i], b.y[i] = std::pow(b.y[i], 4) / 64.0;
     s.d.redistribute(s.v, 1.5);
     s.expect_each_owned_once();
     if (s.comm.size() > 1) EXPECT_GT(s.comm.sum(static_cast<std::uint64_t>(s.d.arrivals())), 0u);
     // Each owned particle is where the cuts (in its body's frame) put it.
-    std::vector<double> sums(4, 0.0);
+    std::vector<double> sums(6, 0.0);
     for (std::size_t i = 0; i < b.x.size(); ++i)
         if (b.owned[i]) {
-            sums[static_cast<std::size_t>(b.body[i])] += b.x[i];
-            sums[2 + static_cast<std::size_t>(b.body[i])] += 1.0;
+            const auto k = static_cast<std::size_t>(b.body[i]);
+            sums[k] += b.x[i], sums[2 + k] += b.y[i], sums[4 + k] += 1.0;
         }
     s.comm.sum(sums);
-    const SlabCuts cuts = SlabCuts::balanced(s.whole.x, s.whole.body, s.comm.size());
     for (std::size_t i = 0; i < b.x.size(); ++i) {
         if (!b.owned[i]) continue;
         const auto k = static_cast<std::size_t>(b.body[i]);
-        EXPECT_EQ(cuts.owner(b.body[i], b.x[i] - sums[k] / sums[2 + k]), s.comm.rank());
+        EXPECT_EQ(s.cuts.owner(b.body[i], b.x[i] - sums[k] / sums[4 + k],
+                               b.y[i] - sums[2 + k] / sums[4 + k]),
+                  s.comm.rank());
     }
     s.expect_ghosts_follow_owners();
 }
 
-TEST(Decomposition, RanksWithoutParticlesOfABodyStillTakePart) {
-    // One slider plane (8 particles): on 2 or 3 ranks all but one hold none of the slider.
-    Split s(1);
+TEST_P(Decomposition, RanksWithoutParticlesOfABodyStillTakePart) {
+    // One slider plane in x (8 particles): cut along x, all but one rank hold none of it.
+    Split s(GetParam(), 1);
     s.d.build_halo(s.v, 1.5);
     s.expect_each_owned_once();
     double sliders = 0;  // owned here
     for (std::size_t i = 0; i < s.b.gid.size(); ++i)
         if (s.b.owned[i] && s.b.body[i] == Body::slider) sliders += 1.0;
-    EXPECT_EQ(s.comm.sum(sliders), 8.0);  // 1 x 4 x 2
-    EXPECT_EQ(s.comm.max(sliders), 8.0);  // all on one rank
+    EXPECT_EQ(s.comm.sum(sliders), 8.0);                                          // 1 x 4 x 2
+    if (s.cuts.shape(Body::slider).py == 1) EXPECT_EQ(s.comm.max(sliders), 8.0);  // on one rank
     s.expect_ghosts_follow_owners();
     s.d.redistribute(s.v, 1.5);
     s.expect_each_owned_once();
 }
 
-TEST(DecomposedSimulation, GivesTheSerialStateBitForBit) {
-    // 2 000 particles (N_l = 6000), 30 steps with a list rebuild forced by a small skin.
+INSTANTIATE_TEST_SUITE_P(Modes, Decomposition, ::testing::Values("slabs_x", "grid_xy", "auto"));
+
+/// 2 000 particles (N_l = 6000), one thread, with `mode`.
+config::Config small_model(const std::string& mode) {
     config::Config c;
     c.model.n_l = 6000;
-    c.neighbors.skin_h = 1e-5;
     c.run.threads = 1;
+    c.parallel.decomposition = mode;
+    return c;
+}
+
+class DecomposedSimulation : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
+    const config::Config c = small_model(GetParam());
+    const auto comm = Communicator::world();
+    integrate::Simulation serial(c, Communicator::serial()), split(c, comm);
+    // Each rank holds its share and a halo, not the model.
+    const std::size_t n = serial.state().size();
+    if (comm.size() > 1) EXPECT_LT(split.state().size(), n);
+    EXPECT_EQ(comm.sum(static_cast<std::uint64_t>(split.decomposition().owned_count())), n);
+    const auto state = split.gathered_state();
+    const auto tags = split.gathered_tags();
+    const auto rates = split.gathered_rates();
+    EXPECT_EQ(split.contacts(), serial.contacts());
+    EXPECT_EQ(split.dt(), serial.dt());
+    if (!comm.is_root()) return;
+    const auto& s = serial.state();
+    const auto& t = serial.tags();
+    ASSERT_EQ(state.size(), n);
+    EXPECT_EQ(state.x, s.x);
+    EXPECT_EQ(state.y, s.y);
+    EXPECT_EQ(state.z, s.z);
+    EXPECT_EQ(state.vx, s.vx);
+    EXPECT_EQ(state.rho, s.rho);
+    EXPECT_EQ(state.u, s.u);
+    EXPECT_EQ(tags.mass, t.mass);
+    EXPECT_EQ(tags.x0, t.x0);
+    EXPECT_EQ(tags.y0, t.y0);
+    EXPECT_EQ(tags.z0, t.z0);
+    EXPECT_EQ(tags.body, t.body);
+    EXPECT_EQ(tags.layer, t.layer);
+    EXPECT_EQ(tags.fixed, t.fixed);
+    EXPECT_EQ(tags.slider_bottom, t.slider_bottom);
+    EXPECT_EQ(tags.substrate_top, t.substrate_top);
+    EXPECT_EQ(tags.slider_top, t.slider_top);
+    EXPECT_EQ(rates.ax, serial.rates().ax);
+    EXPECT_EQ(rates.az, serial.rates().az);
+    EXPECT_EQ(rates.drho, serial.rates().drho);
+    EXPECT_EQ(rates.fz_int, serial.rates().fz_int);
+}
+
+TEST_P(DecomposedSimulation, GivesTheSerialStateBitForBit) {
+    // 30 steps with a list rebuild forced by a small skin.
+    config::Config c = small_model(GetParam());
+    c.neighbors.skin_h = 1e-5;
     const auto comm = Communicator::world();
     integrate::Simulation serial(c, Communicator::serial()), split(c, comm);
     // A thermal-like velocity field (the same on every rank) so that particles move relative
@@ -203,6 +283,8 @@ TEST(DecomposedSimulation, GivesTheSerialStateBitForBit) {
         ASSERT_EQ(whole.u[i], s.u[i]) << i;
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Modes, DecomposedSimulation, ::testing::Values("slabs_x", "grid_xy"));
 
 }  // namespace
 }  // namespace tribosph::parallel

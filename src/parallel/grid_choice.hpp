@@ -1,0 +1,25 @@
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "model/cg_model.hpp"
+#include "parallel/grid_cuts.hpp"
+
+namespace tribosph::parallel {
+
+/// Ghosts of one body cut into `shape` (summed over the ranks), estimated from its lattice: a
+/// block of columns holds ghost copies of the `halo_planes` lattice planes beyond each of its
+/// cut faces (across the y period too when `periodic_y`), the corners counted whole.
+long estimated_ghosts(const model::BodyLattice& lattice, GridShape shape, long halo_planes,
+                      bool periodic_y);
+
+/// The grid of each body for `ranks` ranks (parallel.decomposition = `mode`): among the shapes
+/// px × py = ranks that `mode` allows ("slabs_x": py = 1; "grid_xy": py ≥ 2; "auto": any), the
+/// one with the fewest estimated ghosts for the halo radius `halo_radius_m` (the neighbour-list
+/// radius κ h0 + skin); of two as good, the one with fewer cuts along y. Ghosts are what a rank
+/// holds beyond its share and what each step sends, so this minimises both.
+std::array<GridShape, 2> choose_grid(const model::CgModel& cg, int ranks, double halo_radius_m,
+                                     const std::string& mode, bool periodic_y);
+
+}  // namespace tribosph::parallel
