@@ -11,11 +11,13 @@
 namespace tribosph::forces {
 
 /// Applies eq. (12) between every particle of the slider's lowest layer and every particle of
-/// the substrate's highest layer within range. The two layers are small (N_f particles each),
-/// so every rank gathers both whole (position and h, ordered by global id) and computes all
-/// their pairs in the same order: the forces are the same bits on any number of ranks and
-/// threads. The substrate layer is re-binned each call (the slider slides, so these pairs
-/// change every step).
+/// the substrate's highest layer within range. Each rank holds its own particles of the two
+/// layers and gathers, every call, only the other ranks' ones within reach of them (the slider
+/// slides, so which these are changes every step; the bounding boxes of each rank's two layers
+/// are all it learns of the rest). Every rank computes its pairs in the order of the whole
+/// interface (its bottom particles in global-id order, each against the substrate's cells laid
+/// out over the whole layer's box), so the forces are the same bits on any number of ranks and
+/// threads.
 class InterfaceSprings {
   public:
     /// Overwrites rates.f*_int of the owned particles of the two layers (tags.slider_bottom,
@@ -27,15 +29,20 @@ class InterfaceSprings {
                       const parallel::Communicator& comm = parallel::Communicator::serial());
 
   private:
-    /// One layer, whole, ordered by global id.
+    /// The particles of one layer this rank needs, ordered by global id.
     struct Layer {
         std::vector<std::uint32_t> gid;
+        std::vector<std::uint8_t> owned;  ///< 1: this rank's own particle
         std::vector<double> x, y, z, h, fx, fy, fz;
         void resize(std::size_t n);
         std::size_t slot(std::uint32_t g) const;
     };
-    void gather(const particles::ParticleState& s, const particles::ParticleTags& tags,
-                const particles::DerivedFields& d, const parallel::Communicator& comm);
+    /// Fills the two layers (owned particles and the other ranks' ones within reach of them);
+    /// returns the reach (the largest interaction range) and sets the frame of the substrate
+    /// layer's cells (the whole layer's box). Collective.
+    double gather(const ForceModel& m, const particles::ParticleState& s,
+                  const particles::ParticleTags& tags, const particles::DerivedFields& d,
+                  const parallel::Communicator& comm, neighbors::GridFrame& frame);
 
     Layer substrate_, slider_;
     neighbors::CellGrid grid_;

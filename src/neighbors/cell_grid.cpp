@@ -6,27 +6,39 @@ namespace tribosph::neighbors {
 
 void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
                      const std::vector<double>& z, const std::vector<std::uint32_t>& ids,
-                     double cell_size, particles::PeriodicY periodic) {
+                     double cell_size, particles::PeriodicY periodic, const GridFrame* frame) {
     periodic_ = periodic;
     const std::vector<double>* coords[3] = {&x, &y, &z};
-    std::array<double, 3> lo, hi;
-    lo.fill(std::numeric_limits<double>::max());
-    hi.fill(std::numeric_limits<double>::lowest());
+    GridFrame box;
+    box.lo.fill(std::numeric_limits<double>::max());
+    box.hi.fill(std::numeric_limits<double>::lowest());
     for (const std::uint32_t i : ids)
         for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], (*coords[k])[i]);
-            hi[k] = std::max(hi[k], (*coords[k])[i]);
+            box.lo[k] = std::min(box.lo[k], (*coords[k])[i]);
+            box.hi[k] = std::max(box.hi[k], (*coords[k])[i]);
         }
-    if (ids.empty()) lo.fill(0.0), hi.fill(0.0);
-    origin_ = lo;
+    if (ids.empty()) box.lo.fill(0.0), box.hi.fill(0.0);
+    const GridFrame& f = frame ? *frame : box;
+    origin_ = f.lo;
+    first_.fill(0);
     for (int k = 0; k < 3; ++k) {
         inv_cell_[k] = 1.0 / cell_size;
-        dims_[k] = std::max(1L, static_cast<long>(std::floor((hi[k] - lo[k]) * inv_cell_[k])) + 1);
+        dims_[k] =
+            std::max(1L, static_cast<long>(std::floor((f.hi[k] - f.lo[k]) * inv_cell_[k])) + 1);
     }
     if (periodic.enabled()) {  // cells of edge ≥ cell_size tiling [0, L_y) exactly
         origin_[1] = 0.0;
         dims_[1] = std::max(1L, static_cast<long>(std::floor(periodic.length / cell_size)));
         inv_cell_[1] = static_cast<double>(dims_[1]) / periodic.length;
+    }
+    if (frame && !ids.empty()) {  // hold only the frame's cells from the points' first to last
+        const std::array<long, 3> lo = cell_of(box.lo[0], box.lo[1], box.lo[2]);
+        const std::array<long, 3> hi = cell_of(box.hi[0], box.hi[1], box.hi[2]);
+        for (int k = 0; k < 3; ++k) {
+            if (k == 1 && periodic.enabled()) continue;  // every y cell: the stencil wraps
+            first_[k] = lo[k];
+            dims_[k] = hi[k] - lo[k] + 1;
+        }
     }
 
     const std::size_t n_cells = static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]);

@@ -10,16 +10,26 @@
 
 namespace tribosph::neighbors {
 
+/// The region whose cells a CellGrid is laid out in: the box [lo, hi].
+struct GridFrame {
+    std::array<double, 3> lo{}, hi{};
+};
+
 /// Uniform cell grid over a set of points (a counting sort into cells of edge ≥ the search
 /// radius). Every point within `cell_size` of a query lies in the 27 cells around the query's
 /// (clamped) cell, also for queries outside the grid's bounding box. With a periodic y the
 /// cells tile [0, L_y) and the stencil wraps around in y.
 class CellGrid {
   public:
-    /// Bins the points `ids` (indices into x, y, z) into cells of edge `cell_size`.
+    /// Bins the points `ids` (indices into x, y, z) into cells of edge `cell_size`, laid out
+    /// over their bounding box, or over `frame` when given: the cells are then those of a grid
+    /// of every point in the frame, of which only the ones around the points binned are held,
+    /// so a part of a point set is binned and visited exactly as in the whole set's grid (the
+    /// same cells, the same order; InterfaceSprings relies on it).
     void build(const std::vector<double>& x, const std::vector<double>& y,
                const std::vector<double>& z, const std::vector<std::uint32_t>& ids,
-               double cell_size, particles::PeriodicY periodic = {});
+               double cell_size, particles::PeriodicY periodic = {},
+               const GridFrame* frame = nullptr);
 
     /// Calls f(cell) for each of the (up to 27, distinct) cells around (px, py, pz), in a fixed
     /// order.
@@ -57,7 +67,7 @@ class CellGrid {
         std::array<long, 3> c{};
         for (int k = 0; k < 3; ++k) {
             const long ck = static_cast<long>(std::floor((p[k] - origin_[k]) * inv_cell_[k]));
-            c[k] = std::clamp(ck, 0L, dims_[k] - 1);
+            c[k] = std::clamp(ck - first_[k], 0L, dims_[k] - 1);
         }
         return c;
     }
@@ -75,7 +85,8 @@ class CellGrid {
     }
 
     std::array<double, 3> origin_{};
-    std::array<long, 3> dims_{1, 1, 1};
+    std::array<long, 3> first_{};        ///< index of the first cell held in the frame's grid
+    std::array<long, 3> dims_{1, 1, 1};  ///< cells held
     std::array<double, 3> inv_cell_{1.0, 1.0, 1.0};
     particles::PeriodicY periodic_;
     std::vector<std::size_t> cell_start_;
