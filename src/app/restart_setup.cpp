@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "app/config_match.hpp"
 #include "app/run_setup.hpp"
@@ -20,43 +22,33 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The first per-particle tag of this rank's owned particles in `model` that differs from
-/// their rows of the checkpoint's `saved` tags (by global id), over every rank (collective): an
-/// empty string if none.
-std::string first_tag_difference(const particles::ParticleTags& saved,
-                                 const particles::ParticleTags& model,
-                                 const parallel::Communicator& comm) {
-    constexpr const char* names[] = {"mass", "x0", "y0", "z0", "body", "layer", "fixed"};
-    std::uint64_t first = std::numeric_limits<std::uint64_t>::max();  // gid · 8 + tag
-    for (std::size_t i = 0;
-         i < model.gid.size() && first == std::numeric_limits<std::uint64_t>::max(); ++i) {
-        if (!model.owned[i]) continue;
-        const std::size_t g = model.gid[i];
-        const bool differs[] = {saved.mass[g] != model.mass[i],  saved.x0[g] != model.x0[i],
-                                saved.y0[g] != model.y0[i],      saved.z0[g] != model.z0[i],
-                                saved.body[g] != model.body[i],  saved.layer[g] != model.layer[i],
-                                saved.fixed[g] != model.fixed[i]};
-        for (std::uint64_t t = 0; t < 7; ++t)
-            if (differs[t]) {
-                first = 8 * static_cast<std::uint64_t>(g) + t;
-                break;
-            }
+/// Runs `read` on every rank; if it throws io::InputError on any, every rank throws the message
+/// of the lowest such rank (collective), so that all ranks reach the same verdict and exit with
+/// status 2 together.
+template <class Read>
+void on_every_rank(const parallel::Communicator& comm, Read&& read) {
+    std::string error;
+    bool failed = false;
+    try {
+        read();
+    } catch (const io::InputError& e) {
+        error = e.what(), failed = true;
     }
-    first = comm.min(first);
-    if (first == std::numeric_limits<std::uint64_t>::max()) return {};
-    return fmt::format("tag {} of particle {}", names[first % 8], first / 8);
+    const int first = comm.size() - 1 - comm.max(failed ? comm.size() - 1 - comm.rank() : -1);
+    if (first < comm.size()) throw io::InputError(comm.broadcast_from(error, comm.rank() == first));
 }
 
-/// Throws io::InputError unless the checkpoint `c` (read from `file`) was written by a run of
-/// the model that `sim` was built from with `config`.
+/// Throws io::InputError unless the checkpoint `c` (its scalars, read from `file`) was written
+/// by a run of the model `config` describes.
 void check_same_model(const io::Checkpoint& c, const fs::path& file, const fs::path& config_file,
-                      const config::Config& config, const integrate::Simulation& sim) {
-    const auto n = static_cast<std::size_t>(sim.cg().n_cg);
-    if (c.simulation.state.size() != n)
+                      const config::Config& config) {
+    const auto n = static_cast<std::size_t>(
+        model::build_cg_model(config.material, config.model, config.sph).n_cg);
+    if (c.n_particles != n)
         throw io::InputError(
             fmt::format("{} holds {} particles, but the model of {} has {}: the checkpoint is of a "
                         "different model",
-                        file.string(), c.simulation.state.size(), config_file.string(), n));
+                        file.string(), c.n_particles, config_file.string(), n));
     config::Config saved;
     try {
         saved = config::parse_config(c.config_toml, file.string() + " (config_toml)", {});
@@ -73,12 +65,42 @@ void check_same_model(const io::Checkpoint& c, const fs::path& file, const fs::p
             "length, the output cadences, the threads and the bounds may change on restart",
             file.string(), config_file.string(), list));
     }
-    const std::string tag = first_tag_difference(c.tags, sim.tags(), sim.comm());
-    if (!tag.empty())
+}
+
+/// The global ids of the particles `sim` owns (ascending): the rows it reads.
+std::vector<std::uint32_t> owned_rows(const integrate::Simulation& sim) {
+    std::vector<std::uint32_t> rows;
+    const auto& t = sim.tags();
+    for (std::size_t i = 0; i < t.gid.size(); ++i)
+        if (t.owned[i]) rows.push_back(t.gid[i]);
+    return rows;
+}
+
+/// Throws io::InputError unless the tags of the checkpoint's rows `saved` (those of the
+/// particles `sim` owns, in order) are those of the model `sim` was built from, naming the
+/// first that differs over every rank (collective).
+void check_same_tags(const particles::ParticleTags& saved, const fs::path& file,
+                     const fs::path& config_file, const integrate::Simulation& sim) {
+    constexpr const char* names[] = {"mass", "x0", "y0", "z0", "body", "layer", "fixed"};
+    constexpr auto none = std::numeric_limits<std::uint64_t>::max();
+    const auto& model = sim.tags();
+    std::uint64_t first = none;  // gid · 8 + tag
+    for (std::size_t i = 0, k = 0; i < model.gid.size() && first == none; ++i) {
+        if (!model.owned[i]) continue;
+        const bool differs[] = {saved.mass[k] != model.mass[i],  saved.x0[k] != model.x0[i],
+                                saved.y0[k] != model.y0[i],      saved.z0[k] != model.z0[i],
+                                saved.body[k] != model.body[i],  saved.layer[k] != model.layer[i],
+                                saved.fixed[k] != model.fixed[i]};
+        for (std::uint64_t t = 0; t < 7 && first == none; ++t)
+            if (differs[t]) first = 8 * static_cast<std::uint64_t>(model.gid[i]) + t;
+        ++k;
+    }
+    first = sim.comm().min(first);
+    if (first != none)
         throw io::InputError(fmt::format(
-            "{}: its particles differ from the model built from {} ({}): written by a different "
-            "model or tribosph version",
-            file.string(), config_file.string(), tag));
+            "{}: its particles differ from the model built from {} (tag {} of particle {}): "
+            "written by a different model or tribosph version",
+            file.string(), config_file.string(), names[first % 8], first / 8));
 }
 
 }  // namespace
@@ -95,10 +117,19 @@ RunSetup prepare_restart(const RunOptions& options, const parallel::Communicator
         throw io::InputError(fmt::format("--restart {}: no such run directory", s.dir.string()));
     const fs::path config_file = s.dir / "config.toml", checkpoint_file = s.dir / "checkpoint.h5";
     s.config = config::load_config(config_file, options.overrides);
-    const io::Checkpoint c = io::read_checkpoint(checkpoint_file);
-
+    // Rank 0 streams the whole checkpoint through its checksum; then each rank reads only its
+    // own particles' rows (their ghosts come from their owners).
+    on_every_rank(comm, [&] {
+        if (comm.is_root()) io::verify_checkpoint(checkpoint_file);
+    });
+    on_every_rank(comm, [&] {
+        check_same_model(io::read_checkpoint_rows(checkpoint_file, {}), checkpoint_file,
+                         config_file, s.config);
+    });
     s.sim = std::make_unique<integrate::Simulation>(s.config, comm);
-    check_same_model(c, checkpoint_file, config_file, s.config, *s.sim);
+    io::Checkpoint c;
+    on_every_rank(comm, [&] { c = io::read_checkpoint_rows(checkpoint_file, owned_rows(*s.sim)); });
+    check_same_tags(c.tags, checkpoint_file, config_file, *s.sim);
     try {
         c.simulation.restore(*s.sim);
     } catch (const std::invalid_argument& e) {

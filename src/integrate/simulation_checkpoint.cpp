@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 
 #include "integrate/simulation.hpp"
@@ -44,20 +45,20 @@ SimulationCheckpointView SimulationCheckpoint::view_in_place(const Simulation& s
 }
 
 void SimulationCheckpoint::restore(Simulation& sim) const {
-    const auto n = static_cast<std::size_t>(sim.cg_.n_cg);
-    if (state.size() != n || rates.ax.size() != n || list_x.size() != n)
-        throw std::invalid_argument(
-            fmt::format("the checkpoint holds {} particles, the model has {}", state.size(), n));
+    const auto owned = static_cast<std::size_t>(
+        std::count(sim.tags_.owned.begin(), sim.tags_.owned.end(), std::uint8_t{1}));
+    if (state.size() != owned || rates.ax.size() != owned || list_x.size() != owned)
+        throw std::invalid_argument(fmt::format(
+            "the checkpoint holds {} particles' rows, this rank owns {}", state.size(), owned));
     if (dt != sim.dt_)
         throw std::invalid_argument(fmt::format(
             "the checkpoint's time step is {:.17g} s, the configuration gives {:.17g} s", dt,
             sim.dt_));
-    // Every rank holds the whole checkpoint: its owned particles (as built) take their rows,
-    // then the decomposition moves each particle to its owner at the last list build (the
-    // positions there decide it) and fetches the ghosts.
+    // The rows are those of this rank's owned particles (as built, in global-id order): they
+    // take them, then the decomposition moves each particle to its owner at the last list build
+    // (the positions there decide it) and fetches the ghosts.
     auto particles = sim.local_particles();
     sim.decomposition_.drop_ghosts(particles);
-    const std::size_t local = sim.tags_.gid.size();
     parallel::FieldSet from, to;
     particles::for_each_field(state, [&](const auto& v) { from.add_read_only(v); });
     particles::for_each_field(rates, [&](const auto& v) { from.add_read_only(v); });
@@ -65,7 +66,7 @@ void SimulationCheckpoint::restore(Simulation& sim) const {
     particles::for_each_field(sim.state_, [&](auto& v) { to.add(v); });
     particles::for_each_field(sim.rates_, [&](auto& v) { to.add(v); });
     to.add(sim.list_origin_.x), to.add(sim.list_origin_.y), to.add(sim.list_origin_.z);
-    for (std::size_t i = 0; i < local; ++i) to.assign(i, from, sim.tags_.gid[i]);
+    for (std::size_t i = 0; i < owned; ++i) to.assign(i, from, i);
     sim.state_.time = state.time;
     sim.last_good_ = sim.state_;
     sim.list_origin_.kappa_h_max = list_kappa_h_max;

@@ -60,7 +60,10 @@ struct SimulationCheckpoint {
     }
 
     /// Puts the captured state into `sim`, which must be built from the same configuration
-    /// (same particles, tags and dt). Throws std::invalid_argument naming what does not match.
+    /// (same particles, tags and dt): the arrays hold the rows of the particles `sim` owns, in
+    /// global-id order (on one rank the whole model; on several, each rank's rows of the
+    /// checkpoint, io::read_checkpoint_rows). Collective. Throws std::invalid_argument naming
+    /// what does not match.
     void restore(Simulation& sim) const;
 
     /// After an instability: puts `sim` back to its last good state and step, with the Verlet

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <type_traits>
@@ -145,39 +146,86 @@ class Writer {
     Fnv1aHash& hash_;
 };
 
+/// Reads every field (visit_fields) in one of two ways: through `hash` (verify), every dataset
+/// whole, `chunk_rows` values at a time, keeping the scalars and the text but none of the arrays;
+/// or without hashing, keeping the `rows` of every dataset (every row when null).
 class Reader {
   public:
-    Reader(const Hdf5File& file, Fnv1aHash& hash, std::size_t n)
-        : file_(file), hash_(hash), n_(n) {}
+    Reader(const Hdf5File& file, std::size_t n, Fnv1aHash* hash, std::size_t chunk_rows,
+           const Hdf5File::RowSelection* rows)
+        : file_(file), n_(n), hash_(hash), chunk_rows_(chunk_rows), rows_(rows) {}
 
     template <class T>
     void scalar(const char* object, const char* name, T& value) {
         const Stored<T> v = file_.read_attribute<Stored<T>>(object, name);
-        hash_named(hash_, std::string(object) + "@" + name, &v, sizeof v);
+        if (hash_) hash_named(*hash_, std::string(object) + "@" + name, &v, sizeof v);
         value = static_cast<T>(v);
     }
     void text(const char* object, const char* name, std::string& value) {
         value = file_.read_attribute<std::string>(object, name);
-        hash_named(hash_, std::string(object) + "@" + name, value.data(), value.size());
+        if (hash_) hash_named(*hash_, std::string(object) + "@" + name, value.data(), value.size());
     }
     template <class T>
     void array(const std::string& path, std::vector<T>& values) {
+        using S = StoredElement<T>;
+        static_assert(sizeof(S) == sizeof(T), "the checksum is of the values' bytes");
         const auto shape = file_.dataset_shape(path);
         if (shape.size() != 1 || shape[0] != n_)
             throw std::runtime_error(
                 fmt::format("{}: dataset {} does not hold {} values (n_particles)",
                             file_.path().string(), path, n_));
-        const auto stored = file_.read_dataset<StoredElement<T>>(path);
+        if (hash_) {  // the same bytes as the writer hashed, name first, chunk by chunk
+            hash_->add(path);
+            std::vector<S> chunk(std::min(chunk_rows_, n_));
+            for (std::size_t first = 0; first < n_; first += chunk.size()) {
+                const std::size_t count = std::min(chunk.size(), n_ - first);
+                file_.read_dataset_slab(path, first, count, chunk.data());
+                hash_->add(chunk.data(), count * sizeof(S));
+            }
+            return;
+        }
+        const auto stored =
+            rows_ ? file_.read_dataset_rows<S>(path, *rows_) : file_.read_dataset<S>(path);
         values.resize(stored.size());
         for (std::size_t i = 0; i < stored.size(); ++i) values[i] = static_cast<T>(stored[i]);
-        hash_named(hash_, path, values.data(), values.size() * sizeof(T));
     }
 
   private:
     const Hdf5File& file_;
-    Fnv1aHash& hash_;
     std::size_t n_;
+    Fnv1aHash* hash_;
+    std::size_t chunk_rows_;
+    const Hdf5File::RowSelection* rows_;
 };
+
+/// Opens a checkpoint and checks its format and version; `f(h5, n_particles)` reads the rest.
+/// Every failure becomes an io::InputError naming the file.
+template <class F>
+void read_fields(const std::filesystem::path& file, F&& f) {
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec))
+        throw InputError(
+            fmt::format("{}: cannot read the checkpoint: no such file", file.string()));
+    try {
+        const Hdf5File h5 = Hdf5File::open_read_only(file);
+        if (h5.read_attribute<std::string>("/", "format") != kFormat)
+            throw std::runtime_error(fmt::format("{}: not a tribosph checkpoint", file.string()));
+        const auto version = h5.read_attribute<std::int64_t>("/", "format_version");
+        if (version != kFormatVersion)
+            throw std::runtime_error(
+                fmt::format("{}: checkpoint format version {}, this tribosph "
+                            "reads version {}",
+                            file.string(), version, kFormatVersion));
+        const auto n =
+            static_cast<std::size_t>(h5.read_attribute<std::uint64_t>("/", "n_particles"));
+        f(h5, n);
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw InputError(
+            fmt::format("{} (the checkpoint is damaged or not a tribosph checkpoint)", e.what()));
+    }
+}
 
 }  // namespace
 
@@ -198,39 +246,48 @@ void write_checkpoint(const std::filesystem::path& file, const CheckpointView& c
     });
 }
 
-Checkpoint read_checkpoint(const std::filesystem::path& file) {
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec))
-        throw InputError(
-            fmt::format("{}: cannot read the checkpoint: no such file", file.string()));
-    Checkpoint c;
-    std::uint64_t stored = 0, computed = 0;
-    try {
-        const Hdf5File h5 = Hdf5File::open_read_only(file);
-        if (h5.read_attribute<std::string>("/", "format") != kFormat)
-            throw std::runtime_error(fmt::format("{}: not a tribosph checkpoint", file.string()));
-        const auto version = h5.read_attribute<std::int64_t>("/", "format_version");
-        if (version != kFormatVersion)
-            throw std::runtime_error(
-                fmt::format("{}: checkpoint format version {}, this tribosph "
-                            "reads version {}",
-                            file.string(), version, kFormatVersion));
+void verify_checkpoint(const std::filesystem::path& file, std::size_t chunk_rows) {
+    read_fields(file, [&](const Hdf5File& h5, std::size_t n) {
         Fnv1aHash hash;
-        std::size_t n = 0;
-        Reader(h5, hash, 0).scalar("/", "n_particles", n);
-        Reader reader(h5, hash, n);
+        Checkpoint fields;  // its arrays stay empty
+        std::size_t stored_n = 0;
+        Reader reader(h5, n, &hash, chunk_rows, nullptr);
+        reader.scalar("/", "n_particles", stored_n);
+        visit_fields(fields, reader);
+        const auto stored = h5.read_attribute<std::uint64_t>("/", "checksum_fnv1a64");
+        if (stored != hash.value())
+            throw InputError(
+                fmt::format("{}: checksum mismatch (stored {:#018x}, computed {:#018x}): "
+                            "the checkpoint is damaged",
+                            file.string(), stored, hash.value()));
+    });
+}
+
+Checkpoint read_checkpoint_rows(const std::filesystem::path& file,
+                                const std::vector<std::uint32_t>& rows) {
+    Checkpoint c;
+    read_fields(file, [&](const Hdf5File& h5, std::size_t n) {
+        c.n_particles = n;
+        for (std::size_t k = 0; k < rows.size(); ++k)
+            if (rows[k] >= n || (k > 0 && rows[k] <= rows[k - 1]))
+                throw std::runtime_error(
+                    fmt::format("{}: row {} is not in ascending order below n_particles = {}",
+                                file.string(), rows[k], n));
+        const Hdf5File::RowSelection selection(n, rows);
+        Reader reader(h5, n, nullptr, 0, &selection);
         visit_fields(c, reader);
-        stored = h5.read_attribute<std::uint64_t>("/", "checksum_fnv1a64");
-        computed = hash.value();
-    } catch (const std::exception& e) {
-        throw InputError(
-            fmt::format("{} (the checkpoint is damaged or not a tribosph checkpoint)", e.what()));
-    }
-    if (stored != computed)
-        throw InputError(
-            fmt::format("{}: checksum mismatch (stored {:#018x}, computed {:#018x}): "
-                        "the checkpoint is damaged",
-                        file.string(), stored, computed));
+    });
+    return c;
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& file) {
+    verify_checkpoint(file);
+    Checkpoint c;
+    read_fields(file, [&](const Hdf5File& h5, std::size_t n) {
+        c.n_particles = n;
+        Reader reader(h5, n, nullptr, 0, nullptr);
+        visit_fields(c, reader);
+    });
     return c;
 }
 

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "analysis/energy_ledger.hpp"
 #include "integrate/simulation_checkpoint.hpp"
@@ -17,6 +20,7 @@ struct Checkpoint {
     particles::ParticleTags tags;  ///< mass, x0, y0, z0, body, layer, fixed (stored to
                                    ///< check the model; the index lists are not)
     analysis::EnergyLedger::Saved ledger;
+    std::size_t n_particles = 0;  ///< of the model, as read (the arrays may hold some rows only)
 };
 
 /// A Checkpoint's parts by reference (the ledger's few numbers by value): what write_checkpoint
@@ -48,9 +52,22 @@ inline void write_checkpoint(const std::filesystem::path& file, const Checkpoint
     write_checkpoint(file, view_of(checkpoint));
 }
 
-/// Reads and verifies a checkpoint. Throws io::InputError (exit status 2) naming the file if it
-/// is missing, unreadable, not a tribosph checkpoint, of another format version, inconsistent,
-/// or damaged (checksum mismatch).
+/// Reads and verifies a checkpoint, every row. Throws io::InputError (exit status 2) naming the
+/// file if it is missing, unreadable, not a tribosph checkpoint, of another format version,
+/// inconsistent, or damaged (checksum mismatch).
 Checkpoint read_checkpoint(const std::filesystem::path& file);
+
+/// Verifies a checkpoint's checksum, streaming every dataset `chunk_rows` values at a time (it
+/// never holds more than a chunk of the model). Throws io::InputError as read_checkpoint does.
+void verify_checkpoint(const std::filesystem::path& file,
+                       std::size_t chunk_rows = std::size_t{1} << 20);
+
+/// Reads the rows `rows` (global ids, ascending) of every per-particle dataset and all the other
+/// fields of a checkpoint, without verifying it (one rank of a restart verifies the file for
+/// all): `simulation` and `tags` then hold those rows, in that order, and only those are read
+/// from the file (an HDF5 point selection); no rows gives the scalars alone. Throws
+/// io::InputError as read_checkpoint does, but for the checksum.
+Checkpoint read_checkpoint_rows(const std::filesystem::path& file,
+                                const std::vector<std::uint32_t>& rows);
 
 }  // namespace tribosph::io

@@ -211,6 +211,72 @@ T Hdf5File::read_attribute(const std::string& object, const std::string& name) c
     }
 }
 
+Hdf5File::RowSelection::RowSelection(std::size_t length, const std::vector<std::uint32_t>& rows)
+    : count_(rows.size()), length_(length) {
+    silence_hdf5_errors();
+    const hsize_t dims[1] = {length};
+    space_ = H5Screate_simple(1, dims, nullptr);
+    if (space_ < 0) throw std::runtime_error("cannot create a dataspace for a row selection");
+    const std::vector<hsize_t> coords(rows.begin(), rows.end());
+    const herr_t selected =
+        coords.empty() ? H5Sselect_none(space_)
+                       : H5Sselect_elements(space_, H5S_SELECT_SET, coords.size(), coords.data());
+    if (selected < 0) {
+        H5Sclose(space_);
+        throw std::runtime_error(fmt::format("cannot select {} rows of {}", rows.size(), length));
+    }
+}
+
+Hdf5File::RowSelection::~RowSelection() {
+    if (space_ >= 0) H5Sclose(space_);
+}
+
+template <class T>
+std::vector<T> Hdf5File::read_dataset_rows(const std::string& path,
+                                           const RowSelection& rows) const {
+    const std::vector<std::size_t> shape = dataset_shape(path);
+    if (shape.size() != 1 || shape[0] != rows.length())
+        fail(fmt::format("dataset {} does not hold {} rows", path, rows.length()));
+    std::vector<T> out(rows.size());
+    if (out.empty()) return out;
+    Id set(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), H5Dclose);
+    const hsize_t count[1] = {rows.size()};
+    Id memory(H5Screate_simple(1, count, nullptr), H5Sclose);
+    if (!set.ok() || !memory.ok() ||
+        H5Dread(set.get(), memory_type<T>(), memory.get(), rows.space_, H5P_DEFAULT, out.data()) <
+            0)
+        fail(fmt::format("cannot read {} rows of dataset {}", rows.size(), path));
+    return out;
+}
+
+template <class T>
+void Hdf5File::read_dataset_slab(const std::string& path, std::size_t first, std::size_t count,
+                                 T* out) const {
+    if (count == 0) return;
+    Id set(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!set.ok()) fail(fmt::format("no dataset {}", path));
+    Id space(H5Dget_space(set.get()), H5Sclose);
+    const hsize_t start[1] = {first}, n[1] = {count};
+    Id memory(H5Screate_simple(1, n, nullptr), H5Sclose);
+    if (!space.ok() || !memory.ok() ||
+        H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, n, nullptr) < 0 ||
+        H5Dread(set.get(), memory_type<T>(), memory.get(), space.get(), H5P_DEFAULT, out) < 0)
+        fail(fmt::format("cannot read rows {} to {} of dataset {}", first, first + count, path));
+}
+
+template std::vector<double> Hdf5File::read_dataset_rows<double>(const std::string&,
+                                                                 const RowSelection&) const;
+template std::vector<std::int32_t> Hdf5File::read_dataset_rows<std::int32_t>(
+    const std::string&, const RowSelection&) const;
+template std::vector<std::uint8_t> Hdf5File::read_dataset_rows<std::uint8_t>(
+    const std::string&, const RowSelection&) const;
+template void Hdf5File::read_dataset_slab<double>(const std::string&, std::size_t, std::size_t,
+                                                  double*) const;
+template void Hdf5File::read_dataset_slab<std::int32_t>(const std::string&, std::size_t,
+                                                        std::size_t, std::int32_t*) const;
+template void Hdf5File::read_dataset_slab<std::uint8_t>(const std::string&, std::size_t,
+                                                        std::size_t, std::uint8_t*) const;
+
 template void Hdf5File::write_dataset<double>(const std::string&, const double*, std::size_t,
                                               std::size_t);
 template void Hdf5File::write_dataset<std::int32_t>(const std::string&, const std::int32_t*,

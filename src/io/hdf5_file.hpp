@@ -49,6 +49,31 @@ class Hdf5File {
     /// File address of a contiguous dataset's raw data (tests use it to damage data on purpose).
     std::uint64_t dataset_offset(const std::string& path) const;
 
+    /// Some rows of the 1-D datasets of one length (ascending indices, each once), to read from
+    /// each of them: an HDF5 point selection, made once for all (a union of the many hyperslabs
+    /// of a rank's rows costs HDF5 1.10 time quadratic in their number).
+    class RowSelection {
+      public:
+        RowSelection(std::size_t length, const std::vector<std::uint32_t>& rows);
+        RowSelection(const RowSelection&) = delete;
+        RowSelection& operator=(const RowSelection&) = delete;
+        ~RowSelection();
+        std::size_t size() const { return count_; }
+        std::size_t length() const { return length_; }
+
+      private:
+        friend class Hdf5File;
+        std::int64_t space_ = -1;  ///< hid_t of the file dataspace holding the selection
+        std::size_t count_ = 0, length_ = 0;
+    };
+    /// Reads the selected rows of a 1-D dataset (converted to T), in ascending order.
+    template <class T>
+    std::vector<T> read_dataset_rows(const std::string& path, const RowSelection& rows) const;
+    /// Reads `count` values of a 1-D dataset from row `first` on (converted to T) into `out`.
+    template <class T>
+    void read_dataset_slab(const std::string& path, std::size_t first, std::size_t count,
+                           T* out) const;
+
     template <class T>
     void write_attribute(const std::string& object, const std::string& name, const T& value);
     template <class T>

@@ -1,8 +1,9 @@
 // `mpirun -np N tribosph run` against the one-rank run of the reference case (200 steps, one
 // thread per rank): every time-series column within 1e-10 of its largest magnitude (the
 // per-particle fields are the same bits on any number of ranks, tests/mpi; the global sums
-// differ in rounding only), the same neighbour-list builds; and a checkpoint written by 2
-// ranks continued on 3. Skipped when tribosph is built without MPI.
+// differ in rounding only), the same neighbour-list builds; a checkpoint written by 2 ranks
+// continued on 3, and one written by 3 ranks continued on 3 (bit-identical), 2 (as a 1 x 2 grid)
+// and 1. Skipped when tribosph is built without MPI.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -74,6 +75,34 @@ TEST(MpiRun, CheckpointOfTwoRanksContinuesOnThree) {
                      tmp.root / "io", "rest");
     ASSERT_EQ(rest.status, 0) << rest.err;
     expect_same_series(whole / "timeseries.csv", split / "timeseries.csv", 1e-10);
+}
+
+TEST(MpiRun, CheckpointOfThreeRanksContinuesOnThreeTwoAndOne) {
+    // Each rank reads only its own rows of the checkpoint: on the same rank count the
+    // continuation is bit-identical, on others within the rounding of the global sums.
+    TempDir tmp;
+    const fs::path io = tmp.root / "io";
+    const fs::path one = tmp.root / "one", three = tmp.root / "three", split = tmp.root / "split";
+    ASSERT_EQ(run_tribosph(run_args(one, 60), io, "one").status, 0);
+    Result r = run_on_ranks(3, run_args(three, 60), io, "three");
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = run_on_ranks(3, run_args(split, 30), io, "split");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const fs::path on2 = tmp.root / "on2", on1 = tmp.root / "on1";
+    fs::copy(split, on2, fs::copy_options::recursive);
+    fs::copy(split, on1, fs::copy_options::recursive);
+    const std::string rest = " --quiet --set run.steps=60";
+    r = run_on_ranks(3, "run --restart " + quote(split) + rest, io, "on3");
+    ASSERT_EQ(r.status, 0) << r.err;
+    expect_same_rows(read_text(three / "timeseries.csv"), read_text(split / "timeseries.csv"));
+    r = run_on_ranks(
+        2, "run --restart " + quote(on2) + rest + " --set parallel.decomposition='\"grid_xy\"'", io,
+        "on2");
+    ASSERT_EQ(r.status, 0) << r.err;
+    expect_same_series(one / "timeseries.csv", on2 / "timeseries.csv", 1e-10);
+    r = run_tribosph("run --restart " + quote(on1) + rest, io, "on1");
+    ASSERT_EQ(r.status, 0) << r.err;
+    expect_same_series(one / "timeseries.csv", on1 / "timeseries.csv", 1e-10);
 }
 
 TEST(MpiRun, BadInputIsReportedOnceWithStatus2) {

@@ -2,7 +2,8 @@
 // HDF5 round trip bit for bit; a simulation restored from a checkpoint continues bit-identically
 // (and re-evaluating the rates instead would not: the rates must be stored); a damaged byte in
 // any dataset, in the stored configuration, a truncated, foreign or missing file are refused
-// with io::InputError naming the file.
+// with io::InputError naming the file; a subset of rows reads what the whole file holds for them,
+// and the streaming checksum verification finds damage whatever its chunk size.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "config/config_writer.hpp"
@@ -228,6 +230,62 @@ TEST_F(CheckpointFile, DamageInAnyDatasetIsDetected) {
     bad[at] = 'S';
     write_bytes(file_, bad);
     EXPECT_THROW(io::read_checkpoint(file_), io::InputError);
+}
+
+TEST_F(CheckpointFile, RowsReadAreTheWholeCheckpointsRows) {
+    const io::Checkpoint whole = io::read_checkpoint(file_);
+    const std::size_t n = whole.simulation.state.size();
+    ASSERT_EQ(whole.n_particles, n);
+    std::vector<std::uint32_t> rows;  // a run, then scattered rows, the last one included
+    for (std::uint32_t g = 10; g < 40; ++g) rows.push_back(g);
+    for (auto g = static_cast<std::uint32_t>(57); g < n; g += 7) rows.push_back(g);
+    if (rows.back() != n - 1) rows.push_back(static_cast<std::uint32_t>(n - 1));
+    const io::Checkpoint part = io::read_checkpoint_rows(file_, rows);
+    EXPECT_EQ(part.n_particles, n);
+    EXPECT_EQ(part.config_toml, whole.config_toml);
+    EXPECT_EQ(part.simulation.steps_done, whole.simulation.steps_done);
+    EXPECT_EQ(part.simulation.state.time, whole.simulation.state.time);
+    EXPECT_EQ(part.simulation.list_kappa_h_max, whole.simulation.list_kappa_h_max);
+    EXPECT_EQ(part.ledger.work_drive, whole.ledger.work_drive);
+    auto pick = [&](const auto& all) {
+        std::remove_cvref_t<decltype(all)> picked;
+        for (const std::uint32_t g : rows) picked.push_back(all[g]);
+        return picked;
+    };
+    EXPECT_EQ(part.simulation.state.x, pick(whole.simulation.state.x));
+    EXPECT_EQ(part.simulation.state.syz, pick(whole.simulation.state.syz));
+    EXPECT_EQ(part.simulation.rates.du_visc, pick(whole.simulation.rates.du_visc));
+    EXPECT_EQ(part.simulation.rates.fz_int, pick(whole.simulation.rates.fz_int));
+    EXPECT_EQ(part.simulation.list_z, pick(whole.simulation.list_z));
+    EXPECT_EQ(part.tags.x0, pick(whole.tags.x0));
+    EXPECT_EQ(part.tags.body, pick(whole.tags.body));
+    EXPECT_EQ(part.tags.layer, pick(whole.tags.layer));
+    EXPECT_EQ(part.tags.fixed, pick(whole.tags.fixed));
+
+    const io::Checkpoint none = io::read_checkpoint_rows(file_, {});
+    EXPECT_EQ(none.n_particles, n);
+    EXPECT_EQ(none.simulation.steps_done, whole.simulation.steps_done);
+    EXPECT_TRUE(none.simulation.state.x.empty());
+    EXPECT_THROW(io::read_checkpoint_rows(file_, {3, 2}), io::InputError);
+    EXPECT_THROW(io::read_checkpoint_rows(file_, {static_cast<std::uint32_t>(n)}), io::InputError);
+}
+
+TEST_F(CheckpointFile, StreamingVerificationReadsAnyChunkSize) {
+    for (const std::size_t chunk : {std::size_t{1}, std::size_t{7}, std::size_t{1} << 20})
+        EXPECT_NO_THROW(io::verify_checkpoint(file_, chunk)) << chunk;
+    // A damaged byte in the last chunk of 7 rows of a dataset is found.
+    const std::string good = read_bytes(file_);
+    const auto offset = io::Hdf5File::open_read_only(file_).dataset_offset("/rates/az");
+    std::string bad = good;
+    const std::size_t at = offset + 8 * (sim_->state().size() - 1) + 3;
+    bad[at] = static_cast<char>(bad[at] ^ 0x10);
+    write_bytes(file_, bad);
+    try {
+        io::verify_checkpoint(file_, 7);
+        ADD_FAILURE() << "damage in the last row not detected";
+    } catch (const io::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("checksum mismatch"), std::string::npos) << e.what();
+    }
 }
 
 TEST_F(CheckpointFile, TruncatedForeignOrMissingFilesAreRefused) {
