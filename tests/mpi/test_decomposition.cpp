@@ -218,6 +218,20 @@ TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
     const std::size_t n = serial.state().size();
     if (comm.size() > 1) EXPECT_LT(split.state().size(), n);
     EXPECT_EQ(comm.sum(static_cast<std::uint64_t>(split.decomposition().owned_count())), n);
+    // The ghosts are those the grid choice estimated: exactly for slabs (no corners), no more
+    // for a grid (the halo's corners are round); the list radius 3.05 h0 spans 3 planes.
+    const auto& cg = serial.cg();
+    const GridCuts& cuts = split.decomposition().cuts();
+    const auto halo = static_cast<long>(std::floor(3.05 * cg.h0_m / cg.a_cg_m));
+    EXPECT_EQ(halo, 3);
+    const auto estimate = static_cast<std::uint64_t>(
+        estimated_ghosts(cg.substrate, cuts.shape(Body::substrate), halo, false) +
+        estimated_ghosts(cg.slider, cuts.shape(Body::slider), halo, false));
+    const std::uint64_t ghosts =
+        comm.sum(static_cast<std::uint64_t>(split.decomposition().ghost_count()));
+    if (GetParam() == "slabs_x") EXPECT_EQ(ghosts, estimate);
+    EXPECT_LE(ghosts, estimate);
+    if (comm.size() > 1) EXPECT_GT(ghosts, estimate / 2);
     const auto state = split.gathered_state();
     const auto tags = split.gathered_tags();
     const auto rates = split.gathered_rates();
