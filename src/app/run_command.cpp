@@ -51,10 +51,16 @@ void print_start(const RunSetup& setup, long threads, const DecompositionSize& s
     fmt::print(stderr, "tribosph {}: N_l = {}, {} particles, a_CG = {:.6g} um, {}{} threads\n",
                TRIBOSPH_VERSION, cg.n_l, cg.n_cg, cg.a_cg_m * 1e6,
                ranks > 1 ? fmt::format("{} MPI ranks x ", ranks) : "", threads);
-    if (ranks > 1)
-        fmt::print(stderr,
-                   "decomposition: {:.0f}-{:.0f} particles owned per rank, {} ghost copies\n",
-                   split.owned_min, split.owned_max, split.ghosts);
+    if (ranks > 1) {
+        const auto& cuts = setup.sim->decomposition().cuts();
+        const auto sub = cuts.shape(particles::Body::substrate);
+        const auto sl = cuts.shape(particles::Body::slider);
+        fmt::print(
+            stderr,
+            "decomposition: substrate {} x {}, slider {} x {} blocks (x by y); {:.0f}-{:.0f} "
+            "particles owned per rank, {} ghost copies\n",
+            sub.px, sub.py, sl.px, sl.py, split.owned_min, split.owned_max, split.ghosts);
+    }
     fmt::print(stderr,
                "dt = {:.6g} ps ({}), Courant number {:.3g}; {} steps for {:.6g} um of sliding\n",
                ts.dt * 1e12, config.run.dt_ps ? "fixed" : "auto", ts.courant, setup.steps,
