@@ -62,24 +62,27 @@ double InterfaceSprings::gather(const ForceModel& m, const particles::ParticleSt
     frame = {whole_top.lo, whole_top.hi};
     const double reach = m.range == InterfaceRange::pair_h ? h_max : m.a_cg;
 
-    // To each other rank: this rank's particles of each layer within reach of its other layer.
+    // To each other rank: this rank's particles of each layer within reach of its other layer,
+    // as blocks of (layer, count, rows).
     const double r2 = reach * reach;
-    std::vector<std::vector<double>> to(ranks);
+    std::vector<double> send;
+    std::vector<std::size_t> counts(ranks), received;
     for (std::size_t r = 0; r < ranks; ++r) {
-        if (static_cast<int>(r) == comm.rank()) continue;
-        for (int l = 0; l < 2; ++l) {
+        const std::size_t first = send.size();
+        for (int l = 0; l < 2 && static_cast<int>(r) != comm.rank(); ++l) {
             const BoundingBox other = BoundingBox::from_row(all.data() + row * r + 6 * (1 - l));
             if (own[l].distance2(other, m.periodic) > r2) continue;
-            to[r].push_back(static_cast<double>(l));
-            const std::size_t count_at = to[r].size();
-            to[r].push_back(0.0);
+            send.push_back(static_cast<double>(l));
+            const std::size_t count_at = send.size();
+            send.push_back(0.0);
             for (const std::uint32_t i : *members[l])
                 if (BoundingBox::point(s.x[i], s.y[i], s.z[i]).distance2(other, m.periodic) <= r2)
-                    pack(s, tags, d, i, to[r]);
-            to[r][count_at] = static_cast<double>((to[r].size() - count_at - 1) / kWidth);
+                    pack(s, tags, d, i, send);
+            send[count_at] = static_cast<double>((send.size() - count_at - 1) / kWidth);
         }
+        counts[r] = send.size() - first;
     }
-    const auto from = comm.exchange(to);
+    const std::vector<double> from = comm.exchange(send, counts, received);
 
     // Each layer: own particles and received ones, by global id.
     for (int l = 0; l < 2; ++l) {
@@ -88,18 +91,17 @@ double InterfaceSprings::gather(const ForceModel& m, const particles::ParticleSt
             pack(s, tags, d, i, rows);
             rows.push_back(1.0);
         }
-        for (const auto& buffer : from)
-            for (std::size_t k = 0; k < buffer.size();) {
-                const int layer = static_cast<int>(buffer[k]);
-                const auto count = static_cast<std::size_t>(buffer[k + 1]);
-                k += 2;
-                for (std::size_t n = 0; n < count; ++n, k += kWidth) {
-                    if (layer != l) continue;
-                    rows.insert(rows.end(), buffer.begin() + static_cast<long>(k),
-                                buffer.begin() + static_cast<long>(k + kWidth));
-                    rows.push_back(0.0);
-                }
+        for (std::size_t k = 0; k < from.size();) {
+            const int layer = static_cast<int>(from[k]);
+            const auto count = static_cast<std::size_t>(from[k + 1]);
+            k += 2;
+            for (std::size_t n = 0; n < count; ++n, k += kWidth) {
+                if (layer != l) continue;
+                rows.insert(rows.end(), from.begin() + static_cast<long>(k),
+                            from.begin() + static_cast<long>(k + kWidth));
+                rows.push_back(0.0);
             }
+        }
         constexpr std::size_t w = kWidth + 1;
         std::vector<std::size_t> order(rows.size() / w);
         std::iota(order.begin(), order.end(), std::size_t{0});

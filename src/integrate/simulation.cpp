@@ -58,12 +58,15 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
 parallel::LocalParticles Simulation::local_particles() {
     parallel::LocalParticles p;
     auto add = [&](auto& v) { p.fields.add(v); };
-    particles::for_each_field(state_, add);
+    // A ghost needs its state, its tags and its list-build position; the rest (half-step and
+    // last good state, rates) is only ever used for owned particles.
+    auto add_to_both = [&](auto& v) { p.fields.add(v), p.halo.add(v); };
+    particles::for_each_field(state_, add_to_both);
     particles::for_each_kicked_field(half_, add);
     particles::for_each_field(last_good_, add);
-    particles::for_each_field(tags_, add);
+    particles::for_each_field(tags_, add_to_both);
     particles::for_each_field(rates_, add);
-    add(list_origin_.x), add(list_origin_.y), add(list_origin_.z);
+    add_to_both(list_origin_.x), add_to_both(list_origin_.y), add_to_both(list_origin_.z);
     p.gid = &tags_.gid;
     p.owned = &tags_.owned;
     p.body = &tags_.body;

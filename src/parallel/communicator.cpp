@@ -114,25 +114,24 @@ std::vector<double> Communicator::gather_to_root(const std::vector<double>& mine
     return all;
 }
 
-std::vector<std::vector<double>> Communicator::exchange(
-    const std::vector<std::vector<double>>& to) const {
-    if (!mpi_) return to;
+std::vector<double> Communicator::exchange(const std::vector<double>& send,
+                                           const std::vector<std::size_t>& counts,
+                                           std::vector<std::size_t>& received) const {
+    if (!mpi_) {
+        received = counts;
+        return send;
+    }
     const auto p = static_cast<std::size_t>(size_);
     std::vector<int> send_counts(p), recv_counts(p);
-    for (std::size_t r = 0; r < p; ++r) send_counts[r] = as_count(to[r].size());
+    for (std::size_t r = 0; r < p; ++r) send_counts[r] = as_count(counts[r]);
     MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
     const std::vector<int> send_displ = displacements(send_counts);
     const std::vector<int> recv_displ = displacements(recv_counts);
-    std::vector<double> send(static_cast<std::size_t>(send_displ.back() + send_counts.back()));
     std::vector<double> recv(static_cast<std::size_t>(recv_displ.back() + recv_counts.back()));
-    for (std::size_t r = 0; r < p; ++r)
-        std::copy(to[r].begin(), to[r].end(), send.begin() + send_displ[r]);
     MPI_Alltoallv(send.data(), send_counts.data(), send_displ.data(), MPI_DOUBLE, recv.data(),
                   recv_counts.data(), recv_displ.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-    std::vector<std::vector<double>> from(p);
-    for (std::size_t r = 0; r < p; ++r)
-        from[r].assign(recv.begin() + recv_displ[r], recv.begin() + recv_displ[r] + recv_counts[r]);
-    return from;
+    received.assign(recv_counts.begin(), recv_counts.end());
+    return recv;
 }
 
 std::string Communicator::broadcast_from(const std::string& text, bool source) const {
@@ -194,9 +193,11 @@ std::vector<double> Communicator::all_gather(const std::vector<double>& mine) co
 std::vector<double> Communicator::gather_to_root(const std::vector<double>& mine) const {
     return mine;
 }
-std::vector<std::vector<double>> Communicator::exchange(
-    const std::vector<std::vector<double>>& to) const {
-    return to;
+std::vector<double> Communicator::exchange(const std::vector<double>& send,
+                                           const std::vector<std::size_t>& counts,
+                                           std::vector<std::size_t>& received) const {
+    received = counts;
+    return send;
 }
 std::string Communicator::broadcast_from(const std::string& text, bool) const {
     return text;

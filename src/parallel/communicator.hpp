@@ -32,8 +32,12 @@ class Communicator {
     std::vector<double> all_gather(const std::vector<double>& mine) const;
     /// The same, but only the root receives it (other ranks get an empty vector).
     std::vector<double> gather_to_root(const std::vector<double>& mine) const;
-    /// All-to-all: `to[r]` goes to rank r; returns what each rank sent to this one.
-    std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& to) const;
+    /// All-to-all in one buffer each way: `send` holds `counts[0]` values for rank 0, then
+    /// `counts[1]` for rank 1, …; returns what every rank sent to this one, in rank order, and
+    /// sets `received[r]` to the number of values from rank r.
+    std::vector<double> exchange(const std::vector<double>& send,
+                                 const std::vector<std::size_t>& counts,
+                                 std::vector<std::size_t>& received) const;
     /// The `text` of the one rank that passes `source` = true, on every rank.
     std::string broadcast_from(const std::string& text, bool source) const;
     void barrier() const;

@@ -18,16 +18,13 @@ void keep_if(const FieldSet& fields, Keep&& keep) {
     if (kept.size() != fields.size()) fields.select(kept);
 }
 
-/// Appends the rows (FieldSet rows, width `w`) of `from` to the particles of `fields`;
-/// returns the index of the first appended particle.
-std::size_t append_rows(const FieldSet& fields, const std::vector<std::vector<double>>& from) {
-    const std::size_t first = fields.size(), w = fields.width();
-    std::size_t rows = 0;
-    for (const auto& buffer : from) rows += buffer.size() / w;
-    fields.resize(first + rows);
-    std::size_t i = first;
-    for (const auto& buffer : from)
-        for (std::size_t k = 0; k < buffer.size(); k += w) fields.unpack(i++, buffer.data() + k);
+/// Grows every array of `all` by the rows (of `set`'s width) in `rows` and sets them in `set`'s
+/// arrays (a subset of `all`'s; the others get zeros); returns the index of the first new
+/// particle.
+std::size_t append_rows(const FieldSet& all, const FieldSet& set, const std::vector<double>& rows) {
+    const std::size_t first = all.size(), w = set.width();
+    all.resize(first + rows.size() / w);
+    for (std::size_t k = 0, i = first; k < rows.size(); k += w, ++i) set.unpack(i, rows.data() + k);
     return first;
 }
 
@@ -72,12 +69,19 @@ void Decomposition::drop_ghosts(LocalParticles& p) {
 void Decomposition::redistribute(LocalParticles& p, double halo_radius) {
     drop_ghosts(p);
     const std::vector<int> owner = owners(p);
-    std::vector<std::vector<double>> to(static_cast<std::size_t>(comm_.size()));
+    const auto ranks = static_cast<std::size_t>(comm_.size());
+    std::vector<std::vector<std::size_t>> leaving(ranks);  // by new owner
     for (std::size_t i = 0; i < owner.size(); ++i)
-        if (owner[i] != comm_.rank()) p.fields.pack(i, to[static_cast<std::size_t>(owner[i])]);
+        if (owner[i] != comm_.rank()) leaving[static_cast<std::size_t>(owner[i])].push_back(i);
+    std::vector<double> send;
+    std::vector<std::size_t> counts(ranks), received;
+    for (std::size_t r = 0; r < ranks; ++r) {
+        for (const std::size_t i : leaving[r]) p.fields.pack(i, send);
+        counts[r] = leaving[r].size() * p.fields.width();
+    }
     keep_if(p.fields, [&](std::size_t i) { return owner[i] == comm_.rank(); });
     const std::size_t before = p.fields.size();
-    append_rows(p.fields, comm_.exchange(to));
+    append_rows(p.fields, p.fields, comm_.exchange(send, counts, received));
     arrivals_ = p.fields.size() - before;
     build_halo(p, halo_radius);
 }
@@ -96,7 +100,8 @@ void Decomposition::build_halo(LocalParticles& p, double halo_radius) {
     const std::vector<double> boxes = comm_.all_gather(mine);
 
     const double r2 = halo_radius * halo_radius;
-    std::vector<std::vector<double>> to(ranks);
+    std::vector<double> send;  // the halo fields of the ghosts for each rank, rank by rank
+    std::vector<std::size_t> counts(ranks), received;
     std::vector<std::vector<std::uint32_t>> sent(ranks);
     for (std::size_t r = 0; r < ranks; ++r) {
         if (static_cast<int>(r) == comm_.rank()) continue;
@@ -116,17 +121,17 @@ void Decomposition::build_halo(LocalParticles& p, double halo_radius) {
             for (std::size_t b = 0; b < 2; ++b)
                 needed = needed || (reach[a][b] && at.distance2(theirs[b], periodic_) <= r2);
             if (!needed) continue;
-            p.fields.pack(i, to[r]);
+            p.halo.pack(i, send);
             sent[r].push_back((*p.gid)[i]);
         }
+        counts[r] = sent[r].size() * p.halo.width();
     }
-    const auto from = comm_.exchange(to);
-    std::size_t next = append_rows(p.fields, from);
-    std::vector<std::vector<std::uint32_t>> received(ranks);
+    std::size_t next = append_rows(p.fields, p.halo, comm_.exchange(send, counts, received));
+    std::vector<std::vector<std::uint32_t>> ghosts(ranks);  // by owner
     for (std::size_t r = 0; r < ranks; ++r)
-        for (std::size_t k = 0; k < from[r].size() / p.fields.width(); ++k, ++next) {
+        for (std::size_t k = 0; k < received[r] / p.halo.width(); ++k, ++next) {
             (*p.owned)[next] = 0;
-            received[r].push_back((*p.gid)[next]);
+            ghosts[r].push_back((*p.gid)[next]);
         }
     owned_count_ = n;
     ghost_count_ = p.fields.size() - n;
@@ -143,22 +148,23 @@ void Decomposition::build_halo(LocalParticles& p, double halo_radius) {
     ghost_.assign(ranks, {});
     for (std::size_t r = 0; r < ranks; ++r) {
         for (const std::uint32_t g : sent[r]) send_[r].push_back(index_of_gid(*p.gid, g));
-        for (const std::uint32_t g : received[r]) ghost_[r].push_back(index_of_gid(*p.gid, g));
+        for (const std::uint32_t g : ghosts[r]) ghost_[r].push_back(index_of_gid(*p.gid, g));
     }
 }
 
 void Decomposition::update_ghosts(const FieldSet& fields) const {
     if (comm_.size() == 1) return;
-    std::vector<std::vector<double>> to(send_.size());
-    for (std::size_t r = 0; r < send_.size(); ++r) {
-        to[r].reserve(send_[r].size() * fields.width());
-        for (const std::size_t i : send_[r]) fields.pack(i, to[r]);
-    }
-    const auto from = comm_.exchange(to);
     const std::size_t w = fields.width();
+    std::vector<double> send;
+    std::vector<std::size_t> counts(send_.size()), received;
+    for (std::size_t r = 0; r < send_.size(); ++r) {
+        for (const std::size_t i : send_[r]) fields.pack(i, send);
+        counts[r] = send_[r].size() * w;
+    }
+    const std::vector<double> from = comm_.exchange(send, counts, received);
+    const double* row = from.data();
     for (std::size_t r = 0; r < ghost_.size(); ++r)
-        for (std::size_t k = 0; k < ghost_[r].size(); ++k)
-            fields.unpack(ghost_[r][k], from[r].data() + k * w);
+        for (const std::size_t i : ghost_[r]) fields.unpack(i, row), row += w;
 }
 
 void gather_to_root(const Communicator& comm, const FieldSet& local,

@@ -12,10 +12,13 @@
 namespace tribosph::parallel {
 
 /// The particles a rank holds, as views into their owner's arrays (integrate::Simulation):
-/// every per-particle array in `fields` (gid, owned and body among them), and the positions by
-/// which the particles are decomposed (those of the last neighbour-list build).
+/// every per-particle array in `fields` (gid, owned and body among them; what a particle that
+/// changes rank takes along), those of them a ghost needs in `halo` (the rest are zeros for a
+/// ghost, e.g. the rates: only owned particles are integrated), and the positions by which the
+/// particles are decomposed (those of the last neighbour-list build).
 struct LocalParticles {
     FieldSet fields;
+    FieldSet halo;
     std::vector<std::uint32_t>* gid = nullptr;
     std::vector<std::uint8_t>* owned = nullptr;
     const std::vector<particles::Body>* body = nullptr;
@@ -51,7 +54,7 @@ class Decomposition {
     /// Drops the ghosts, sends every particle whose owner changed to its new owner, and builds
     /// the halo of `halo_radius`. Collective.
     void redistribute(LocalParticles& p, double halo_radius);
-    /// Receives the ghosts (all fields of `p`) for a halo of `halo_radius` around this rank's
+    /// Receives the ghosts (the halo fields of `p`) for a halo of `halo_radius` around this rank's
     /// owned particles, sorts the particles by gid and records which ghosts to update from
     /// where. Collective.
     void build_halo(LocalParticles& p, double halo_radius);

@@ -62,6 +62,7 @@ struct Blocks {
         LocalParticles p;
         p.fields.add(x), p.fields.add(y), p.fields.add(z), p.fields.add(value);
         p.fields.add(gid), p.fields.add(owned), p.fields.add(body);
+        p.halo = p.fields;  // ghosts take every field here
         p.gid = &gid, p.owned = &owned, p.body = &body;
         p.x = &x, p.y = &y, p.z = &z;
         return p;
