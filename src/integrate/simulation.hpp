@@ -28,9 +28,9 @@ namespace tribosph::integrate {
 /// the gathered_*() views are of the whole model and collective (every rank must call them).
 class Simulation {
   public:
-    /// Builds the CG model and lattice, sets the initial state (SPEC §2, §4), keeps this rank's
-    /// part and evaluates the rates at t = 0. Throws config::ConfigError for a geometry that
-    /// does not fit.
+    /// Builds the CG model and this rank's part of the lattice (the particles it owns; their
+    /// ghosts come from their owners), sets the initial state (SPEC §2, §4) and evaluates the
+    /// rates at t = 0. Throws config::ConfigError for a geometry that does not fit.
     explicit Simulation(const config::Config& config,
                         parallel::Communicator comm = parallel::Communicator::serial());
 

@@ -176,7 +176,7 @@ class Reader {
                             file_.path().string(), path, n_));
         if (hash_) {  // the same bytes as the writer hashed, name first, chunk by chunk
             hash_->add(path);
-            std::vector<S> chunk(std::min(chunk_rows_, n_));
+            std::vector<S> chunk(std::max<std::size_t>(1, std::min(chunk_rows_, n_)));
             for (std::size_t first = 0; first < n_; first += chunk.size()) {
                 const std::size_t count = std::min(chunk.size(), n_ - first);
                 file_.read_dataset_slab(path, first, count, chunk.data());
