@@ -1,12 +1,13 @@
 // Domain decomposition on 1 to 4 ranks (run under mpirun by ctest), as x slabs and as x-y grids:
 // every particle owned exactly once, the halo complete and up to date, migration conserving
 // particles, the model built rank by rank equal to the one-rank model, and a decomposed
-// Simulation giving the serial run's state bit for bit.
+// Simulation giving the serial run's state bit for bit (also with a periodic y cut in y).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -200,37 +201,50 @@ TEST_P(Decomposition, RanksWithoutParticlesOfABodyStillTakePart) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, Decomposition, ::testing::Values("slabs_x", "grid_xy", "auto"));
 
-/// 2 000 particles (N_l = 6000), one thread, with `mode`.
-config::Config small_model(const std::string& mode) {
+/// A decomposition and whether y is periodic.
+struct Cut {
+    const char* mode;
+    bool periodic_y;
+};
+
+std::ostream& operator<<(std::ostream& out, const Cut& c) {
+    return out << c.mode << (c.periodic_y ? ", periodic y" : "");
+}
+
+/// 2 000 particles (N_l = 6000; both bodies 10 columns wide), one thread, cut as `cut`.
+config::Config small_model(const Cut& cut) {
     config::Config c;
     c.model.n_l = 6000;
+    c.model.periodic_y = cut.periodic_y;
     c.run.threads = 1;
-    c.parallel.decomposition = mode;
+    c.parallel.decomposition = cut.mode;
     return c;
 }
 
-class DecomposedSimulation : public ::testing::TestWithParam<std::string> {};
+class DecomposedSimulation : public ::testing::TestWithParam<Cut> {};
 
 TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
     const config::Config c = small_model(GetParam());
     const auto comm = Communicator::world();
     integrate::Simulation serial(c, Communicator::serial()), split(c, comm);
-    // Each rank holds its share and a halo, not the model.
+    // Each rank holds its share and its halo (below: no more ghosts than estimated).
     const std::size_t n = serial.state().size();
-    if (comm.size() > 1) EXPECT_LT(split.state().size(), n);
-    EXPECT_EQ(comm.sum(static_cast<std::uint64_t>(split.decomposition().owned_count())), n);
+    const auto& d = split.decomposition();
+    EXPECT_EQ(split.state().size(), d.owned_count() + d.ghost_count());
+    if (comm.size() > 1) EXPECT_LT(d.owned_count(), n);
+    EXPECT_EQ(comm.sum(static_cast<std::uint64_t>(d.owned_count())), n);
     // The ghosts are those the grid choice estimated: exactly for slabs (no corners), no more
     // for a grid (the halo's corners are round); the list radius 3.05 h0 spans 3 planes.
     const auto& cg = serial.cg();
     const GridCuts& cuts = split.decomposition().cuts();
     const auto halo = static_cast<long>(std::floor(3.05 * cg.h0_m / cg.a_cg_m));
     EXPECT_EQ(halo, 3);
+    const bool periodic = GetParam().periodic_y;
     const auto estimate = static_cast<std::uint64_t>(
-        estimated_ghosts(cg.substrate, cuts.shape(Body::substrate), halo, false) +
-        estimated_ghosts(cg.slider, cuts.shape(Body::slider), halo, false));
-    const std::uint64_t ghosts =
-        comm.sum(static_cast<std::uint64_t>(split.decomposition().ghost_count()));
-    if (GetParam() == "slabs_x") EXPECT_EQ(ghosts, estimate);
+        estimated_ghosts(cg.substrate, cuts.shape(Body::substrate), halo, periodic) +
+        estimated_ghosts(cg.slider, cuts.shape(Body::slider), halo, periodic));
+    const std::uint64_t ghosts = comm.sum(static_cast<std::uint64_t>(d.ghost_count()));
+    if (std::string(GetParam().mode) == "slabs_x") EXPECT_EQ(ghosts, estimate);
     EXPECT_LE(ghosts, estimate);
     if (comm.size() > 1) EXPECT_GT(ghosts, estimate / 2);
     const auto state = split.gathered_state();
@@ -299,7 +313,9 @@ TEST_P(DecomposedSimulation, GivesTheSerialStateBitForBit) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, DecomposedSimulation, ::testing::Values("slabs_x", "grid_xy"));
+INSTANTIATE_TEST_SUITE_P(Cuts, DecomposedSimulation,
+                         ::testing::Values(Cut{"slabs_x", false}, Cut{"grid_xy", false},
+                                           Cut{"slabs_x", true}, Cut{"grid_xy", true}));
 
 }  // namespace
 }  // namespace tribosph::parallel
