@@ -13,6 +13,7 @@
 #include "integrate/leapfrog.hpp"
 #include "integrate/time_step.hpp"
 #include "model/lattice_builder.hpp"
+#include "parallel/grid_choice.hpp"
 #include "particles/parallel_threshold.hpp"
 #include "particles/particle_fields.hpp"
 #include "sph/sph_rates.hpp"
@@ -25,30 +26,24 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
       sph_(sph::SphModel::from(config.sph, config.material.shear_modulus_GPa,
                                config.material.density_g_cm3)),
       forces_(forces::ForceModel::from(config.drive, config.interface, config.load, cg_.a_cg_m)) {
-    // Every rank builds the whole model, then keeps its part.
-    model::build_lattice(cg_, config.model, state_, tags_);
-    const std::size_t n = state_.size();
+    skin_ = config.neighbors.skin_h * cg_.h0_m;
+    if (config.model.periodic_y) configure_periodic_y();
+    decomposition_ = parallel::Decomposition(
+        comm,
+        parallel::GridCuts(
+            cg_, parallel::choose_grid(cg_, comm.size(), sph_.kappa * cg_.h0_m + skin_,
+                                       config.parallel.decomposition, config.model.periodic_y)),
+        sph_.cross_body, sph_.periodic);
+    // Each rank builds only the particles it owns (their ghosts come from their owners).
+    model::build_lattice(cg_, config.model, decomposition_.cuts().home(comm.rank()), state_, tags_);
     const bool moving = config.drive.slider_initial_velocity == "drive";
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < state_.size(); ++i) {
         state_.rho[i] = cg_.rho0;
         state_.u[i] = config.sph.u0_J_kg;
         if (tags_.is_slider(i) && moving) state_.vx[i] = forces_.velocity;
     }
-    forces::distribute_load(forces_, tags_);
-    skin_ = config.neighbors.skin_h * cg_.h0_m;
-    if (config.model.periodic_y) configure_periodic_y();
+    forces::distribute_load(forces_, tags_, comm);
     if (config.drive.slider_start_height == "equilibrium") lift_slider_to_equilibrium(moving);
-    decomposition_ = parallel::Decomposition(
-        comm, parallel::SlabCuts::balanced(state_.x, tags_.body, comm.size()), sph_.cross_body,
-        sph_.periodic);
-    {  // keep this rank's part before the other arrays exist (start-up memory: state and tags)
-        parallel::LocalParticles whole;
-        particles::for_each_field(state_, [&](auto& v) { whole.fields.add(v); });
-        particles::for_each_field(tags_, [&](auto& v) { whole.fields.add(v); });
-        whole.gid = &tags_.gid, whole.owned = &tags_.owned, whole.body = &tags_.body;
-        whole.x = &state_.x, whole.y = &state_.y, whole.z = &state_.z;
-        decomposition_.keep_owned(whole);
-    }
     const std::size_t local = state_.size();
     last_good_ = state_;
     particles::for_each_kicked_field(half_, [local](auto& v) { v.assign(local, 0.0); });
@@ -64,9 +59,29 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
 
 void Simulation::lift_slider_to_equilibrium(bool moving) {
     const double range = forces_.range == forces::InterfaceRange::pair_h ? cg_.h0_m : forces_.a_cg;
-    const double lift =
-        forces::equilibrium_lift(forces_, state_, tags_, range,
-                                 moving ? forces::Balance::sliding : forces::Balance::at_rest);
+    // The substrate's highest-layer particles that this rank's lowest slider particles can meet
+    // (within the range, for any x-shift up to one a_CG), built from the lattice for the purpose.
+    const model::CellBlock mine = decomposition_.cuts().home(comm().rank()).block[1];
+    model::LatticePart around;  // its slider block stays empty
+    if (!mine.empty()) {
+        const long reach = static_cast<long>(std::ceil((range + forces_.a_cg) / cg_.a_cg_m)) + 1;
+        const long offset =
+            static_cast<long>(std::floor(config_.model.slider_x_offset_um * 1e-6 / cg_.a_cg_m));
+        const auto& n = cg_.substrate.cells;
+        auto& b = around.block[0];
+        b.i_lo = std::max(0L, mine.i_lo + offset - reach);
+        b.i_hi = std::min(n[0], mine.i_hi + offset + reach);
+        b.j_lo = config_.model.periodic_y ? 0 : std::max(0L, mine.j_lo - reach);
+        b.j_hi = config_.model.periodic_y ? n[1] : std::min(n[1], mine.j_hi + reach);
+    }
+    particles::ParticleState substrate;
+    particles::ParticleTags substrate_tags;
+    model::build_lattice(cg_, config_.model, around, substrate, substrate_tags);
+    model::list_layers(cg_, substrate_tags);
+    model::list_layers(cg_, tags_);
+    const double lift = forces::equilibrium_lift(
+        forces_, state_, tags_, substrate, substrate_tags, range,
+        moving ? forces::Balance::sliding : forces::Balance::at_rest, comm());
     for (std::size_t i = 0; i < state_.size(); ++i)
         if (tags_.is_slider(i)) state_.z[i] += lift;
 }
@@ -74,12 +89,15 @@ void Simulation::lift_slider_to_equilibrium(bool moving) {
 parallel::LocalParticles Simulation::local_particles() {
     parallel::LocalParticles p;
     auto add = [&](auto& v) { p.fields.add(v); };
-    particles::for_each_field(state_, add);
+    // A ghost needs its state, its tags and its list-build position; the rest (half-step and
+    // last good state, rates) is only ever used for owned particles.
+    auto add_to_both = [&](auto& v) { p.fields.add(v), p.halo.add(v); };
+    particles::for_each_field(state_, add_to_both);
     particles::for_each_kicked_field(half_, add);
     particles::for_each_field(last_good_, add);
-    particles::for_each_field(tags_, add);
+    particles::for_each_field(tags_, add_to_both);
     particles::for_each_field(rates_, add);
-    add(list_origin_.x), add(list_origin_.y), add(list_origin_.z);
+    add_to_both(list_origin_.x), add_to_both(list_origin_.y), add_to_both(list_origin_.z);
     p.gid = &tags_.gid;
     p.owned = &tags_.owned;
     p.body = &tags_.body;
