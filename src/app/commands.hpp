@@ -12,6 +12,7 @@ enum ExitStatus : int {
     exit_failure = 1,
     exit_bad_input = 2,
     exit_unstable = 3,
+    exit_output_failed = 4,
     exit_sigint = 130,
     exit_sigterm = 143,
 };

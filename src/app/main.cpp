@@ -2,12 +2,14 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <exception>
 #include <optional>
 
 #include "app/commands.hpp"
 #include "config/config_error.hpp"
 #include "config/config_writer.hpp"
+#include "io/output_error.hpp"
 #include "parallel/communicator.hpp"
 
 namespace {
@@ -25,6 +27,9 @@ void print_error(const char* what, bool every_rank) {
 
 int main(int argc, char** argv) {
     using namespace tribosph::app;
+    // Past a file-size limit (ulimit -f) a write then fails with EFBIG, reported like a full
+    // disk (exit status 4, the file named), instead of SIGXFSZ ending the process.
+    std::signal(SIGXFSZ, SIG_IGN);
     std::optional<tribosph::parallel::MpiSession> mpi;
     try {
         mpi.emplace(argc, argv);
@@ -102,6 +107,11 @@ int main(int argc, char** argv) {
     } catch (const tribosph::config::ConfigError& e) {
         print_error(e.what(), false);
         return exit_bad_input;
+    } catch (const tribosph::io::OutputError& e) {
+        // Only the root rank writes.
+        print_error(e.what(), true);
+        tribosph::parallel::abort_all(exit_output_failed);
+        return exit_output_failed;
     } catch (const std::exception& e) {
         // May be one rank's alone: the others would wait for it in a collective.
         print_error(e.what(), true);

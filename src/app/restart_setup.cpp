@@ -8,6 +8,7 @@
 #include "config/config_error.hpp"
 #include "config/config_loader.hpp"
 #include "io/checkpoint.hpp"
+#include "io/file_output.hpp"
 #include "io/input_error.hpp"
 #include "io/snapshot_writer.hpp"
 #include "io/timeseries_resume.hpp"
@@ -84,6 +85,7 @@ RunSetup prepare_restart(const RunOptions& options, const parallel::Communicator
     std::error_code ec;
     if (!fs::is_directory(s.dir, ec))
         throw io::InputError(fmt::format("--restart {}: no such run directory", s.dir.string()));
+    io::check_writable_place(s.dir, "--restart");
     const fs::path config_file = s.dir / "config.toml", checkpoint_file = s.dir / "checkpoint.h5";
     s.config = config::load_config(config_file, options.overrides);
     const io::Checkpoint c = io::read_checkpoint(checkpoint_file);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "app/run_loop.hpp"
@@ -9,6 +10,7 @@
 #include "app/run_setup.hpp"
 #include "app/signal_guard.hpp"
 #include "integrate/simulation_checkpoint.hpp"
+#include "io/output_error.hpp"
 #include "io/progress.hpp"
 #include "io/run_summary.hpp"
 #include "io/state_dump.hpp"
@@ -89,6 +91,43 @@ double number_or_nan(const nlohmann::json& j, const char* key) {
     return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
 }
 
+/// The end of a run after an output failure `e` (only the root rank writes, so only it gets
+/// here): says what failed and what is kept, tries to write summary.json ("state":
+/// "output_failed"; it may fail too on a full disk, and then says so) and ends every rank with
+/// exit status 4. No new checkpoint is written: the time series may lack the failed row, and
+/// the last whole checkpoint together with the series up to it is what a restart continues.
+int stop_after_output_failure(const RunSetup& setup, io::RunInfo info, const io::OutputError& e,
+                              std::optional<long> checkpoint) {
+    const std::string restart = fmt::format("tribosph run --restart {}", setup.dir.string());
+    const std::string kept =
+        checkpoint ? fmt::format(
+                         "the last whole checkpoint is {} (step {}); make room and "
+                         "continue with: {}",
+                         (setup.dir / "checkpoint.h5").string(), *checkpoint, restart)
+                   : std::string(
+                         "no checkpoint was written (run.checkpoint_every sets how often "
+                         "one is); make room and start the run again");
+    fmt::print(stderr, "error: {}\nthe run stopped after step {} of {}; {}\n", e.what(), info.steps,
+               info.steps_planned, kept);
+    if (info.message.empty())
+        info.message = e.what();
+    else
+        info.message += fmt::format("; then {}", e.what());
+    info.state = "output_failed";
+    if (e.file().filename() != "summary.json.tmp" && e.file().filename() != "summary.json") {
+        try {
+            io::write_summary(setup.dir, info);
+            fmt::print(stderr, "{} written (\"state\": \"output_failed\")\n",
+                       (setup.dir / "summary.json").string());
+        } catch (const std::exception& summary_error) {
+            fmt::print(stderr, "summary.json could not be written either: {}\n",
+                       summary_error.what());
+        }
+    }
+    parallel::abort_all(exit_output_failed);
+    return exit_output_failed;
+}
+
 }  // namespace
 
 int run_command(const RunOptions& options) {
@@ -107,25 +146,44 @@ int run_command(const RunOptions& options) {
     SignalGuard signals;  // from here on SIGINT/SIGTERM end the run with its state saved
     RunOutputs outputs(setup);
     io::RunInfo info = run_info(setup, threads);
+    info.ghost_particles = static_cast<long>(split.ghosts);
     const long first_step = sim.steps_done();
     io::Progress progress(setup.steps, quiet);
     const auto start = std::chrono::steady_clock::now();
-    const LoopEnd end = run_loop(setup, outputs, signals, progress);
-    progress.finish();
-    info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double stepped = static_cast<double>(sim.steps_done() - first_step);
-    info.particle_steps_per_s = info.wall_s > 0 ? info.n_particles * stepped / info.wall_s : 0;
-    info.neighbour_rebuilds = static_cast<long>(sim.neighbour_rebuilds());
-    info.ghost_particles = static_cast<long>(decomposition_size(sim).ghosts);
-    if (end.state == "unstable") {
-        // Keep the last good state: as CSV, and (rates re-evaluated there) as the checkpoint.
-        const auto last_good = sim.gathered_last_good_state();
-        const auto tags = sim.gathered_tags();
-        if (comm.is_root()) io::write_state_csv(setup.dir / "last_good_state.csv", last_good, tags);
-        integrate::SimulationCheckpoint::rewind_to_last_good(sim);
+    // What the run has done so far, for summary.json (no collective: an output failure leaves
+    // the root rank alone).
+    const auto account = [&] {
+        info.wall_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double stepped = static_cast<double>(sim.steps_done() - first_step);
+        info.particle_steps_per_s = info.wall_s > 0 ? info.n_particles * stepped / info.wall_s : 0;
+        info.neighbour_rebuilds = static_cast<long>(sim.neighbour_rebuilds());
+        info.steps = sim.steps_done();
+    };
+    LoopEnd end;
+    bool looped = false;
+    try {
+        outputs.start();
+        end = run_loop(setup, outputs, signals, progress);
+        looped = true;
+        progress.finish();
+        if (end.state == "unstable") {
+            // Keep the last good state: as CSV, and (rates re-evaluated there) as the checkpoint.
+            const auto last_good = sim.gathered_last_good_state();
+            const auto tags = sim.gathered_tags();
+            if (comm.is_root())
+                io::write_state_csv(setup.dir / "last_good_state.csv", last_good, tags);
+            integrate::SimulationCheckpoint::rewind_to_last_good(sim);
+        }
+        outputs.write_checkpoint();
+        outputs.finish();
+    } catch (const io::OutputError& e) {
+        if (!looped) progress.finish();
+        account();
+        return stop_after_output_failure(setup, info, e, outputs.checkpoint_step());
     }
-    outputs.write_checkpoint();
-    info.steps = sim.steps_done();
+    account();
+    info.ghost_particles = static_cast<long>(decomposition_size(sim).ghosts);
     info.state = end.state;
     info.message = end.message;
     if (!comm.is_root())
@@ -133,7 +191,12 @@ int run_command(const RunOptions& options) {
                : end.state == "interrupted" ? 128 + end.signal
                                             : exit_completed;
 
-    const auto summary = io::write_summary(setup.dir, info);
+    nlohmann::json summary;
+    try {
+        summary = io::write_summary(setup.dir, info);
+    } catch (const io::OutputError& e) {
+        return stop_after_output_failure(setup, info, e, outputs.checkpoint_step());
+    }
     if (end.state == "unstable") {
         fmt::print(stderr, "error: {}\nthe last good state (step {}) is in {} and {}\n",
                    info.message, info.steps, (setup.dir / "last_good_state.csv").string(),

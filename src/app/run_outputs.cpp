@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 /// Writes config.toml and prepares timeseries.csv before the writer opens it: a new run drops
 /// the files of an earlier one, a restart cuts the series back to the checkpoint.
 const fs::path& prepare_directory(const RunSetup& s, const std::string& config_toml) {
-    fs::create_directories(s.dir);
+    io::create_directories(s.dir);
     io::write_file_atomically(s.dir / "config.toml", config_toml);
     fs::remove(s.dir / "last_good_state.csv");
     if (s.restart) {
@@ -32,6 +32,11 @@ RunOutputs::RunOutputs(RunSetup& setup)
     : setup_(setup),
       root_(setup.sim->comm().is_root()),
       config_toml_(config::to_toml(setup.config)) {
+    if (setup.restart) checkpoint_step_ = setup.sim->steps_done();
+}
+
+void RunOutputs::start() {
+    RunSetup& setup = setup_;
     if (root_)
         series_.emplace(prepare_directory(setup, config_toml_) / "timeseries.csv", setup.restart);
     const bool any_snapshots = !setup.snapshots.empty() || !setup.later_snapshots.empty();
@@ -71,11 +76,16 @@ void RunOutputs::write_checkpoint() {
         io::write_checkpoint(
             file, {config_toml_, integrate::SimulationCheckpoint::view_in_place(sim), sim.tags(),
                    setup_.ledger.save()});
-        return;
+    } else {
+        const io::Checkpoint c{config_toml_, integrate::SimulationCheckpoint::capture(sim),
+                               sim.gathered_tags(), setup_.ledger.save()};
+        if (root_) io::write_checkpoint(file, c);
     }
-    const io::Checkpoint c{config_toml_, integrate::SimulationCheckpoint::capture(sim),
-                           sim.gathered_tags(), setup_.ledger.save()};
-    if (root_) io::write_checkpoint(file, c);
+    checkpoint_step_ = sim.steps_done();
+}
+
+void RunOutputs::finish() {
+    if (series_) series_->close();
 }
 
 }  // namespace tribosph::app

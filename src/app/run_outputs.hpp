@@ -13,14 +13,18 @@ namespace tribosph::app {
 /// The files of a run directory while it runs: config.toml, timeseries.csv, checkpoint.h5 and
 /// the snapshot series. Every file but the time series (appended and flushed row by row) is
 /// written whole or not at all. Every rank has one (snapshots and checkpoints gather the whole
-/// model: the calls are collective); only the root rank writes.
+/// model: the calls are collective); only the root rank writes, and a write that fails throws
+/// io::OutputError there.
 class RunOutputs {
   public:
+    /// Writes nothing yet (start() does).
+    explicit RunOutputs(RunSetup& setup);
+
     /// Writes DIR/config.toml and starts the outputs. A new run removes the run files of an
     /// earlier run in DIR (--force) and writes the row (and snapshot) of step 0, starting the
     /// ledger; a restart cuts timeseries.csv and the snapshot series back to the checkpoint and
     /// appends to them.
-    explicit RunOutputs(RunSetup& setup);
+    void start();
 
     /// The outputs due after step `n` (just completed, observed as `o`): a time-series row every
     /// run.output_every steps and at the last step, a snapshot every run.snapshot_every steps, a
@@ -30,6 +34,13 @@ class RunOutputs {
     /// Writes DIR/checkpoint.h5 of the current simulation and ledger.
     void write_checkpoint();
 
+    /// Closes the time series (after the last row).
+    void finish();
+
+    /// The step of the whole checkpoint in DIR (the last one written, or the one a restart
+    /// started from), if there is one.
+    std::optional<long> checkpoint_step() const { return checkpoint_step_; }
+
   private:
     void write_row(long n, const analysis::Observables& o);
 
@@ -38,6 +49,7 @@ class RunOutputs {
     std::string config_toml_;
     std::optional<io::TimeseriesWriter> series_;  ///< on the root rank
     std::optional<io::SnapshotWriter> snapshots_;
+    std::optional<long> checkpoint_step_;
 };
 
 }  // namespace tribosph::app

@@ -9,6 +9,7 @@
 #include "app/sweep_table.hpp"
 #include "config/config_error.hpp"
 #include "io/file_output.hpp"
+#include "io/output_error.hpp"
 
 namespace tribosph::app {
 namespace {
@@ -27,38 +28,46 @@ int sweep_command(const SweepOptions& options) {
         throw config::ConfigError(fmt::format("--jobs {}: must be at least 1", options.jobs));
     const SweepSpec spec = load_sweep(options.sweep);
     const std::vector<std::string> configs = validate_sweep(spec);
-    std::error_code ec;
-    if (std::filesystem::exists(options.out, ec) && !std::filesystem::is_directory(options.out, ec))
-        throw config::ConfigError(
-            fmt::format("--out {}: exists and is not a directory", options.out.string()));
+    io::check_writable_place(options.out, "--out");
 
-    std::filesystem::create_directories(options.out);
+    io::create_directories(options.out);
     io::write_file_atomically(options.out / "sweep.toml", spec.resolved_toml);
     const auto table = options.out / "sweep.csv";
     // The table of every case directory as it stands: at the start, after each case, at the end.
+    // False (and said) if it cannot be written: then the sweep starts no more cases.
+    bool table_failed = false;
     const auto write_table = [&] {
         std::vector<nlohmann::json> summaries;
         for (const auto& c : spec.cases)
             summaries.push_back(read_case_summary(options.out / c.name));
-        io::write_file_atomically(table, sweep_table_csv(spec, summaries));
+        try {
+            io::write_file_atomically(table, sweep_table_csv(spec, summaries));
+            return true;
+        } catch (const io::OutputError& e) {
+            fmt::print(stderr, "error: {}\n", e.what());
+            table_failed = true;
+            return false;
+        }
     };
-    write_table();
+    if (!write_table()) return exit_output_failed;
     const SweepRunOptions pool{options.out, static_cast<std::size_t>(options.jobs), options.quiet,
-                               [&](std::size_t) { write_table(); }};
+                               [&](std::size_t) { return write_table(); }};
     const SweepRun run = run_sweep_cases(spec, configs, pool);
     write_table();
 
     const std::size_t failed = count(run, CaseState::failed);
     const std::size_t unstable = count(run, CaseState::unstable);
+    const std::size_t output_failed = count(run, CaseState::output_failed);
     const std::size_t interrupted = count(run, CaseState::interrupted);
     if (!options.quiet)
         fmt::print(stderr,
-                   "sweep: {} cases: {} completed, {} unstable, {} failed, {} interrupted or not "
-                   "started; {}\n",
+                   "sweep: {} cases: {} completed, {} unstable, {} failed, {} output failed, {} "
+                   "interrupted or not started; {}\n",
                    spec.cases.size(), count(run, CaseState::completed), unstable, failed,
-                   interrupted, table.string());
+                   output_failed, interrupted, table.string());
     if (run.signal == SIGINT) return exit_sigint;
     if (run.signal != 0) return exit_sigterm;
+    if (output_failed > 0 || table_failed) return exit_output_failed;
     if (failed + interrupted > 0) return exit_failure;
     return unstable > 0 ? exit_unstable : exit_completed;
 }

@@ -17,6 +17,8 @@
 
 #include "app/commands.hpp"
 #include "app/sweep_progress.hpp"
+#include "io/file_output.hpp"
+#include "io/output_error.hpp"
 
 extern char** environ;
 
@@ -166,6 +168,10 @@ CaseOutcome exited_outcome(int status, const fs::path& dir) {
         }
         if (code == exit_sigint || code == exit_sigterm)
             return {CaseState::interrupted, false, "interrupted"};
+        if (code == exit_output_failed)
+            return {CaseState::output_failed, false,
+                    fmt::format("exit status 4 (an output could not be written): {}",
+                                last_line(read_text(dir / "run.log")))};
         return {CaseState::failed, false,
                 fmt::format("exit status {}: {}", code, last_line(read_text(dir / "run.log")))};
     }
@@ -188,6 +194,8 @@ const char* to_string(CaseState state) {
             return "unstable";
         case CaseState::failed:
             return "failed";
+        case CaseState::output_failed:
+            return "output_failed";
         case CaseState::interrupted:
             return "interrupted";
     }
@@ -238,6 +246,20 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
     const SignalCatcher catcher;
     std::map<pid_t, std::size_t> running;
     std::size_t next = 0;
+    bool stopped = false;  // no more cases start: an output failure
+    // After case k has ended: the callback, and no more cases after an output failure.
+    const auto ended = [&](std::size_t k) {
+        const bool go_on = !options.case_ended || options.case_ended(k);
+        if ((run.cases[k].state == CaseState::output_failed || !go_on) && !stopped) {
+            stopped = true;
+            if (!options.quiet) {
+                progress.clear();
+                fmt::print(stderr,
+                           "sweep: an output could not be written; no more cases are started "
+                           "(make room and run the sweep again to go on)\n");
+            }
+        }
+    };
     while (true) {
         int status = 0;
         pid_t pid = 0;
@@ -249,16 +271,17 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
             progress.ended(k);
             run.cases[k] = exited_outcome(status, dir(k));
             report(k, "done", run.cases[k]);
-            if (options.case_ended) options.case_ended(k);
+            ended(k);
         }
         if (caught_signal != 0 && run.signal == 0) {
             run.signal = caught_signal;
             for (const auto& [child, k] : running) kill(child, run.signal);
         }
-        while (run.signal == 0 && next < pending.size() && running.size() < options.jobs) {
+        while (run.signal == 0 && !stopped && next < pending.size() &&
+               running.size() < options.jobs) {
             const std::size_t k = pending[next++];
             try {
-                fs::create_directories(dir(k));
+                io::create_directories(dir(k));
                 // A stale summary must not outlive a failed re-run.
                 fs::remove(dir(k) / "summary.json");
                 running[spawn_case(spec, spec.cases[k], dir(k), resume[k])] = k;
@@ -269,13 +292,17 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
                                resume[k] ? "resumed from its checkpoint" : "started",
                                spec.cases[k].name);
                 }
+            } catch (const io::OutputError& e) {
+                run.cases[k] = {CaseState::output_failed, false, e.what()};
+                report(k, "done", run.cases[k]);
+                ended(k);
             } catch (const std::exception& e) {
                 run.cases[k] = {CaseState::failed, false, e.what()};
                 report(k, "done", run.cases[k]);
-                if (options.case_ended) options.case_ended(k);
+                ended(k);
             }
         }
-        if (running.empty() && (run.signal != 0 || next == pending.size())) break;
+        if (running.empty() && (run.signal != 0 || stopped || next == pending.size())) break;
         progress.update();
         std::this_thread::sleep_for(poll_interval);
     }

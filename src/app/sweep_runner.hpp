@@ -14,8 +14,8 @@
 
 namespace tribosph::app {
 
-/// How a case ended.
-enum class CaseState { completed, unstable, failed, interrupted };
+/// How a case ended (output_failed: exit status 4, an output could not be written).
+enum class CaseState { completed, unstable, failed, output_failed, interrupted };
 
 /// The outcome of one case.
 struct CaseOutcome {
@@ -28,8 +28,9 @@ struct SweepRunOptions {
     std::filesystem::path out;  ///< the sweep directory; case k runs in out / cases[k].name
     std::size_t jobs = 1;       ///< cases run at once
     bool quiet = false;         ///< no progress lines on stderr
-    /// Called after each case that ran here has ended (with its index), e.g. to rewrite the table.
-    std::function<void(std::size_t)> case_ended;
+    /// Called after each case that ran here has ended (with its index), e.g. to rewrite the
+    /// table; returns false to start no more cases.
+    std::function<bool(std::size_t)> case_ended;
 };
 
 /// The outcomes of the cases, in case order, and the signal (SIGINT, SIGTERM) that stopped the
@@ -48,14 +49,16 @@ struct SweepRun {
 /// directories are run again from the start. Prints "case k/n started|resumed|done|skipped ..."
 /// lines.
 /// SIGINT or SIGTERM stops the launching of cases, is passed on to the running ones (each in
-/// its own process group) and ends the call once they have exited.
+/// its own process group) and ends the call once they have exited. A case that ends with
+/// exit status 4 (an output could not be written: the disk is likely shared and full) stops the
+/// launching too, and the running cases are let finish.
 SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& configs,
                          const SweepRunOptions& options);
 
 /// The parsed DIR/summary.json, or null if it is missing or not valid JSON.
 nlohmann::json read_case_summary(const std::filesystem::path& dir);
 
-/// "completed", "unstable", "failed" or "interrupted".
+/// "completed", "unstable", "failed", "output_failed" or "interrupted".
 const char* to_string(CaseState state);
 
 }  // namespace tribosph::app

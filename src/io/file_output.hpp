@@ -6,6 +6,9 @@
 
 namespace tribosph::io {
 
+// Every function here that writes throws io::OutputError (exit status 4) naming the file and the
+// system's reason when the system refuses.
+
 /// Replaces `file` whole or not at all: `write` fills FILE.tmp, which is then synced to disk and
 /// renamed over `file`; if anything throws, the temporary is removed and `file` is untouched.
 void replace_file_atomically(const std::filesystem::path& file,
@@ -16,11 +19,21 @@ void replace_file_atomically(const std::filesystem::path& file,
 void write_file_atomically(const std::filesystem::path& file, const std::string& content);
 
 /// Forces a written file's data to disk (fsync), so that a rename after it never exposes a
-/// partly written file after a crash. Throws std::runtime_error naming the file on failure.
+/// partly written file after a crash.
 void sync_file(const std::filesystem::path& file);
 
-/// Checks that `dir` may receive a run: absent, empty, or `force`. Throws config::ConfigError
-/// (exit 2, nothing touched) otherwise. Does not create anything.
+/// Creates `dir` and its missing parents.
+void create_directories(const std::filesystem::path& dir);
+
+/// Checks that `dir` may receive a run: absent, empty, or `force`; and that it can be written:
+/// `dir`, or else the nearest of its parents that exists, is a directory that this process may
+/// write into, on a file system mounted read-write. Throws config::ConfigError (exit 2) naming
+/// the path and the reason otherwise. Creates nothing.
 void check_output_directory(const std::filesystem::path& dir, bool force);
+
+/// The second half of check_output_directory: throws config::ConfigError naming `option`
+/// ("--out", "--restart") and the path unless `dir` (or the nearest existing parent) is a
+/// writable directory.
+void check_writable_place(const std::filesystem::path& dir, const char* option);
 
 }  // namespace tribosph::io

@@ -4,9 +4,15 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
+
+#include "io/output_error.hpp"
+#include "io/write_fault.hpp"
 
 namespace tribosph::io {
 namespace {
@@ -30,9 +36,37 @@ class Id {
     herr_t (*close_)(hid_t);
 };
 
-void silence_hdf5_errors() {
+/// Switches HDF5's error printing off, and its exit handler: HDF5 1.10's H5Fclose of a file
+/// whose flush failed (a full disk) leaves the file's identifier registered with its memory
+/// freed, and the handler that closes what is still open at exit (H5_term_library) then
+/// dereferences it: a segmentation fault after the run had reported the error. Every file is
+/// closed by its Hdf5File, so nothing needs that handler. H5dont_atexit must come first.
+void prepare_hdf5() {
     static std::once_flag once;
-    std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+    std::call_once(once, [] {
+        H5dont_atexit();
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    });
+}
+
+/// Collects the first "errno = N" of HDF5's error stack (its file drivers report the failed
+/// system call so), else the innermost description.
+herr_t collect_reason(unsigned n, const H5E_error2_t* e, void* data) {
+    auto& reason = *static_cast<std::pair<std::string, int>*>(data);
+    const std::string desc = e->desc ? e->desc : "";
+    if (n == 0) reason.first = desc;
+    const auto at = desc.find("errno = ");
+    if (at != std::string::npos && reason.second == 0) reason.second = std::atoi(&desc[at + 8]);
+    return 0;
+}
+
+/// Why the HDF5 call that just failed did: the system's reason (strerror) if the HDF5 error
+/// stack holds one, else HDF5's own words.
+std::string failure_reason() {
+    std::pair<std::string, int> reason{"", 0};
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_reason, &reason);
+    if (reason.second != 0) return std::strerror(reason.second);
+    return reason.first.empty() ? "HDF5 error" : "HDF5: " + reason.first;
 }
 
 template <class T>
@@ -57,14 +91,16 @@ hid_t file_type() {
 }  // namespace
 
 Hdf5File Hdf5File::create(const std::filesystem::path& path) {
-    silence_hdf5_errors();
+    prepare_hdf5();
+    if (const int err = injected_write_fault(path, "create"))
+        throw OutputError(path, "create the HDF5 file", std::strerror(err));
     const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (id < 0) throw std::runtime_error(fmt::format("{}: cannot create HDF5 file", path.string()));
+    if (id < 0) throw OutputError(path, "create the HDF5 file", failure_reason());
     return Hdf5File(path, id);
 }
 
 Hdf5File Hdf5File::open_read_only(const std::filesystem::path& path) {
-    silence_hdf5_errors();
+    prepare_hdf5();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw std::runtime_error(fmt::format("{}: no such file", path.string()));
@@ -85,19 +121,35 @@ Hdf5File::~Hdf5File() {
 
 void Hdf5File::close() {
     if (id_ < 0) return;
+    const std::string what = "flush and close the HDF5 file";
+    if (const int err = injected_write_fault(path_, "close"))
+        throw OutputError(path_, what, std::strerror(err));  // the destructor closes it
     const herr_t flushed = H5Fflush(id_, H5F_SCOPE_GLOBAL);
+    const std::string reason = flushed < 0 ? failure_reason() : "";
     const herr_t closed = H5Fclose(id_);
     id_ = -1;
-    if (flushed < 0 || closed < 0) fail("cannot flush and close the file");
+    if (flushed < 0) throw OutputError(path_, what, reason);
+    if (closed < 0) throw OutputError(path_, what, failure_reason());
 }
 
 void Hdf5File::fail(const std::string& what) const {
     throw std::runtime_error(fmt::format("{}: {}", path_.string(), what));
 }
 
+void Hdf5File::check_write(const std::string& label, const std::string& what) const {
+    if (const int err = injected_write_fault(path_, label))
+        throw OutputError(path_, what, std::strerror(err));
+}
+
+void Hdf5File::fail_write(const std::string& what) const {
+    throw OutputError(path_, what, failure_reason());
+}
+
 void Hdf5File::create_group(const std::string& path) {
+    const std::string what = fmt::format("create group {}", path);
+    check_write(path, what);
     Id g(H5Gcreate2(id_, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-    if (!g.ok()) fail(fmt::format("cannot create group {}", path));
+    if (!g.ok()) fail_write(what);
 }
 
 bool Hdf5File::exists(const std::string& path) const {
@@ -114,16 +166,18 @@ bool Hdf5File::exists(const std::string& path) const {
 template <class T>
 void Hdf5File::write_dataset(const std::string& path, const T* data, std::size_t rows,
                              std::size_t cols) {
+    const std::string what = fmt::format("write dataset {}", path);
+    check_write(path, what);
     const hsize_t dims[2] = {rows, cols};
     Id space(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-    if (!space.ok()) fail(fmt::format("cannot create the dataspace of {}", path));
+    if (!space.ok()) fail_write(what);
     Id set(H5Dcreate2(id_, path.c_str(), file_type<T>(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
                       H5P_DEFAULT),
            H5Dclose);
-    if (!set.ok()) fail(fmt::format("cannot create dataset {}", path));
+    if (!set.ok()) fail_write(what);
     if (rows * cols == 0) return;
     if (H5Dwrite(set.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-        fail(fmt::format("cannot write dataset {}", path));
+        fail_write(what);
 }
 
 std::vector<std::size_t> Hdf5File::dataset_shape(const std::string& path) const {
@@ -160,26 +214,27 @@ std::vector<T> Hdf5File::read_dataset(const std::string& path) const {
 
 template <class T>
 void Hdf5File::write_attribute(const std::string& object, const std::string& name, const T& value) {
+    const std::string what = fmt::format("write attribute {} of {}", name, object);
+    check_write(object + "@" + name, what);
     Id obj(H5Oopen(id_, object.c_str(), H5P_DEFAULT), H5Oclose);
-    if (!obj.ok()) fail(fmt::format("no object {} for attribute {}", object, name));
     Id space(H5Screate(H5S_SCALAR), H5Sclose);
+    if (!obj.ok() || !space.ok()) fail_write(what);
     if constexpr (std::is_same_v<T, std::string>) {
         Id type(H5Tcopy(H5T_C_S1), H5Tclose);
-        H5Tset_size(type.get(), std::max<std::size_t>(value.size(), 1));
-        H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+        if (!type.ok() || H5Tset_size(type.get(), std::max<std::size_t>(value.size(), 1)) < 0 ||
+            H5Tset_strpad(type.get(), H5T_STR_NULLPAD) < 0)
+            fail_write(what);
         Id attr(
             H5Acreate2(obj.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
             H5Aclose);
         const std::string padded = value.empty() ? std::string(1, '\0') : value;
         if (!attr.ok() || H5Awrite(attr.get(), type.get(), padded.data()) < 0)
-            fail(fmt::format("cannot write attribute {} of {} ({} bytes)", name, object,
-                             value.size()));
+            fail_write(fmt::format("{} ({} bytes)", what, value.size()));
     } else {
         Id attr(H5Acreate2(obj.get(), name.c_str(), file_type<T>(), space.get(), H5P_DEFAULT,
                            H5P_DEFAULT),
                 H5Aclose);
-        if (!attr.ok() || H5Awrite(attr.get(), memory_type<T>(), &value) < 0)
-            fail(fmt::format("cannot write attribute {} of {}", name, object));
+        if (!attr.ok() || H5Awrite(attr.get(), memory_type<T>(), &value) < 0) fail_write(what);
     }
 }
 

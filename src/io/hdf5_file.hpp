@@ -10,9 +10,11 @@ namespace tribosph::io {
 /// A thin owner of one HDF5 file (C API) with the few operations tribosph's checkpoints and
 /// snapshots need: groups, one- or two-dimensional datasets of numbers, and scalar attributes
 /// (numbers or text) on the root or a group. Object paths are HDF5 paths ("/state/x"). Every
-/// failure throws std::runtime_error naming the file and the object; HDF5's own error printing
-/// is switched off. Element types: double, std::int32_t, std::uint8_t (datasets); double,
-/// std::int64_t, std::uint64_t, std::string (attributes).
+/// failure throws naming the file and the object: io::OutputError with the system's reason
+/// (from HDF5's error stack) when writing, std::runtime_error when reading; HDF5's own error
+/// printing is switched off. Every write operation passes io::injected_write_fault ("create",
+/// the object's path, "OBJECT@ATTRIBUTE", "close"). Element types: double, std::int32_t,
+/// std::uint8_t (datasets); double, std::int64_t, std::uint64_t, std::string (attributes).
 class Hdf5File {
   public:
     /// Creates (or truncates) `path` for writing.
@@ -26,7 +28,7 @@ class Hdf5File {
     ~Hdf5File();
 
     /// Flushes and closes the file, throwing if HDF5 reports an error (the destructor closes
-    /// silently).
+    /// silently; after a failed write it may fail, and the file is then given up).
     void close();
 
     void create_group(const std::string& path);
@@ -59,6 +61,9 @@ class Hdf5File {
   private:
     Hdf5File(std::filesystem::path path, std::int64_t id) : path_(std::move(path)), id_(id) {}
     [[noreturn]] void fail(const std::string& what) const;
+    /// Throws OutputError(what) if the fault hook fails the operation `label`.
+    void check_write(const std::string& label, const std::string& what) const;
+    [[noreturn]] void fail_write(const std::string& what) const;
 
     std::filesystem::path path_;
     std::int64_t id_ = -1;  ///< hid_t

@@ -99,7 +99,7 @@ void SnapshotWriter::write(const integrate::Simulation& sim) {
     const Whole whole{sim.steps_done(), sim.gathered_state(), sim.gathered_tags(),
                       sim.gathered_rates()};
     if (!sim.comm().is_root()) return;
-    fs::create_directories(dir_);
+    io::create_directories(dir_);
     const std::string name = file_name(whole.step);
     replace_file_atomically(dir_ / name, [&](const fs::path& tmp) {
         write_snapshot_file(tmp, whole, sim.sph_model());

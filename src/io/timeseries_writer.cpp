@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <stdexcept>
-
 namespace tribosph::io {
 
 const char* TimeseriesWriter::header() {
@@ -13,29 +11,21 @@ const char* TimeseriesWriter::header() {
 }
 
 TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& file, bool append)
-    : file_(std::fopen(file.c_str(), append ? "a" : "w")) {
-    if (!file_) throw std::runtime_error("cannot write " + file.string());
-    if (append) return;
-    fmt::print(file_, "{}\n", header());
-    std::fflush(file_);
-}
-
-TimeseriesWriter::~TimeseriesWriter() {
-    std::fclose(file_);
+    : file_(file, append ? OutputFile::Mode::append : OutputFile::Mode::truncate) {
+    if (!append) file_.write(fmt::format("{}\n", header()), "write the header");
 }
 
 void TimeseriesWriter::write(long step, double time, double velocity,
                              const analysis::Observables& o, const analysis::EnergyLedger& e,
                              std::size_t contacts) {
-    fmt::print(
-        file_,
+    const std::string row = fmt::format(
         "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},"
         "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
         step, time, velocity * time, o.F_fri, o.F_nor, o.cof, o.F_fri_spring, o.F_fri_interface,
         o.F_nor_spring, o.F_nor_interface, o.bottom_vx, contacts, o.kinetic, o.internal, o.spring,
         e.work_drive(), e.work_dissipation(), e.work_load(), e.work_interface(),
         e.heat_viscosity());
-    std::fflush(file_);
+    file_.write(row, fmt::format("write the row of step {}", step));
 }
 
 }  // namespace tribosph::io

@@ -1,31 +1,32 @@
 #pragma once
 
-#include <cstdio>
 #include <filesystem>
 
 #include "analysis/energy_ledger.hpp"
 #include "analysis/observables.hpp"
+#include "io/output_file.hpp"
 
 namespace tribosph::io {
 
 /// Writes timeseries.csv: a header of column names that carry their units, then one row per
-/// output step, flushed at once so a crash loses at most the row being written.
+/// output step, handed to the system at once (one checked write per row), so a crash loses at
+/// most the row being written. A row that cannot be written throws io::OutputError (and is cut
+/// off again, best effort).
 class TimeseriesWriter {
   public:
     /// Starts `file` with the header, or with `append` adds rows to the file as it is (restart).
     explicit TimeseriesWriter(const std::filesystem::path& file, bool append = false);
-    ~TimeseriesWriter();
-    TimeseriesWriter(const TimeseriesWriter&) = delete;
-    TimeseriesWriter& operator=(const TimeseriesWriter&) = delete;
 
     void write(long step, double time, double velocity, const analysis::Observables& o,
                const analysis::EnergyLedger& ledger, std::size_t contacts);
+    /// Closes the file, checked (the rows are then all with the system).
+    void close() { file_.close(); }
 
     /// The column names, in order (shared with the reader of `tribosph analyze`).
     static const char* header();
 
   private:
-    std::FILE* file_;
+    OutputFile file_;
 };
 
 }  // namespace tribosph::io
