@@ -21,6 +21,7 @@ struct ModelOptions {
     std::filesystem::path config;
     std::vector<std::string> overrides;
     bool json = false;
+    int ranks = 1;  ///< the memory estimate is per rank of a run on this many
 };
 
 struct RunOptions {

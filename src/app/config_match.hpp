@@ -8,8 +8,9 @@
 namespace tribosph::app {
 
 /// Keys that may differ between the configuration a checkpoint was written with and the one a
-/// restart continues with: the run length, the output cadences, the thread count and the
-/// warning and instability bounds. None of them changes the computed trajectory.
+/// restart continues with: the run length, the output cadences, the thread count, the
+/// warning and instability bounds and the memory check. None of them changes the computed
+/// trajectory.
 inline const char* const kRestartMayChange[] = {"run.steps",
                                                 "run.sliding_um",
                                                 "run.output_every",
@@ -19,7 +20,8 @@ inline const char* const kRestartMayChange[] = {"run.steps",
                                                 "run.courant_warn",
                                                 "run.max_speed_m_s",
                                                 "run.max_displacement_a_cg",
-                                                "run.max_density_ratio"};
+                                                "run.max_density_ratio",
+                                                "run.skip_memory_check"};
 
 /// The keys (other than kRestartMayChange) whose values differ between `saved` and `now`, one
 /// "section.key = SAVED (checkpoint) vs NOW" per key, in file order. Empty if they match.

@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
     model_cmd->add_option("--set", model.overrides,
                           "override a key: section.key=value (TOML value)");
     model_cmd->add_flag("--json", model.json, "print JSON");
+    model_cmd->add_option("--ranks", model.ranks, "memory estimate per rank of a run on P ranks")
+        ->check(CLI::PositiveNumber);
 
     RunOptions run;
     auto* run_cmd =

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "app/config_match.hpp"
+#include "app/memory_check.hpp"
 #include "app/run_setup.hpp"
 #include "config/config_error.hpp"
 #include "config/config_loader.hpp"
@@ -88,6 +89,7 @@ RunSetup prepare_restart(const RunOptions& options, const parallel::Communicator
     io::check_writable_place(s.dir, "--restart");
     const fs::path config_file = s.dir / "config.toml", checkpoint_file = s.dir / "checkpoint.h5";
     s.config = config::load_config(config_file, options.overrides);
+    check_memory(s.config, comm, true);
     const io::Checkpoint c = io::read_checkpoint(checkpoint_file);
 
     s.sim = std::make_unique<integrate::Simulation>(s.config, comm);

@@ -1,5 +1,6 @@
 #include "app/run_setup.hpp"
 
+#include "app/memory_check.hpp"
 #include "config/config_error.hpp"
 #include "config/config_loader.hpp"
 #include "io/file_output.hpp"
@@ -18,6 +19,7 @@ RunSetup prepare_new_run(const RunOptions& options, const parallel::Communicator
     s.steps = length.steps;
     if (s.steps <= 0)
         throw config::ConfigError("run.steps = 0 and drive.velocity_m_s = 0: set run.steps > 0");
+    check_memory(s.config, comm, false);
     s.sim = std::make_unique<integrate::Simulation>(s.config, comm);
     return s;
 }

@@ -19,6 +19,7 @@ struct RunParams {
     double max_speed_m_s = 1.0e4;
     double max_displacement_a_cg = 5.0;
     double max_density_ratio = 2.0;
+    bool skip_memory_check = false;
 
     template <class Visitor>
     void visit(Visitor& v) {
@@ -49,6 +50,8 @@ struct RunParams {
                  "displacement");
         v.number("max_density_ratio", max_density_ratio, Range::positive, "1",
                  "instability bound: rho/rho0 outside [1/r, r]");
+        v.boolean("skip_memory_check", skip_memory_check,
+                  "start even if the memory estimate exceeds what this process may use");
     }
 };
 

@@ -1,0 +1,29 @@
+#pragma once
+
+#include "config/config.hpp"
+#include "model/cg_model.hpp"
+
+namespace tribosph::app {
+
+/// The peak resident memory a run is expected to take on its largest rank (README: Memory).
+struct MemoryEstimate {
+    int ranks = 1;
+    long particles = 0;           ///< N, the whole model
+    long particles_per_rank = 0;  ///< owned and ghost particles of the rank with the most
+    double bytes_per_rank = 0;    ///< the largest rank's peak (rank 0's with several ranks)
+};
+
+/// The peak resident memory of `tribosph run` (a new run, or `restart`) of the model `cg` of
+/// `config` on `ranks` MPI ranks, from a model calibrated against measured peaks (the constants
+/// and their measurements are in memory_estimate.cpp):
+///   fixed + per_particle × (owned + ghost particles of the rank)
+///   + on rank 0, the larger of its copies of the whole model: a checkpoint gathered from the
+///     ranks (several ranks only), a snapshot (with run.snapshot_every > 0)
+///   + on a restart, every rank's copy of the whole checkpoint and of the lattice it is
+///     checked against.
+/// It is within a few per cent above the measured peaks (none below); the thread count and the
+/// rank layout on the machines are not in it.
+MemoryEstimate estimate_memory(const model::CgModel& cg, const config::Config& config, int ranks,
+                               bool restart);
+
+}  // namespace tribosph::app
