@@ -157,6 +157,16 @@ std::string last_line(std::string text) {
     return text.substr(text.rfind('\n') + 1);
 }
 
+/// The last line of `text` that starts with "error: " (what went wrong, not what the run said
+/// after it), else its last line.
+std::string error_line(const std::string& text) {
+    std::istringstream lines(text);
+    std::string found;
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind("error: ", 0) == 0) found = line;
+    return found.empty() ? last_line(text) : found;
+}
+
 /// The outcome of a case from its wait status and directory.
 CaseOutcome exited_outcome(int status, const fs::path& dir) {
     if (WIFEXITED(status)) {
@@ -171,7 +181,7 @@ CaseOutcome exited_outcome(int status, const fs::path& dir) {
         if (code == exit_output_failed)
             return {CaseState::output_failed, false,
                     fmt::format("exit status 4 (an output could not be written): {}",
-                                last_line(read_text(dir / "run.log")))};
+                                error_line(read_text(dir / "run.log")))};
         return {CaseState::failed, false,
                 fmt::format("exit status {}: {}", code, last_line(read_text(dir / "run.log")))};
     }

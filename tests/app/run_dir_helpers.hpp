@@ -119,11 +119,14 @@ inline long count_lines(const fs::path& p) {
 }
 
 /// `tribosph ARGS...` as a child process (stdout to /dev/null, stderr to the file `err`), to be
-/// signalled while it runs; killed and reaped at destruction if still running.
+/// signalled while it runs; killed and reaped at destruction if still running. `launcher` (e.g.
+/// mpirun and its options, the program's full path first) comes before tribosph.
 class Child {
   public:
-    Child(const std::vector<std::string>& args, const fs::path& err) {
-        std::vector<std::string> all = {TRIBOSPH_BINARY};
+    Child(const std::vector<std::string>& args, const fs::path& err,
+          const std::vector<std::string>& launcher = {}) {
+        std::vector<std::string> all = launcher;
+        all.emplace_back(TRIBOSPH_BINARY);
         all.insert(all.end(), args.begin(), args.end());
         std::vector<char*> argv;
         for (auto& a : all) argv.push_back(a.data());
@@ -146,6 +149,7 @@ class Child {
     Child& operator=(const Child&) = delete;
 
     bool spawned() const { return spawned_; }
+    pid_t pid() const { return pid_; }
     bool running() {
         if (!spawned_ || reaped_) return false;
         int raw = 0;

@@ -2,13 +2,20 @@
 // thread per rank): every time-series column within 1e-10 of its largest magnitude (the
 // per-particle fields are the same bits on any number of ranks, tests/mpi; the global sums
 // differ in rounding only), the same neighbour-list builds; and a checkpoint written by 2
-// ranks continued on 3. Skipped when tribosph is built without MPI.
+// ranks continued on 3; an output failure on rank 0 ends every rank with exit status 4; a rank
+// killed with SIGKILL leaves the last periodic checkpoint, which continues on 2 and on 3 ranks.
+// Skipped when tribosph is built without MPI.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <sstream>
 #include <string>
+#include <utility>
 
+#include "io/checkpoint.hpp"
 #include "io/csv_table.hpp"
 #include "run_dir_helpers.hpp"
 
@@ -18,13 +25,35 @@ namespace {
 #ifdef TRIBOSPH_MPIEXEC
 /// `mpirun -np N tribosph ARGS`, allowed to run as root (CI); no leak check under the asan preset
 /// (OpenMPI's plugins keep allocations until exit, see tests/CMakeLists.txt).
-Result run_on_ranks(int ranks, const std::string& args, const fs::path& io,
-                    const std::string& tag) {
+/// `env` (shell assignments) goes into the environment of mpirun and the ranks.
+Result run_on_ranks(int ranks, const std::string& args, const fs::path& io, const std::string& tag,
+                    const std::string& env = "") {
     return run_tribosph(args, io, tag,
-                        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-                        "ASAN_OPTIONS=detect_leaks=0 " +
+                        env +
+                            " OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+                            "ASAN_OPTIONS=detect_leaks=0 " +
                             quote(TRIBOSPH_MPIEXEC) + " --oversubscribe -np " +
                             std::to_string(ranks));
+}
+
+/// The process id of rank `rank` among the children of `launcher` (mpirun starts the ranks of
+/// this machine itself), from /proc; -1 if there is none.
+pid_t rank_pid(pid_t launcher, int rank) {
+    const std::string mark = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
+    for (const auto& entry : fs::directory_iterator("/proc")) {
+        const std::string name = entry.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::istringstream stat(read_text(entry.path() / "stat"));
+        std::string pid, comm, state;
+        long parent = 0;
+        stat >> pid >> comm >> state >> parent;  // (tribosph's comm has no blanks)
+        if (parent != launcher) continue;
+        std::string environment = read_text(entry.path() / "environ");
+        std::replace(environment.begin(), environment.end(), '\0', '\n');
+        if (("\n" + environment).find("\n" + mark + "\n") != std::string::npos)
+            return static_cast<pid_t>(std::stol(name));
+    }
+    return -1;
 }
 
 void expect_same_series(const fs::path& reference, const fs::path& other, double tolerance) {
@@ -74,6 +103,66 @@ TEST(MpiRun, CheckpointOfTwoRanksContinuesOnThree) {
                      tmp.root / "io", "rest");
     ASSERT_EQ(rest.status, 0) << rest.err;
     expect_same_series(whole / "timeseries.csv", split / "timeseries.csv", 1e-10);
+}
+
+/// An output that rank 0 cannot write (the test hook fails the second checkpoint) ends every
+/// rank with exit status 4 (MPI_Abort with it), and the checkpoint kept continues on 3 ranks.
+TEST(MpiRun, AnOutputFailureOnRank0EndsEveryRankWithStatus4) {
+    TempDir tmp;
+    const fs::path whole = tmp.root / "whole", failed = tmp.root / "failed";
+    const std::string every = " --set run.checkpoint_every=8";
+    ASSERT_EQ(run_tribosph(run_args(whole, 24), tmp.root / "io", "whole").status, 0);
+    const Result r = run_on_ranks(2, run_args(failed, 24) + every, tmp.root / "io", "failed",
+                                  "TRIBOSPH_FAIL_WRITE=checkpoint.h5.tmp:/state/x#2");
+    EXPECT_EQ(r.status, 4) << r.err;
+    EXPECT_TRUE(Contains(r.err, "error: " + (failed / "checkpoint.h5.tmp").string() +
+                                    ": cannot write dataset /state/x: No space left on device\n"
+                                    "the run stopped after step 16 of 24; the last whole "
+                                    "checkpoint is " +
+                                    (failed / "checkpoint.h5").string() + " (step 8)"));
+    EXPECT_TRUE(Contains(read_text(failed / "summary.json"), "\"state\": \"output_failed\""));
+    const Result rest =
+        run_on_ranks(3, "run --restart " + quote(failed) + " --quiet", tmp.root / "io", "rest");
+    ASSERT_EQ(rest.status, 0) << rest.err;
+    expect_same_series(whole / "timeseries.csv", failed / "timeseries.csv", 1e-10);
+}
+
+/// A rank killed with SIGKILL (mpirun then ends the others) leaves the last periodic checkpoint
+/// whole; the run continues from it on the same number of ranks and on another.
+TEST(MpiRun, ARankKilledLeavesTheLastCheckpointToContinueOnAnyRankCount) {
+    TempDir tmp;
+    const fs::path whole = tmp.root / "whole", killed = tmp.root / "killed",
+                   other = tmp.root / "other";
+    constexpr long kSteps = 200;
+    ASSERT_EQ(run_tribosph(run_args(whole, kSteps), tmp.root / "io", "whole").status, 0);
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1);
+    {
+        Child mpirun({"run", kReference16k.string(), "--out", killed.string(), "--quiet", "--set",
+                      "run.threads=1", "--set", "run.steps=" + std::to_string(kSteps), "--set",
+                      "run.checkpoint_every=20"},
+                     tmp.root / "io" / "killed.stderr",
+                     {TRIBOSPH_MPIEXEC, "--oversubscribe", "-np", "2"});
+        ASSERT_TRUE(mpirun.spawned());
+        // The row of step 44 comes after the checkpoint of step 40.
+        ASSERT_TRUE(wait_for_rows(mpirun, killed / "timeseries.csv", 45));
+        const pid_t rank1 = rank_pid(mpirun.pid(), 1);
+        ASSERT_GT(rank1, 0);
+        ASSERT_EQ(::kill(rank1, SIGKILL), 0);
+        EXPECT_NE(mpirun.wait(), 0);
+    }
+    const long step = io::read_checkpoint(killed / "checkpoint.h5").simulation.steps_done;
+    EXPECT_GE(step, 40);
+    EXPECT_LT(step, kSteps);
+    EXPECT_EQ(step % 20, 0);
+    fs::copy(killed, other, fs::copy_options::recursive);
+    for (const auto& [dir, ranks] : {std::pair{killed, 2}, std::pair{other, 3}}) {
+        const Result r = run_on_ranks(ranks, "run --restart " + quote(dir) + " --quiet",
+                                      tmp.root / "io", dir.filename().string() + "_rest");
+        ASSERT_EQ(r.status, 0) << r.err;
+        expect_same_series(whole / "timeseries.csv", dir / "timeseries.csv", 1e-10);
+    }
 }
 
 TEST(MpiRun, BadInputIsReportedOnceWithStatus2) {
