@@ -12,16 +12,12 @@ class OutputError : public std::runtime_error {
   public:
     OutputError(const std::filesystem::path& file, const std::string& what,
                 const std::string& reason)
-        : std::runtime_error(file.string() + ": cannot " + what + ": " + reason),
-          file_(file),
-          reason_(reason) {}
+        : std::runtime_error(file.string() + ": cannot " + what + ": " + reason), file_(file) {}
 
     const std::filesystem::path& file() const { return file_; }
-    const std::string& reason() const { return reason_; }
 
   private:
     std::filesystem::path file_;
-    std::string reason_;
 };
 
 }  // namespace tribosph::io

@@ -27,8 +27,6 @@ class OutputFile {
     /// Closes the file, checked (data the system could not store may be reported only here).
     void close();
 
-    const std::filesystem::path& path() const { return file_; }
-
   private:
     std::filesystem::path file_;
     int fd_ = -1;
