@@ -8,9 +8,9 @@
 namespace tribosph::app {
 
 /// Keys that may differ between the configuration a checkpoint was written with and the one a
-/// restart continues with: the run length, the output cadences, the thread count and the
-/// warning and instability bounds, and how the model is cut over the ranks. None of them changes
-/// the computed trajectory.
+/// restart continues with: the run length, the output cadences, the thread count, the
+/// warning and instability bounds, the memory check and how the model is cut over the ranks.
+/// None of them changes the computed trajectory.
 inline const char* const kRestartMayChange[] = {"run.steps",
                                                 "run.sliding_um",
                                                 "run.output_every",
@@ -21,7 +21,8 @@ inline const char* const kRestartMayChange[] = {"run.steps",
                                                 "run.max_speed_m_s",
                                                 "run.max_displacement_a_cg",
                                                 "run.max_density_ratio",
-                                                "parallel.decomposition"};
+                                                "parallel.decomposition",
+                                                "run.skip_memory_check"};
 
 /// The keys (other than kRestartMayChange) whose values differ between `saved` and `now`, one
 /// "section.key = SAVED (checkpoint) vs NOW" per key, in file order. Empty if they match.

@@ -8,10 +8,12 @@
 #include <vector>
 
 #include "app/config_match.hpp"
+#include "app/memory_check.hpp"
 #include "app/run_setup.hpp"
 #include "config/config_error.hpp"
 #include "config/config_loader.hpp"
 #include "io/checkpoint.hpp"
+#include "io/file_output.hpp"
 #include "io/input_error.hpp"
 #include "io/snapshot_writer.hpp"
 #include "io/timeseries_resume.hpp"
@@ -115,6 +117,7 @@ RunSetup prepare_restart(const RunOptions& options, const parallel::Communicator
     std::error_code ec;
     if (!fs::is_directory(s.dir, ec))
         throw io::InputError(fmt::format("--restart {}: no such run directory", s.dir.string()));
+    io::check_writable_place(s.dir, "--restart");
     const fs::path config_file = s.dir / "config.toml", checkpoint_file = s.dir / "checkpoint.h5";
     s.config = config::load_config(config_file, options.overrides);
     // Rank 0 streams the whole checkpoint through its checksum; then each rank reads only its
@@ -126,6 +129,7 @@ RunSetup prepare_restart(const RunOptions& options, const parallel::Communicator
         check_same_model(io::read_checkpoint_rows(checkpoint_file, {}), checkpoint_file,
                          config_file, s.config);
     });
+    check_memory(s.config, comm, true);
     s.sim = std::make_unique<integrate::Simulation>(s.config, comm);
     io::Checkpoint c;
     on_every_rank(comm, [&] { c = io::read_checkpoint_rows(checkpoint_file, owned_rows(*s.sim)); });
