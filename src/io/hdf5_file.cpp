@@ -268,7 +268,7 @@ T Hdf5File::read_attribute(const std::string& object, const std::string& name) c
 
 Hdf5File::RowSelection::RowSelection(std::size_t length, const std::vector<std::uint32_t>& rows)
     : count_(rows.size()), length_(length) {
-    silence_hdf5_errors();
+    prepare_hdf5();
     const hsize_t dims[1] = {length};
     space_ = H5Screate_simple(1, dims, nullptr);
     if (space_ < 0) throw std::runtime_error("cannot create a dataspace for a row selection");
