@@ -23,13 +23,15 @@ struct Pair {
 
 /// The pairs that come within `range` for some x-shift in [0, a_CG) and some lift.
 std::vector<Pair> candidate_pairs(const ForceModel& m, const particles::ParticleState& s,
-                                  const particles::ParticleTags& tags, double range) {
+                                  const particles::ParticleTags& tags,
+                                  const particles::ParticleState& t,
+                                  const particles::ParticleTags& t_tags, double range) {
     std::vector<Pair> pairs;
     for (const std::uint32_t i : tags.slider_bottom)
-        for (const std::uint32_t j : tags.substrate_top) {
-            const double dx = s.x[i] - s.x[j], dy = m.periodic.separation(s.y[i] - s.y[j]);
+        for (const std::uint32_t j : t_tags.substrate_top) {
+            const double dx = s.x[i] - t.x[j], dy = m.periodic.separation(s.y[i] - t.y[j]);
             if (std::abs(dy) < range && dx > -range - m.a_cg && dx < range)
-                pairs.push_back({dx, dy, s.z[i] - s.z[j]});
+                pairs.push_back({dx, dy, s.z[i] - t.z[j]});
         }
     return pairs;
 }
@@ -37,11 +39,13 @@ std::vector<Pair> candidate_pairs(const ForceModel& m, const particles::Particle
 }  // namespace
 
 double equilibrium_lift(const ForceModel& m, const particles::ParticleState& s,
-                        const particles::ParticleTags& tags, double range, Balance balance) {
-    const std::vector<Pair> pairs = candidate_pairs(m, s, tags, range);
-    double slider = 0;
+                        const particles::ParticleTags& tags, const particles::ParticleState& t,
+                        const particles::ParticleTags& t_tags, double range, Balance balance,
+                        const parallel::Communicator& comm) {
+    const std::vector<Pair> pairs = candidate_pairs(m, s, tags, t, t_tags, range);
+    std::uint64_t slider = 0;
     for (std::size_t i = 0; i < s.size(); ++i) slider += tags.is_slider(i) && !tags.fixed[i];
-    const double stiffness = slider * m.K;  // of the springs (11) in z
+    const double stiffness = static_cast<double>(comm.sum(slider)) * m.K;  // springs (11) in z
     const double load = load_per_particle(m) * static_cast<double>(m.loaded_count);
     const int phases = balance == Balance::sliding ? kPhases : 1;
 
@@ -54,10 +58,11 @@ double equilibrium_lift(const ForceModel& m, const particles::ParticleState& s,
                 f += interface_spring_force(m.k_interface, range, p.dx + shift, p.dy,
                                             p.dz + lift)[2];
         }
-        return f / phases - stiffness * lift - load;
+        return comm.sum(f) / phases - stiffness * lift - load;
     };
     double gap = std::numeric_limits<double>::infinity();
     for (const Pair& p : pairs) gap = std::min(gap, p.dz);
+    gap = comm.min(gap);
     if (!std::isfinite(gap)) gap = m.a_cg;
     double lo = -0.5 * gap, hi = range + (stiffness > 0 ? std::abs(load) / stiffness : 0.0);
     if (!(net(lo) > 0 && net(hi) < 0))

@@ -23,6 +23,7 @@ struct RunParams {
     double max_displacement_a_cg = 5.0;
     double max_density_ratio = 2.0;
     double max_energy_error = 1e-3;
+    bool skip_memory_check = false;
 
     template <class Visitor>
     void visit(Visitor& v) {
@@ -64,6 +65,8 @@ struct RunParams {
                  "instability bound: the energy balance error since t = 0 (|dE - W| over the "
                  "budget's largest term), or a fall of the internal energy by more than this "
                  "fraction of that term; checked from step sqrt(10 / bound) on");
+        v.boolean("skip_memory_check", skip_memory_check,
+                  "start even if the memory estimate exceeds what this process may use");
     }
 };
 

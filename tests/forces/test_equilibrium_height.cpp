@@ -56,7 +56,7 @@ TEST(EquilibriumLift, AtRestBalancesTheSpringBelow) {
     // Directly above a substrate particle only that pair is in range (the next is
     // sqrt(a² + g²) > h away): k_z (h − g − δ) = K δ + L.
     const Layers l;
-    const double lift = equilibrium_lift(l.m, l.s, l.t, kH, Balance::at_rest);
+    const double lift = equilibrium_lift(l.m, l.s, l.t, l.s, l.t, kH, Balance::at_rest);
     EXPECT_NEAR(lift, (kKz * (kH - kGap) - kLoad) / (kKz + kK), 1e-12 * kA);
     EXPECT_GT(lift, 0.0);  // the interface pushes harder than the load: the slider rises
 }
@@ -65,20 +65,20 @@ TEST(EquilibriumLift, SlidingBalancesTheAverageOverOneSpacing) {
     // Averaged over x-shifts in [0, a): with w = sqrt(h² − g²),
     //   <F_z>(g) = (1/a) ∫ k_z (h − r) g / r dX = (2 k_z g / a) (h ln((w + h)/g) − w).
     const Layers l;
-    const double lift = equilibrium_lift(l.m, l.s, l.t, kH, Balance::sliding);
+    const double lift = equilibrium_lift(l.m, l.s, l.t, l.s, l.t, kH, Balance::sliding);
     const double g = kGap + lift, w = std::sqrt(kH * kH - g * g);
     const double average = 2.0 * kKz * g / kA * (kH * std::log((w + kH) / g) - w);
     const double scale = kKz * (kH - kGap);
     EXPECT_NEAR(average - kK * lift - kLoad, 0.0, 1e-3 * scale);  // 64-point average
     // Less overlap on average than directly above a particle: a smaller lift.
-    EXPECT_LT(lift, equilibrium_lift(l.m, l.s, l.t, kH, Balance::at_rest));
+    EXPECT_LT(lift, equilibrium_lift(l.m, l.s, l.t, l.s, l.t, kH, Balance::at_rest));
     EXPECT_GT(lift, 0.0);
 }
 
 TEST(EquilibriumLift, AHeavyLoadPressesTheSliderDown) {
     Layers l;
     l.m.load = 2.0 * kKz * (kH - kGap);
-    const double lift = equilibrium_lift(l.m, l.s, l.t, kH, Balance::at_rest);
+    const double lift = equilibrium_lift(l.m, l.s, l.t, l.s, l.t, kH, Balance::at_rest);
     EXPECT_NEAR(lift, (kKz * (kH - kGap) - l.m.load) / (kKz + kK), 1e-12 * kA);
     EXPECT_LT(lift, 0.0);
 }
@@ -87,7 +87,8 @@ TEST(EquilibriumLift, NothingBalancesWithoutASpringOrALoad) {
     Layers l;
     l.m.K = 0.0;
     l.m.load = 0.0;  // the interface pushes the slider up whatever its height
-    EXPECT_THROW(equilibrium_lift(l.m, l.s, l.t, kH, Balance::at_rest), config::ConfigError);
+    EXPECT_THROW(equilibrium_lift(l.m, l.s, l.t, l.s, l.t, kH, Balance::at_rest),
+                 config::ConfigError);
 }
 
 }  // namespace
