@@ -473,7 +473,8 @@ TEST(SweepCli, InterruptedCaseResumesFromItsCheckpointAndTheTableStaysCurrent) {
 }
 
 TEST(SweepCli, TwoStartsTabulateTheStickSlipFields) {
-    // The slider started at V and at rest (the drive ramped over 0.2 ns, 5 steps) at 2500 m/s:
+    // The slider started at V and at rest (the drive ramped over 0.2 ns, 5 steps of 40 ps: at
+    // 2500 m/s the automatic step would cover a third of an a_CG) at 2500 m/s:
     // 3 um of travel after the start, so a window of more than two a_CG. Started at V the
     // lowest layer never drops below V/2; started at rest it cannot reach V/2 (its springs
     // stretch by at most 3.3 um: K 3.3 um / M_CG = 3.4e7 m/s^2 for 1.4 ns, 0.05 m/s).
@@ -482,6 +483,7 @@ TEST(SweepCli, TwoStartsTabulateTheStickSlipFields) {
 [set]
 "run.sliding_um" = 3.0
 "run.threads" = 1
+"run.dt_ps" = 40.0
 "drive.velocity_m_s" = 2500.0
 "drive.ramp_ns" = 0.2
 [grid]

@@ -6,8 +6,9 @@
 //   commit 7fa5762 (before the pair loop was vectorised and std::exp replaced); 1e-6.
 // - the default (run.integrator = "staggered", run.courant = 0.8):
 //   tests/data/reference-16k-staggered-200steps.csv, produced by the commit that made it the
-//   default; 1e-9 (what the instruction set, the thread count and the pair loop's summation
-//   order may move: measured ≤ 1e-13 between 1 and 2 threads, AVX2 and AVX-512).
+//   default (AVX-512 clone of the pair loop; 1 and 2 threads gave the same bytes); 1e-9: room
+//   for another instruction set's fused multiply-adds and a pair loop that sums in another
+//   order, far below any change of the physics.
 #include <gtest/gtest.h>
 
 #include <algorithm>
