@@ -19,7 +19,8 @@ void sph_rates(benchmark::State& state, ReferenceCase& rc) {
     for (auto _ : state) {
         sph::update_derived_fields(rc.sph, rc.state, rc.tags, rc.derived,
                                    Pass == sph::RatePass::accelerations);
-        sph::compute_sph_rates(rc.sph, rc.state, rc.tags, rc.derived, rc.list, rc.rates, Pass);
+        sph::compute_sph_rates(rc.sph, rc.state, rc.tags, rc.derived, rc.list, rc.rates, Pass,
+                               rc.workspace);
         benchmark::DoNotOptimize(rc.rates.ax.data());
         benchmark::DoNotOptimize(rc.rates.dsxx.data());
         benchmark::ClobberMemory();

@@ -32,7 +32,7 @@ std::unique_ptr<ReferenceCase> build_case(const Preset& preset) {
     // Only the initial state is kept: the simulation, its state copies and its list are dropped.
     const integrate::Simulation sim(config);
     auto rc = std::make_unique<ReferenceCase>(ReferenceCase{
-        sim.sph_model(), sim.state(), sim.tags(), sim.derived(), sim.rates(), {}, 0, 0, 0});
+        sim.sph_model(), sim.state(), sim.tags(), sim.derived(), sim.rates(), {}, {}, 0, 0, 0});
     const auto& h = rc->derived.h;
     rc->kappa_h_max = rc->sph.kappa * *std::max_element(h.begin(), h.end());
     rc->skin = config.neighbors.skin_h * sim.cg().h0_m;

@@ -7,6 +7,7 @@
 #include "neighbors/verlet_list.hpp"
 #include "particles/particle_state.hpp"
 #include "sph/sph_model.hpp"
+#include "sph/sph_rates.hpp"
 
 namespace tribosph::bench {
 
@@ -19,6 +20,7 @@ struct ReferenceCase {
     particles::DerivedFields derived;
     particles::Rates rates;
     neighbors::VerletList list;
+    sph::RateWorkspace workspace;   ///< the pair passes' sums beyond rates
     double kappa_h_max = 0;         ///< κ max h, the cutoff the list is built for
     double skin = 0;                ///< neighbors.skin_h · h0
     long neighbours_in_cutoff = 0;  ///< n̄ of an interior particle (CgModel)

@@ -147,6 +147,7 @@ class Simulation {
     particles::DerivedFields derived_;
     particles::Rates rates_;
     neighbors::VerletList list_;
+    sph::RateWorkspace rate_workspace_;  ///< the pair passes' sums beyond rates_
     forces::InterfaceSprings interface_;
     parallel::Decomposition decomposition_;
     double dt_ = 0, auto_dt_ = 0, skin_ = 0;

@@ -40,7 +40,8 @@ void Simulation::step_staggered() {
     state_.time = last_good_.time + dt_;
     // first pass at (x^{n+1}, v^{n+1/2}, h^n): dρ (1), dS (7)–(9); ρ^{n+1}, S^{n+1}
     prepare_pair_pass(false);
-    sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_, sph::RatePass::state);
+    sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_, sph::RatePass::state,
+                           rate_workspace_);
     hold_fixed_layers_state(sph::RatePass::state);
     kick_density_and_stress(state_, rates_, tags_, dt_, evolve_fixed);
     project_traceless(state_);
@@ -60,7 +61,7 @@ void Simulation::step_staggered() {
     }
     sph::update_derived_fields(sph_, state_, tags_, derived_, /*step_mean=*/true);
     sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_,
-                           sph::RatePass::accelerations);
+                           sph::RatePass::accelerations, rate_workspace_);
     hold_fixed_layers_state(sph::RatePass::accelerations);
     add_forces();
     // u^{n+1} = u^n + dt du^n = u* + dt (du^n − du^{n−1})

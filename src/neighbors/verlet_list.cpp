@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <vector>
 
 #include "particles/parallel_threshold.hpp"
@@ -12,21 +13,56 @@ namespace tribosph::neighbors {
 void VerletList::group_into_clusters(const particles::ParticleTags& tags) {
     clusters_.clear();
     const std::size_t n = tags.owned.size();
+    cluster_of_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        if (!tags.owned[i]) continue;
         const auto index = static_cast<std::uint32_t>(i);
         if (!clusters_.empty()) {
             Cluster& last = clusters_.back();
             const std::uint32_t first = last.first;
-            if (last.count < Cluster::capacity && first + last.count == index &&
-                tags.body[first] == tags.body[i] &&
+            if (last.count < Cluster::capacity && tags.body[first] == tags.body[i] &&
+                last.owned == (tags.owned[i] != 0) &&
                 tags.gid[first] / Cluster::capacity == tags.gid[i] / Cluster::capacity) {
                 ++last.count;
+                cluster_of_[i] = static_cast<std::uint32_t>(clusters_.size() - 1);
                 continue;
             }
         }
-        clusters_.push_back({index, 1});
+        cluster_of_[i] = static_cast<std::uint32_t>(clusters_.size());
+        clusters_.push_back({index, 1, tags.owned[i] != 0});
     }
+}
+
+void VerletList::sort_into_slabs(const particles::ParticleState& s, double radius) {
+    // A cluster's place along x is its members' smallest x. Two clusters with members closer
+    // than r_list are closer than r_list + the larger extent, so that with slabs this wide (and
+    // a margin for the rounding of the division) they lie in the same or adjacent slabs.
+    const std::size_t clusters = clusters_.size();
+    std::vector<double> at(clusters, 0.0);
+    double lo = 0, hi = 0, extent = 0;
+    bool any = false;
+    for (std::size_t c = 0; c < clusters; ++c) {
+        const Cluster cl = clusters_[c];
+        if (!cl.owned) continue;
+        double x0 = s.x[cl.first], x1 = x0;
+        for (std::uint32_t i = cl.first + 1; i < cl.first + cl.count; ++i)
+            x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]);
+        at[c] = x0;
+        extent = std::max(extent, x1 - x0);
+        lo = any ? std::min(lo, x0) : x0, hi = any ? std::max(hi, x0) : x0;
+        any = true;
+    }
+    const double width = (radius + extent) * (1.0 + 1e-9);
+    const auto slab = [&](double x) { return static_cast<std::uint32_t>((x - lo) / width); };
+    const std::size_t slabs = any ? slab(hi) + std::size_t{1} : 0;
+    slab_of_.assign(clusters, 0);
+    slab_start_.assign(slabs + 1, 0);
+    for (std::size_t c = 0; c < clusters; ++c)
+        if (clusters_[c].owned) ++slab_start_[(slab_of_[c] = slab(at[c])) + 1];
+    for (std::size_t k = 0; k < slabs; ++k) slab_start_[k + 1] += slab_start_[k];
+    slab_order_.resize(slab_start_[slabs]);
+    std::vector<std::size_t> next(slab_start_.begin(), slab_start_.end() - 1);
+    for (std::size_t c = 0; c < clusters; ++c)
+        if (clusters_[c].owned) slab_order_[next[slab_of_[c]]++] = static_cast<std::uint32_t>(c);
 }
 
 void VerletList::build(const particles::ParticleState& s, const particles::ParticleTags& tags,
@@ -39,13 +75,23 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
     std::iota(all.begin(), all.end(), 0u);
     grid_.build(s.x, s.y, s.z, all, radius, periodic);
     group_into_clusters(tags);
+    sort_into_slabs(s, radius);
     const std::size_t clusters = clusters_.size();
+    // (slab, index): the order in which a pair of owned clusters is on the earlier one's list.
+    const auto before = [&](std::size_t c, std::size_t d) {
+        return slab_of_[c] < slab_of_[d] || (slab_of_[c] == slab_of_[d] && c < d);
+    };
 
-    // Calls emit(j) for each particle j within r_list of a member of cluster c, in cell order:
-    // the cells around its members (each cell once), every particle in them tested against all
-    // members (a fixed-length loop; lanes beyond the cluster repeat its first member).
-    auto collect = [&](std::size_t c, std::vector<std::size_t>& cells, auto&& emit) {
+    // The clusters with a member within r_list of a member of owned cluster c, ascending, each
+    // with the mask of c's members (bit l: member l) it is within r_list of. The cells around
+    // the members (each cell once), every particle in them tested against all members.
+    struct Near {
+        std::uint32_t cluster;
+        std::uint32_t members;
+    };
+    auto collect = [&](std::size_t c, std::vector<std::size_t>& cells, std::vector<Near>& near) {
         cells.clear();
+        near.clear();
         const Cluster cl = clusters_[c];
         double mx[Cluster::capacity], my[Cluster::capacity], mz[Cluster::capacity];
         for (std::uint32_t l = 0; l < Cluster::capacity; ++l) {
@@ -78,42 +124,82 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
                 if (std::abs(xj - centre[0]) > reach[0] || std::abs(zj - centre[2]) > reach[2] ||
                     std::abs(periodic.separation(yj - centre[1])) > reach[1])
                     continue;
-                bool any = false;
-                for (std::size_t l = 0; l < Cluster::capacity; ++l) {
+                std::uint32_t members = 0;
+                for (std::uint32_t l = 0; l < cl.count; ++l) {
                     const double dx = mx[l] - xj, dz = mz[l] - zj;
                     const double dy = periodic.separation(my[l] - yj);
-                    any |= dx * dx + dy * dy + dz * dz < r2_list;
+                    members |= static_cast<std::uint32_t>(dx * dx + dy * dy + dz * dz < r2_list)
+                               << l;
                 }
-                if (any) emit(j);
+                if (members != 0) near.push_back({cluster_of_[j], members});
+            }
+        std::sort(near.begin(), near.end(),
+                  [](const Near& a, const Near& b) { return a.cluster < b.cluster; });
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < near.size(); ++k) {
+            if (kept > 0 && near[kept - 1].cluster == near[k].cluster)
+                near[kept - 1].members |= near[k].members;
+            else
+                near[kept++] = near[k];
+        }
+        near.resize(kept);
+    };
+    // Calls pair(l, cluster) and other(l, cluster) for the entries of member l of cluster c.
+    auto classify = [&](std::size_t c, const std::vector<Near>& near, auto&& pair, auto&& other) {
+        const Cluster cl = clusters_[c];
+        for (std::uint32_t l = 0; l < cl.count; ++l)
+            for (const Near& e : near) {
+                if (!(e.members >> l & 1u)) continue;
+                const Cluster d = clusters_[e.cluster];
+                if (e.cluster == c) continue;  // the pair loop's own
+                if (!d.owned) {
+                    other(l, e.cluster);
+                } else if (before(c, e.cluster)) {
+                    if (slab_of_[e.cluster] > slab_of_[c] + 1)
+                        throw std::logic_error("VerletList: a listed cluster beyond the next slab");
+                    if (d.full())
+                        pair(l, e.cluster);
+                    else
+                        other(l, e.cluster);
+                }
             }
     };
     // Two passes, so that the lists are written in place (no second copy of them at the peak):
-    // count, then fill and sort each cluster's range.
-    offsets_.assign(clusters + 1, 0);
-    indices_.clear();
+    // count, then fill, each particle's pair entries first and then its others.
+    offsets_.assign(2 * n + 1, 0);
+    entries_.clear();
     for (int pass = 0; pass < 2; ++pass) {
 #pragma omp parallel if (n >= particles::parallel_threshold)
         {
             std::vector<std::size_t> cells;
+            std::vector<Near> near;
 #pragma omp for schedule(dynamic, 64)
             for (std::size_t c = 0; c < clusters; ++c) {
+                if (!clusters_[c].owned) continue;
+                collect(c, cells, near);
+                const std::size_t first = clusters_[c].first;
                 if (pass == 0) {
-                    std::size_t count = 0;
-                    collect(c, cells, [&](std::uint32_t) { ++count; });
-                    offsets_[c + 1] = count;
+                    classify(
+                        c, near, [&](std::uint32_t l, std::uint32_t) { ++offsets_[2 * (first + l) + 1]; },
+                        [&](std::uint32_t l, std::uint32_t) { ++offsets_[2 * (first + l) + 2]; });
                     continue;
                 }
-                std::uint32_t* const first = indices_.data() + offsets_[c];
-                std::uint32_t* out = first;
-                collect(c, cells, [&](std::uint32_t j) { *out++ = j; });
-                std::sort(first, out);
+                std::size_t pairs_at[Cluster::capacity], others_at[Cluster::capacity];
+                for (std::uint32_t l = 0; l < clusters_[c].count; ++l)
+                    pairs_at[l] = offsets_[2 * (first + l)],
+                    others_at[l] = offsets_[2 * (first + l) + 1];
+                classify(
+                    c, near, [&](std::uint32_t l, std::uint32_t e) { entries_[pairs_at[l]++] = e; },
+                    [&](std::uint32_t l, std::uint32_t e) { entries_[others_at[l]++] = e; });
             }
         }
         if (pass == 0) {
-            for (std::size_t c = 0; c < clusters; ++c) offsets_[c + 1] += offsets_[c];
-            indices_.resize(offsets_[clusters]);
+            for (std::size_t k = 0; k < 2 * n; ++k) offsets_[k + 1] += offsets_[k];
+            entries_.resize(offsets_[2 * n]);
         }
     }
+    pair_entries_ = 0;
+    for (std::size_t i = 0; i < n; ++i) pair_entries_ += offsets_[2 * i + 1] - offsets_[2 * i];
     x_build_ = s.x;
     y_build_ = s.y;
     z_build_ = s.z;

@@ -9,30 +9,51 @@
 
 namespace tribosph::neighbors {
 
-/// Up to `Cluster::capacity` consecutive owned particles of one body (local indices first …
-/// first + count − 1): the i side of the pair loop, computed together in SIMD lanes.
+/// Up to `Cluster::capacity` consecutive particles of one body, one block of 8 global ids and
+/// one ownership (local indices first … first + count − 1): the unit the pair loop computes in
+/// SIMD lanes, one listed cluster against one particle.
 struct Cluster {
     static constexpr std::uint32_t capacity = 8;
     std::uint32_t first = 0;
     std::uint32_t count = 0;
+    bool owned = true;
+
+    bool full() const { return count == capacity; }
 };
 
-/// Cluster Verlet list in CSR form, built from a cell grid with radius r_list = κ h_max + skin.
-/// The owned particles are grouped into clusters of up to 8 that share a body and a block of 8
-/// global ids (the lattice is built in Morton order, so such a block is a 2 × 2 × 2 cube); a
-/// cluster's list holds every particle within r_list of any of its members (owned or ghosts,
-/// the members themselves included, each once, in ascending index = ascending global id). The
-/// pair loop computes each member against the whole list; pairs beyond the cutoff give exact
-/// zeros, so particle i's sums are the same bits whatever cluster it is in. Because the
-/// particles of one body barely rearrange, the list is rebuilt only when
+/// Half Verlet list of clusters, built from a cell grid with radius r_list = κ h_max + skin, for
+/// a pair loop that visits each pair of owned particles once (Newton's third law).
+///
+/// All local particles, owned and ghosts, are grouped into clusters of up to 8 that share a
+/// body, a block of 8 global ids and their ownership (the lattice is built in Morton order, so
+/// a full cluster is a 2 × 2 × 2 cube). Each owned particle i, in cluster C, lists the clusters
+/// D with a member within r_list of i (of i's body, or of any body if `cross_body`), in two
+/// parts:
+/// - pair entries: owned full clusters D after C in the order (slab, index) below; the loop
+///   adds each pair to both i and the members of D;
+/// - other entries, each a cluster index: C itself (its members after i, as pairs, if any),
+///   owned clusters after C that are not full (as pairs), and ghost clusters (i's side only:
+///   the ghost's own rank computes the pair from the other side, so that no sum has to be sent
+///   back).
+/// Owned clusters before C are left out: the pair is on their list. Both parts are in ascending
+/// cluster index, so every sum has an order fixed by the list.
+///
+/// The owned clusters are sorted into slabs along x of width r_list + the largest x extent of
+/// a cluster, so that the clusters on the list of a cluster of slab s lie in slabs s and s + 1:
+/// the even slabs can be computed in parallel (each adds only to its own and the next slab),
+/// then the odd ones. A slab is computed in its order by one thread, so every sum is the same
+/// bits whatever the number of threads.
+///
+/// Because the particles of one body barely rearrange, the list is rebuilt only when
 ///   2 d_max + κ (h_max − h_max at build) ≥ skin,
 /// with d_max the largest displacement of a particle since the build relative to the mean
 /// displacement of its body (the sums never cross bodies, so a body's translation is harmless).
 class VerletList {
   public:
-    /// Groups the owned particles (tags.owned) into clusters and lists, for each cluster, the
-    /// particles of its body (or of any body if `cross_body`), owned or ghosts, closer than
-    /// `kappa_h_max + skin` to one of its members (minimum image in y when `periodic`).
+    /// Groups the particles into clusters, the owned clusters into slabs, and lists for each
+    /// owned particle the clusters of its body (or of any body if `cross_body`) with a member
+    /// closer than `kappa_h_max + skin` (minimum image in y when `periodic`). Reads the
+    /// positions, body, gid and owned only.
     void build(const particles::ParticleState& state, const particles::ParticleTags& tags,
                double kappa_h_max, double skin, bool cross_body,
                particles::PeriodicY periodic = {});
@@ -43,21 +64,55 @@ class VerletList {
                        double kappa_h_max,
                        const parallel::Communicator& comm = parallel::Communicator::serial()) const;
 
+    /// All clusters, owned and ghosts, in ascending index.
     std::size_t cluster_count() const { return clusters_.size(); }
     const Cluster& cluster(std::size_t c) const { return clusters_[c]; }
-    /// The list of cluster c.
-    const std::uint32_t* begin(std::size_t c) const { return indices_.data() + offsets_[c]; }
-    const std::uint32_t* end(std::size_t c) const { return indices_.data() + offsets_[c + 1]; }
-    /// Entries of all lists; the pair loop computes capacity × this many pairs.
-    std::size_t total_entries() const { return indices_.size(); }
+    /// The cluster particle i belongs to.
+    std::uint32_t cluster_of(std::size_t i) const { return cluster_of_[i]; }
+
+    /// Slabs of owned clusters: slab s holds the cluster indices [slab_begin(s), slab_end(s)),
+    /// ascending.
+    std::size_t slab_count() const { return slab_start_.size() - 1; }
+    const std::uint32_t* slab_begin(std::size_t s) const {
+        return slab_order_.data() + slab_start_[s];
+    }
+    const std::uint32_t* slab_end(std::size_t s) const {
+        return slab_order_.data() + slab_start_[s + 1];
+    }
+    /// The slab of owned cluster c.
+    std::uint32_t slab_of(std::size_t c) const { return slab_of_[c]; }
+
+    /// Particle i's pair entries: cluster indices (full owned clusters).
+    const std::uint32_t* pairs_begin(std::size_t i) const {
+        return entries_.data() + offsets_[2 * i];
+    }
+    const std::uint32_t* pairs_end(std::size_t i) const {
+        return entries_.data() + offsets_[2 * i + 1];
+    }
+    /// Particle i's other entries: cluster indices (itself, partial owned clusters, ghosts).
+    const std::uint32_t* others_begin(std::size_t i) const { return pairs_end(i); }
+    const std::uint32_t* others_end(std::size_t i) const {
+        return entries_.data() + offsets_[2 * i + 2];
+    }
+
+    /// Entries of all lists; the pair loop computes capacity × this many lane pairs.
+    std::size_t total_entries() const { return entries_.size(); }
+    /// Pair entries of all lists (each lane pair counts for both of its particles).
+    std::size_t pair_entries() const { return pair_entries_; }
     std::size_t builds() const { return builds_; }
 
   private:
     void group_into_clusters(const particles::ParticleTags& tags);
+    void sort_into_slabs(const particles::ParticleState& state, double radius);
 
     std::vector<Cluster> clusters_;
-    std::vector<std::size_t> offsets_;
-    std::vector<std::uint32_t> indices_;
+    std::vector<std::uint32_t> cluster_of_;
+    std::vector<std::uint32_t> slab_of_;
+    std::vector<std::uint32_t> slab_order_;
+    std::vector<std::size_t> slab_start_{0};
+    std::vector<std::size_t> offsets_{0};
+    std::vector<std::uint32_t> entries_;
+    std::size_t pair_entries_ = 0;
     std::vector<double> x_build_, y_build_, z_build_;
     double kappa_h_max_build_ = 0;
     double skin_ = 0;

@@ -1,6 +1,8 @@
 #include "sph/sph_rates.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "particles/parallel_threshold.hpp"
 #include "sph/artificial_viscosity.hpp"
@@ -21,32 +23,82 @@ struct PairInputs {
     const double *mxx, *myy, *mzz, *mxy, *mxz, *myz;
 };
 
-/// The particles of one cluster, one per lane; lanes beyond the cluster's size repeat its first
-/// particle (finite values whose results are dropped). What a pass does not read stays unset.
-struct ClusterLanes {
-    Lanes x, y, z, vx, vy, vz, h, rho, c, txx, tyy, tzz, txy, txz, tyz;
-    Lanes mxx, myy, mzz, mxy, mxz, myz;
+/// Where a pass keeps its sums in the workspace: per cluster, `count` blocks of 8 lanes (one
+/// per member), in this order: dρ (1); the velocity gradient G^αβ of (8)–(9), row-major (xx,
+/// xy, xz, yx, yy, yz, zx, zy, zz); a (2); 2 du and 2 du_visc (3) (the ½ applied after the loop).
+template <RatePass Pass>
+struct SumLayout {
+    static constexpr bool state_rates = Pass != RatePass::accelerations;
+    static constexpr bool stresses = Pass != RatePass::state;
+    static constexpr std::size_t drho = 0, g = 1;
+    static constexpr std::size_t ax = state_rates ? 10 : 0, ay = ax + 1, az = ax + 2;
+    static constexpr std::size_t du2 = ax + 3, du_visc2 = ax + 4;
+    static constexpr std::size_t count = (state_rates ? 10 : 0) + (stresses ? 5 : 0);
+    /// The 8 lanes of field k of cluster c.
+    static double* at(double* sums, std::size_t c, std::size_t k) {
+        return sums + (c * count + k) * lane_count;
+    }
+};
+
+/// The constants of the pair terms.
+struct PairConstants {
+    double kappa2;                  ///< κ²
+    double ly, inv_ly;              ///< the period in y and its inverse (model.periodic_y)
+    ArtificialViscosity viscosity;  ///< (5), its A and B times viscosity_sign
+};
+
+/// What the pair loop reads of particle i, the same in every lane. What a pass does not read
+/// stays unset.
+struct Particle {
+    double x, y, z, vx, vy, vz, h, mass, vol, rho, c;
+    double t[6], m[6];  ///< σ/ρ², and its step mean (accelerations pass)
 };
 
 template <RatePass Pass>
-[[gnu::always_inline]] inline ClusterLanes load_cluster(const PairInputs& in,
-                                                        const neighbors::Cluster& cl) {
-    ClusterLanes L;
-    for (std::size_t l = 0; l < lane_count; ++l) {
-        const std::size_t i = cl.first + (l < cl.count ? l : 0);
-        L.x[l] = in.x[i], L.y[l] = in.y[i], L.z[l] = in.z[i];
-        L.vx[l] = in.vx[i], L.vy[l] = in.vy[i], L.vz[l] = in.vz[i];
-        L.h[l] = in.h[i];
-        if constexpr (Pass == RatePass::state) continue;
-        L.rho[l] = in.rho[i], L.c[l] = in.c[i];
-        L.txx[l] = in.txx[i], L.tyy[l] = in.tyy[i], L.tzz[l] = in.tzz[i];
-        L.txy[l] = in.txy[i], L.txz[l] = in.txz[i], L.tyz[l] = in.tyz[i];
-        if constexpr (Pass != RatePass::accelerations) continue;
-        L.mxx[l] = in.mxx[i], L.myy[l] = in.myy[i], L.mzz[l] = in.mzz[i];
-        L.mxy[l] = in.mxy[i], L.mxz[l] = in.mxz[i], L.myz[l] = in.myz[i];
-    }
-    return L;
+[[gnu::always_inline]] inline Particle load_particle(const PairInputs& in, std::size_t i) {
+    Particle p;
+    p.x = in.x[i], p.y = in.y[i], p.z = in.z[i];
+    p.vx = in.vx[i], p.vy = in.vy[i], p.vz = in.vz[i];
+    p.h = in.h[i], p.mass = in.mass[i], p.vol = in.vol[i];
+    if constexpr (Pass == RatePass::state) return p;
+    p.rho = in.rho[i], p.c = in.c[i];
+    p.t[0] = in.txx[i], p.t[1] = in.tyy[i], p.t[2] = in.tzz[i];
+    p.t[3] = in.txy[i], p.t[4] = in.txz[i], p.t[5] = in.tyz[i];
+    if constexpr (Pass != RatePass::accelerations) return p;
+    p.m[0] = in.mxx[i], p.m[1] = in.myy[i], p.m[2] = in.mzz[i];
+    p.m[3] = in.mxy[i], p.m[4] = in.mxz[i], p.m[5] = in.myz[i];
+    return p;
 }
+
+/// Particle i's sums over its list, one partial sum per lane (added up after the list).
+struct LaneSums {
+    Lanes drho, g[9], ax, ay, az, du2, du_visc2;
+};
+
+/// Eight doubles at any address aligned to a double (the fields of a listed cluster).
+using UnalignedLanes = double __attribute__((vector_size(lane_count * sizeof(double)), aligned(8)));
+
+/// The 8 lanes at `p`, 64-byte aligned (a block of the workspace).
+[[gnu::always_inline]] inline Lanes& block(double* p) { return *reinterpret_cast<Lanes*>(p); }
+
+/// A listed cluster of 8: each field read as one vector.
+struct FullCluster {
+    std::uint32_t first;
+    [[gnu::always_inline]] Lanes operator()(const double* field) const {
+        return *reinterpret_cast<const UnalignedLanes*>(field + first);
+    }
+};
+
+/// A listed cluster of fewer than 8: the lanes beyond it repeat its first member (finite
+/// values, masked out).
+struct PartialCluster {
+    std::uint32_t first, count;
+    [[gnu::always_inline]] Lanes operator()(const double* field) const {
+        Lanes v;
+        for (std::uint32_t l = 0; l < lane_count; ++l) v[l] = field[first + (l < count ? l : 0)];
+        return v;
+    }
+};
 
 /// T·r_ij for the symmetric bracket T = (xx, yy, zz, xy, xz, yz).
 struct TimesR {
@@ -58,125 +110,232 @@ struct TimesR {
             txz * dx + tyz * dy + tzz * dz};
 }
 
-/// The pair loop of one cluster against its list, each member in its own lane, summed over the
-/// list in its order; pairs beyond the cutoff (and a member with itself) contribute exact zeros.
-/// By `Pass` (RatePass):
-/// - all: (1), (2), (3) with (5), and the velocity gradient of (8)–(9), then (7) per member;
-/// - state: (1) and the velocity gradient, then (7) — no stress, no viscosity;
+/// r_ij and its minimum image in y.
+struct Separation {
+    Lanes dx, dy, dz;
+};
+template <bool PeriodicY, class J>
+[[gnu::always_inline]] inline Separation separation(const PairConstants& k, const PairInputs& in,
+                                                    const Particle& I, const J& j) {
+    Separation d{I.x - j(in.x), I.y - j(in.y), I.z - j(in.z)};
+    if constexpr (PeriodicY) d.dy -= k.ly * nearest_integer(d.dy * k.inv_ly);  // minimum image
+    return d;
+}
+
+/// What a pair's terms need of the kernel (and, with stresses, of the viscosity): the first
+/// stage of the pair loop, whose long chain (a division, the exp) the second does not wait on.
+struct PairKernel {
+    Lanes F;   ///< (dW/dr)/r of eq. (4) at h_ij, truncated at r = κ h: ∇_i W_ij = F r_ij
+    Lanes pi;  ///< Π_ij of eq. (5) times viscosity_sign (stresses only)
+};
+
+/// The kernel of particle i with the members j of one listed cluster, one per lane; zero
+/// beyond the cutoff (and, with `Masked`, outside `valid`).
+template <RatePass Pass, bool MeanKernel, bool PeriodicY, bool Masked, class J, class Mask>
+[[gnu::always_inline]] inline PairKernel pair_kernel(const PairConstants& k, const PairInputs& in,
+                                                     const Particle& I, const J& j, Mask valid) {
+    const Lanes zero{};
+    const auto [dx, dy, dz] = separation<PeriodicY>(k, in, I, j);
+    const Lanes r2 = dx * dx + dy * dy + dz * dz;
+    const Lanes hj = j(in.h);
+    const Lanes hij = 0.5 * (I.h + hj);
+    PairKernel K;
+    if constexpr (MeanKernel) {
+        const Lanes Fi = SuperGaussianKernel::derivative_over_r(r2, splat<Lanes>(I.h));
+        const Lanes Fj = SuperGaussianKernel::derivative_over_r(r2, hj);
+        K.F = 0.5 * (where(r2 < k.kappa2 * I.h * I.h, Fi, zero) +
+                     where(r2 < k.kappa2 * hj * hj, Fj, zero));
+        if constexpr (Masked) K.F = where(valid, K.F, zero);
+    } else {
+        const Lanes Fij = SuperGaussianKernel::derivative_over_r(r2, hij);
+        if constexpr (Masked)
+            K.F = where((r2 < k.kappa2 * hij * hij) & valid, Fij, zero);
+        else
+            K.F = where(r2 < k.kappa2 * hij * hij, Fij, zero);
+    }
+    if constexpr (Pass != RatePass::state) {
+        // (5) artificial viscosity, entering (2)-(3) like a pressure
+        const Lanes vr = (I.vx - j(in.vx)) * dx + (I.vy - j(in.vy)) * dy + (I.vz - j(in.vz)) * dz;
+        K.pi = k.viscosity(vr, r2, hij, splat<Lanes>(I.c), j(in.c), splat<Lanes>(I.rho), j(in.rho));
+    }
+    return K;
+}
+
+/// The terms of the pairs of particle i with the members j of one listed cluster, given their
+/// kernel: i's side added to its lane sums `S`, and with `Pairs` j's side to the cluster's sums
+/// `sums` (the same terms with m_i, V_i for m_j, V_j, and −∇W for a). By `Pass` (RatePass):
+/// - all: (1), (2), (3) with (5), and the velocity gradient of (8)–(9);
+/// - state: (1) and the velocity gradient — no stress, no viscosity;
 /// - accelerations: (2) with (5) at the present σ/ρ², and (3) with the step-mean bracket m
 ///   (σ/ρ² averaged over the step's start and now) and the same Π.
-template <RatePass Pass, bool MeanKernel, bool PeriodicY>
-[[gnu::always_inline]] inline void cluster_rates(const SphModel& m, const PairInputs& in,
-                                                 const particles::ParticleState& s,
-                                                 const neighbors::Cluster& cl,
-                                                 const std::uint32_t* nb, std::size_t count,
-                                                 particles::Rates& r) {
-    constexpr bool state_rates = Pass != RatePass::accelerations;
-    constexpr bool stresses = Pass != RatePass::state;
-    const ArtificialViscosity viscosity{m.av_A, m.av_B, m.av_eps};
-    const double kappa2 = m.kappa * m.kappa;
-    const double ly = m.periodic.length, inv_ly = PeriodicY ? 1.0 / ly : 0.0;
-    const Lanes zero{};
-    const ClusterLanes I = load_cluster<Pass>(in, cl);
-    Lanes drho{}, twice_du{}, twice_du_visc{}, ax{}, ay{}, az{};
-    Lanes g0{}, g1{}, g2{}, g3{}, g4{}, g5{}, g6{}, g7{}, g8{};
-    for (std::size_t k = 0; k < count; ++k) {
-        const std::uint32_t j = nb[k];
-        const Lanes dx = I.x - in.x[j], dz = I.z - in.z[j];
-        Lanes dy = I.y - in.y[j];
-        if constexpr (PeriodicY) dy -= ly * nearest_integer(dy * inv_ly);  // minimum image
-        const Lanes r2 = dx * dx + dy * dy + dz * dz;
-        const double hj = in.h[j];
-        const Lanes hij = 0.5 * (I.h + hj);
-        // ∇_i W_ij = F r_ij with F = (dW/dr)/r of eq. (4), truncated at r = κ h
-        Lanes F;
-        if constexpr (MeanKernel) {
-            const Lanes Fi = SuperGaussianKernel::derivative_over_r(r2, I.h);
-            const Lanes Fj = SuperGaussianKernel::derivative_over_r(r2, splat<Lanes>(hj));
-            F = 0.5 *
-                (where(r2 < kappa2 * I.h * I.h, Fi, zero) + where(r2 < kappa2 * hj * hj, Fj, zero));
+template <RatePass Pass, bool PeriodicY, bool Pairs, class J>
+[[gnu::always_inline]] inline void pair_terms(const PairConstants& k, const PairInputs& in,
+                                              const Particle& I, const J& j, PairKernel K,
+                                              LaneSums& S, double* sums) {
+    using L = SumLayout<Pass>;
+    const auto [dx, dy, dz] = separation<PeriodicY>(k, in, I, j);
+    const Lanes F = K.F;
+    const Lanes dvx = I.vx - j(in.vx), dvy = I.vy - j(in.vy), dvz = I.vz - j(in.vz);
+    // What does not need the kernel is formed from r_ij: v_ij·∇W = F (v_ij·r_ij),
+    // T·∇W = F (T·r_ij).
+    const Lanes vr = dvx * dx + dvy * dy + dvz * dz;
+    const Lanes mFj = j(in.mass) * F;
+    [[maybe_unused]] const Lanes mFi = I.mass * F;
+    if constexpr (L::stresses) {
+        const Lanes pi_ij = K.pi;
+        // bracket of (2)-(3): σ_i/ρ_i² + σ_j/ρ_j² − Π δ, applied to r_ij
+        const TimesR t = times_r(I.t[0] + j(in.txx) - pi_ij, I.t[1] + j(in.tyy) - pi_ij,
+                                 I.t[2] + j(in.tzz) - pi_ij, I.t[3] + j(in.txy),
+                                 I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx, dy, dz);
+        // (2) momentum: a_i^α += m_j T^αβ ∇_i^β W, a_j^α −= m_i T^αβ ∇_i^β W
+        S.ax += mFj * t.x, S.ay += mFj * t.y, S.az += mFj * t.z;
+        // (3) energy: du_i += ½ m_j T^αβ (v_j − v_i)^α ∇_i^β W (the same for j with m_i), and
+        // its viscous part ½ m_j Π v_ij·∇W; the staggered scheme's bracket is the step mean, so
+        // that the energy gained matches the work of both half-kicks
+        Lanes work;
+        if constexpr (Pass == RatePass::accelerations) {
+            const TimesR u = times_r(I.m[0] + j(in.mxx) - pi_ij, I.m[1] + j(in.myy) - pi_ij,
+                                     I.m[2] + j(in.mzz) - pi_ij, I.m[3] + j(in.mxy),
+                                     I.m[4] + j(in.mxz), I.m[5] + j(in.myz), dx, dy, dz);
+            work = u.x * dvx + u.y * dvy + u.z * dvz;
         } else {
-            const Lanes Fij = SuperGaussianKernel::derivative_over_r(r2, hij);
-            F = where(r2 < kappa2 * hij * hij, Fij, zero);
+            work = t.x * dvx + t.y * dvy + t.z * dvz;
         }
-        const Lanes dvx = I.vx - in.vx[j], dvy = I.vy - in.vy[j], dvz = I.vz - in.vz[j];
-        // What does not need the kernel is formed from r_ij, so that little waits for the exp:
-        // v_ij·∇W = F (v_ij·r_ij), T·∇W = F (T·r_ij).
-        const Lanes vr = dvx * dx + dvy * dy + dvz * dz;
-        const Lanes mF = in.mass[j] * F;
-        if constexpr (stresses) {
-            // (5) artificial viscosity, entering (2)-(3) like a pressure
-            const Lanes pi_ij =
-                m.viscosity_sign *
-                viscosity(vr, r2, hij, I.c, splat<Lanes>(in.c[j]), I.rho, splat<Lanes>(in.rho[j]));
-            // bracket of (2)-(3): σ_i/ρ_i² + σ_j/ρ_j² − Π δ, applied to r_ij
-            const TimesR t = times_r(I.txx + in.txx[j] - pi_ij, I.tyy + in.tyy[j] - pi_ij,
-                                     I.tzz + in.tzz[j] - pi_ij, I.txy + in.txy[j],
-                                     I.txz + in.txz[j], I.tyz + in.tyz[j], dx, dy, dz);
-            // (2) momentum: a^α += m_j T^αβ ∇^β W
-            ax += mF * t.x;
-            ay += mF * t.y;
-            az += mF * t.z;
-            // (3) energy: du += ½ m_j T^αβ (v_j − v_i)^α ∇^β W, and its viscous part
-            // ½ m_j Π v_ij·∇W (the ½ applied after the loop); the staggered scheme's bracket is
-            // the step mean, so that the energy gained matches the work of both half-kicks
-            if constexpr (Pass == RatePass::accelerations) {
-                const TimesR u = times_r(I.mxx + in.mxx[j] - pi_ij, I.myy + in.myy[j] - pi_ij,
-                                         I.mzz + in.mzz[j] - pi_ij, I.mxy + in.mxy[j],
-                                         I.mxz + in.mxz[j], I.myz + in.myz[j], dx, dy, dz);
-                twice_du -= mF * (u.x * dvx + u.y * dvy + u.z * dvz);
-            } else {
-                twice_du -= mF * (t.x * dvx + t.y * dvy + t.z * dvz);
-            }
-            twice_du_visc += mF * (pi_ij * vr);
-        }
-        if constexpr (state_rates) {
-            // (1) continuity: dρ/dt += m_j v_ij·∇W
-            drho += m.continuity_sign * (mF * vr);
-            // (8)-(9): G^αβ += (m_j/ρ_j)(v_j − v_i)^α ∇^β W
-            const double vol = in.vol[j];
-            const Lanes gx = F * dx, gy = F * dy, gz = F * dz;
-            const Lanes wx = -vol * dvx, wy = -vol * dvy, wz = -vol * dvz;
-            g0 += wx * gx, g1 += wx * gy, g2 += wx * gz;
-            g3 += wy * gx, g4 += wy * gy, g5 += wy * gz;
-            g6 += wz * gx, g7 += wz * gy, g8 += wz * gz;
+        const Lanes viscous = pi_ij * vr;
+        S.du2 -= mFj * work;
+        S.du_visc2 += mFj * viscous;
+        if constexpr (Pairs) {
+            block(sums + L::ax * lane_count) -= mFi * t.x;
+            block(sums + L::ay * lane_count) -= mFi * t.y;
+            block(sums + L::az * lane_count) -= mFi * t.z;
+            block(sums + L::du2 * lane_count) -= mFi * work;
+            block(sums + L::du_visc2 * lane_count) += mFi * viscous;
         }
     }
-    for (std::uint32_t l = 0; l < cl.count; ++l) {
-        const std::size_t i = cl.first + l;
-        if constexpr (stresses) {
-            r.du[i] = 0.5 * twice_du[l];
-            r.du_visc[i] = 0.5 * twice_du_visc[l];
-            r.ax[i] = ax[l];
-            r.ay[i] = ay[l];
-            r.az[i] = az[l];
+    if constexpr (L::state_rates) {
+        // (1) continuity: dρ_i/dt += m_j v_ij·∇_i W (the sign applied after the loop)
+        S.drho += mFj * vr;
+        // (8)-(9): G_i^αβ += V_j (v_j − v_i)^α ∇_i^β W, G_j^αβ += V_i (v_i − v_j)^α ∇_j^β W:
+        // the same product with V_i
+        const Lanes d[3] = {dx, dy, dz}, dv[3] = {dvx, dvy, dvz};
+        const Lanes fv = j(in.vol) * F;
+        for (int b = 0; b < 3; ++b) {
+            const Lanes g = fv * d[b];
+            for (int a = 0; a < 3; ++a) S.g[3 * a + b] -= dv[a] * g;
         }
-        if constexpr (!state_rates) continue;
-        r.drho[i] = drho[l];
-        // (7) Jaumann-rotated Hooke's law
-        const Mat9 G{g0[l], g1[l], g2[l], g3[l], g4[l], g5[l], g6[l], g7[l], g8[l]};
-        const Sym6 S{s.sxx[i], s.syy[i], s.szz[i], s.sxy[i], s.sxz[i], s.syz[i]};
-        const Sym6 dS = deviatoric_stress_rate(G, S, m.shear_modulus);
-        r.dsxx[i] = dS[0];
-        r.dsyy[i] = dS[1];
-        r.dszz[i] = dS[2];
-        r.dsxy[i] = dS[3];
-        r.dsxz[i] = dS[4];
-        r.dsyz[i] = dS[5];
+        if constexpr (Pairs) {
+            block(sums + L::drho * lane_count) += mFi * vr;
+            const Lanes fvi = I.vol * F;
+            for (int b = 0; b < 3; ++b) {
+                const Lanes g = fvi * d[b];
+                for (int a = 0; a < 3; ++a)
+                    block(sums + (L::g + 3 * a + b) * lane_count) -= dv[a] * g;
+            }
+        }
     }
 }
 
-/// One cluster's rates, compiled for each instruction set, per pass and model option.
-using ClusterRates = void (*)(const SphModel&, const PairInputs&, const particles::ParticleState&,
-                              const neighbors::Cluster&, const std::uint32_t*, std::size_t,
-                              particles::Rates&);
+/// Both stages for one listed cluster.
+template <RatePass Pass, bool MeanKernel, bool PeriodicY, bool Pairs, bool Masked, class J,
+          class Mask>
+[[gnu::always_inline]] inline void add_pairs(const PairConstants& k, const PairInputs& in,
+                                             const Particle& I, const J& j, Mask valid,
+                                             LaneSums& S, double* sums) {
+    const PairKernel K = pair_kernel<Pass, MeanKernel, PeriodicY, Masked>(k, in, I, j, valid);
+    pair_terms<Pass, PeriodicY, Pairs>(k, in, I, j, K, S, sums);
+}
+
+/// The eight lanes' partial sums added up, in a fixed order.
+[[gnu::always_inline]] inline double lane_sum(Lanes v) {
+    using Half = double __attribute__((vector_size(lane_count / 2 * sizeof(double))));
+    using Quarter = double __attribute__((vector_size(lane_count / 4 * sizeof(double))));
+    const Half h =
+        __builtin_shufflevector(v, v, 0, 1, 2, 3) + __builtin_shufflevector(v, v, 4, 5, 6, 7);
+    const Quarter q = __builtin_shufflevector(h, h, 0, 1) + __builtin_shufflevector(h, h, 2, 3);
+    return q[0] + q[1];
+}
+
+/// The members of owned cluster c against their lists: each member against its own cluster
+/// (its side only), its pair entries (full clusters, both sides) and its other entries (partial
+/// owned clusters, both sides; ghost clusters, its side only), then its sums.
+template <RatePass Pass, bool MeanKernel, bool PeriodicY>
+[[gnu::always_inline]] inline void cluster_rates(const PairConstants& constants,
+                                                 const PairInputs& inputs,
+                                                 const neighbors::VerletList& list,
+                                                 std::uint32_t c, double* sums) {
+    using L = SumLayout<Pass>;
+    // Local copies, which no store of a sum can change: kept in registers.
+    const PairConstants k = constants;
+    const PairInputs in = inputs;
+    const Lanes lane = {0, 1, 2, 3, 4, 5, 6, 7};
+    const neighbors::Cluster C = list.cluster(c);
+    for (std::uint32_t l = 0; l < C.count; ++l) {
+        const std::size_t i = C.first + l;
+        const Particle I = load_particle<Pass>(in, i);
+        LaneSums S{};
+        const auto none = lane < 0.0;  // unmasked
+        // its own cluster, its side only (the pair with a member is added from both sides)
+        if (C.full())
+            add_pairs<Pass, MeanKernel, PeriodicY, false, false>(k, in, I, FullCluster{C.first},
+                                                                 none, S, nullptr);
+        else
+            add_pairs<Pass, MeanKernel, PeriodicY, false, true>(
+                k, in, I, PartialCluster{C.first, C.count}, lane < static_cast<double>(C.count), S,
+                nullptr);
+        const std::uint32_t* const pairs_end = list.pairs_end(i);
+        if constexpr (Pass == RatePass::state) {
+            // The pair entries in blocks: first the kernels of a block (their chains of a
+            // division and the exp independent of each other), then their terms — the state
+            // pass's terms are too few to hide the chain.
+            constexpr std::size_t block_size = 16;
+            PairKernel K[block_size];
+            for (const std::uint32_t* e = list.pairs_begin(i); e != pairs_end;) {
+                const std::size_t b = std::min<std::size_t>(block_size, pairs_end - e);
+                for (std::size_t q = 0; q < b; ++q)
+                    K[q] = pair_kernel<Pass, MeanKernel, PeriodicY, false>(
+                        k, in, I, FullCluster{list.cluster(e[q]).first}, none);
+                for (std::size_t q = 0; q < b; ++q)
+                    pair_terms<Pass, PeriodicY, true>(k, in, I,
+                                                      FullCluster{list.cluster(e[q]).first}, K[q],
+                                                      S, L::at(sums, e[q], 0));
+                e += b;
+            }
+        } else {
+            for (const std::uint32_t* e = list.pairs_begin(i); e != pairs_end; ++e)
+                add_pairs<Pass, MeanKernel, PeriodicY, true, false>(
+                    k, in, I, FullCluster{list.cluster(*e).first}, none, S, L::at(sums, *e, 0));
+        }
+        for (const std::uint32_t* e = list.others_begin(i); e != list.others_end(i); ++e) {
+            const neighbors::Cluster D = list.cluster(*e);
+            double* const to = L::at(sums, *e, 0);
+            const auto valid = lane < static_cast<double>(D.count);
+            const PartialCluster J{D.first, D.count};
+            if (D.owned)
+                add_pairs<Pass, MeanKernel, PeriodicY, true, true>(k, in, I, J, valid, S, to);
+            else
+                add_pairs<Pass, MeanKernel, PeriodicY, false, true>(k, in, I, J, valid, S, to);
+        }
+        auto add = [&](std::size_t field, Lanes v) { L::at(sums, c, field)[l] += lane_sum(v); };
+        if constexpr (L::stresses) {
+            add(L::ax, S.ax), add(L::ay, S.ay), add(L::az, S.az);
+            add(L::du2, S.du2), add(L::du_visc2, S.du_visc2);
+        }
+        if constexpr (L::state_rates) {
+            add(L::drho, S.drho);
+            for (std::size_t a = 0; a < 9; ++a) add(L::g + a, S.g[a]);
+        }
+    }
+}
+
+/// One owned cluster's rates, compiled for each instruction set, per pass and model option.
+using ClusterRates = void (*)(const PairConstants&, const PairInputs&,
+                              const neighbors::VerletList&, std::uint32_t, double*);
 
 template <RatePass Pass, bool MeanKernel, bool PeriodicY>
-TRIBOSPH_TARGET_CLONES void cluster_rates_of(const SphModel& m, const PairInputs& in,
-                                             const particles::ParticleState& s,
-                                             const neighbors::Cluster& cl, const std::uint32_t* nb,
-                                             std::size_t count, particles::Rates& r) {
-    cluster_rates<Pass, MeanKernel, PeriodicY>(m, in, s, cl, nb, count, r);
+TRIBOSPH_TARGET_CLONES void cluster_rates_of(const PairConstants& k, const PairInputs& in,
+                                             const neighbors::VerletList& list, std::uint32_t c,
+                                             double* sums) {
+    cluster_rates<Pass, MeanKernel, PeriodicY>(k, in, list, c, sums);
 }
 
 template <RatePass Pass>
@@ -188,24 +347,52 @@ ClusterRates select_for_pass(const SphModel& m) {
     return mean_kernel ? cluster_rates_of<Pass, true, false> : cluster_rates_of<Pass, false, false>;
 }
 
-/// The cluster rates matching the pass and the model's options.
-ClusterRates select_cluster_rates(const SphModel& m, RatePass pass) {
-    switch (pass) {
-        case RatePass::state:
-            return select_for_pass<RatePass::state>(m);
-        case RatePass::accelerations:
-            return select_for_pass<RatePass::accelerations>(m);
-        default:
-            return select_for_pass<RatePass::all>(m);
+/// The pass over the pairs: the sums zeroed, the slabs of owned clusters computed (even ones,
+/// then odd ones: a slab adds to itself and the next one only), and the rates written from the
+/// sums (zero for ghosts).
+template <RatePass Pass>
+void rate_pass(const SphModel& m, const particles::ParticleState& s,
+               const particles::ParticleTags& tags, const PairInputs& in,
+               const neighbors::VerletList& list, particles::Rates& r, double* sums) {
+    using L = SumLayout<Pass>;
+    const std::size_t n = s.size(), clusters = list.cluster_count(), slabs = list.slab_count();
+    const double ly = m.periodic.length;
+    const PairConstants k{m.kappa * m.kappa, ly, m.periodic.enabled() ? 1.0 / ly : 0.0,
+                          {m.viscosity_sign * m.av_A, m.viscosity_sign * m.av_B, m.av_eps}};
+    const ClusterRates rates_of = select_for_pass<Pass>(m);
+#pragma omp parallel if (n >= particles::parallel_threshold)
+    {
+#pragma omp for schedule(static)
+        for (std::size_t c = 0; c < clusters; ++c)
+            for (std::size_t f = 0; f < L::count * lane_count; ++f) L::at(sums, c, 0)[f] = 0.0;
+        for (std::size_t phase = 0; phase < 2; ++phase) {
+#pragma omp for schedule(dynamic, 1)
+            for (std::size_t slab = phase; slab < slabs; slab += 2)
+                for (const std::uint32_t* c = list.slab_begin(slab); c != list.slab_end(slab); ++c)
+                    rates_of(k, in, list, *c, sums);
+        }
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t c = list.cluster_of(i);
+            const std::size_t l = i - list.cluster(c).first;
+            const bool owned = tags.owned[i] != 0;  // ghosts: no rates
+            auto sum = [&](std::size_t field) { return owned ? L::at(sums, c, field)[l] : 0.0; };
+            if constexpr (L::stresses) {
+                r.ax[i] = sum(L::ax), r.ay[i] = sum(L::ay), r.az[i] = sum(L::az);
+                r.du[i] = 0.5 * sum(L::du2), r.du_visc[i] = 0.5 * sum(L::du_visc2);
+            }
+            if constexpr (L::state_rates) {
+                r.drho[i] = m.continuity_sign * sum(L::drho);
+                // (7) Jaumann-rotated Hooke's law
+                Mat9 G;
+                for (std::size_t a = 0; a < 9; ++a) G[a] = sum(L::g + a);
+                const Sym6 S{s.sxx[i], s.syy[i], s.szz[i], s.sxy[i], s.sxz[i], s.syz[i]};
+                const Sym6 dS = deviatoric_stress_rate(G, S, m.shear_modulus);
+                r.dsxx[i] = dS[0], r.dsyy[i] = dS[1], r.dszz[i] = dS[2];
+                r.dsxy[i] = dS[3], r.dsxz[i] = dS[4], r.dsyz[i] = dS[5];
+            }
+        }
     }
-}
-
-/// Zeroes what `pass` writes of particle i.
-void clear_rates(particles::Rates& r, std::size_t i, RatePass pass) {
-    if (pass != RatePass::state) r.du[i] = r.du_visc[i] = r.ax[i] = r.ay[i] = r.az[i] = 0.0;
-    if (pass == RatePass::accelerations) return;
-    r.drho[i] = 0.0;
-    r.dsxx[i] = r.dsyy[i] = r.dszz[i] = r.dsxy[i] = r.dsxz[i] = r.dsyz[i] = 0.0;
 }
 
 }  // namespace
@@ -239,29 +426,40 @@ void update_derived_fields(const SphModel& m, const particles::ParticleState& s,
     }
 }
 
+void RateWorkspace::resize(std::size_t clusters) {
+    constexpr std::size_t align = 64 / sizeof(double);
+    const std::size_t size = clusters * fields * lane_count;
+    if (storage_.size() < size + align) storage_.assign(size + align, 0.0);
+    const auto at = reinterpret_cast<std::uintptr_t>(storage_.data()) / sizeof(double);
+    sums_ = storage_.data() + (align - at % align) % align;
+}
+
 void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
                        const particles::ParticleTags& tags, const particles::DerivedFields& d,
-                       const neighbors::VerletList& list, particles::Rates& r, RatePass pass) {
+                       const neighbors::VerletList& list, particles::Rates& r, RatePass pass,
+                       RateWorkspace& ws) {
     static_assert(neighbors::Cluster::capacity == lane_count);
-    const std::size_t n = s.size();
+    ws.resize(list.cluster_count());
     const PairInputs in{s.x.data(),   s.y.data(),   s.z.data(),       s.vx.data(),  s.vy.data(),
                         s.vz.data(),  s.rho.data(), tags.mass.data(), d.h.data(),   d.c.data(),
                         d.vol.data(), d.txx.data(), d.tyy.data(),     d.tzz.data(), d.txy.data(),
                         d.txz.data(), d.tyz.data(), d.mxx.data(),     d.myy.data(), d.mzz.data(),
                         d.mxy.data(), d.mxz.data(), d.myz.data()};
-    const ClusterRates rates_of = select_cluster_rates(m, pass);
-    const std::size_t clusters = list.cluster_count();
-#pragma omp parallel if (n >= particles::parallel_threshold)
-    {
-#pragma omp for schedule(dynamic, 16) nowait
-        for (std::size_t c = 0; c < clusters; ++c) {
-            const std::uint32_t* nb = list.begin(c);
-            rates_of(m, in, s, list.cluster(c), nb, static_cast<std::size_t>(list.end(c) - nb), r);
-        }
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i)  // ghosts: no rates
-            if (!tags.owned[i]) clear_rates(r, i, pass);
+    switch (pass) {
+        case RatePass::state:
+            return rate_pass<RatePass::state>(m, s, tags, in, list, r, ws.sums());
+        case RatePass::accelerations:
+            return rate_pass<RatePass::accelerations>(m, s, tags, in, list, r, ws.sums());
+        default:
+            return rate_pass<RatePass::all>(m, s, tags, in, list, r, ws.sums());
     }
+}
+
+void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
+                       const particles::ParticleTags& tags, const particles::DerivedFields& d,
+                       const neighbors::VerletList& list, particles::Rates& r, RatePass pass) {
+    RateWorkspace ws;
+    compute_sph_rates(m, s, tags, d, list, r, pass, ws);
 }
 
 }  // namespace tribosph::sph

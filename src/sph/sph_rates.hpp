@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "neighbors/verlet_list.hpp"
 #include "particles/particle_state.hpp"
 #include "sph/sph_model.hpp"
@@ -21,15 +23,39 @@ void update_derived_fields(const SphModel& model, const particles::ParticleState
 ///   bracket (derived m*, update_derived_fields with step_mean); dρ and dS untouched.
 enum class RatePass { all, state, accelerations };
 
-/// Evaluates the SPH rates of every particle over its neighbour list: continuity (1),
+/// The sums of the pair loop, per cluster of the list and field, the 8 members' sums of a field
+/// side by side (64-byte aligned): dρ (1), the nine components of the velocity gradient of
+/// (8)–(9), a (2), 2 du and 2 du_visc (3). compute_sph_rates sizes it (it keeps its storage
+/// from call to call) and writes `rates` from it.
+class RateWorkspace {
+  public:
+    static constexpr std::size_t fields = 15;
+    /// Room for the sums of `clusters` clusters.
+    void resize(std::size_t clusters);
+    double* sums() { return sums_; }
+
+  private:
+    std::vector<double> storage_;
+    double* sums_ = nullptr;
+};
+
+/// Evaluates the SPH rates of every owned particle over the half list: continuity (1),
 /// momentum (2), energy (3) with artificial viscosity (5), and the deviatoric stress rate (7)
 /// from the strain and rotation rates (8)–(9). Overwrites drho, du, du_visc, a (SPH part only)
-/// and dS of the owned particles (those of `pass`); zeroes them for ghosts. The members of a
-/// cluster are computed together, one per SIMD lane; each particle's sum runs over its cluster's
-/// list in ascending global id, with exact zeros from pairs beyond the cutoff, so the result does
-/// not depend on the number of threads or ranks (it may differ in the last bits between instruction
-/// sets, where the compiler fuses multiply-adds). Pair terms are antisymmetric, so total momentum
-/// is conserved to round-off.
+/// and dS of the owned particles (those of `pass`); zeroes them for ghosts. Each pair of owned
+/// particles is computed once and added to both (Newton's third law: the pair terms are
+/// antisymmetric, so total momentum is conserved to round-off); a pair with a ghost is computed
+/// on both ranks, each adding its own side. One listed cluster is computed against one
+/// particle, a member per SIMD lane; the slabs of the list are computed even ones first, then
+/// odd ones, each by one thread in its order, so the result is the same bits for any number of
+/// threads (not of ranks: a rank boundary changes the order of a sum; it may also differ in the
+/// last bits between instruction sets, where the compiler fuses multiply-adds).
+void compute_sph_rates(const SphModel& model, const particles::ParticleState& state,
+                       const particles::ParticleTags& tags, const particles::DerivedFields& derived,
+                       const neighbors::VerletList& list, particles::Rates& rates, RatePass pass,
+                       RateWorkspace& workspace);
+
+/// The same with a workspace of its own (allocated per call).
 void compute_sph_rates(const SphModel& model, const particles::ParticleState& state,
                        const particles::ParticleTags& tags, const particles::DerivedFields& derived,
                        const neighbors::VerletList& list, particles::Rates& rates,

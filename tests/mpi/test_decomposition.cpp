@@ -1,10 +1,11 @@
 // Domain decomposition on 1, 2 or 3 ranks (run under mpirun by ctest): every particle owned
 // exactly once, the halo complete and up to date, migration conserving particles, and a
-// decomposed Simulation giving the serial run's state bit for bit.
+// decomposed Simulation giving the serial run's state to round-off.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -167,8 +168,11 @@ TEST(Decomposition, RanksWithoutParticlesOfABodyStillTakePart) {
     s.expect_each_owned_once();
 }
 
-TEST(DecomposedSimulation, GivesTheSerialStateBitForBit) {
-    // 2 000 particles (N_l = 6000), 30 steps with a list rebuild forced by a small skin.
+TEST(DecomposedSimulation, GivesTheSerialStateToRoundOff) {
+    // 2 000 particles (N_l = 6000), 30 steps with a list rebuild forced by a small skin. A pair
+    // across a rank boundary is computed on both ranks (each adding its own side) and a pair
+    // within a rank once (Newton's third law), so the sums near a boundary run in another
+    // order than on one rank: the fields agree to round-off, not bit for bit (issue 13).
     config::Config c;
     c.model.n_l = 6000;
     c.neighbors.skin_h = 1e-5;
@@ -194,14 +198,36 @@ TEST(DecomposedSimulation, GivesTheSerialStateBitForBit) {
     EXPECT_EQ(split.contacts(), serial.contacts());
     if (!comm.is_root()) return;
     const auto& s = serial.state();
+    const auto& t = serial.tags();
     ASSERT_EQ(whole.size(), s.size());
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        ASSERT_EQ(whole.x[i], s.x[i]) << i;
-        ASSERT_EQ(whole.vz[i], s.vz[i]) << i;
-        ASSERT_EQ(whole.rho[i], s.rho[i]) << i;
-        ASSERT_EQ(whole.sxz[i], s.sxz[i]) << i;
-        ASSERT_EQ(whole.u[i], s.u[i]) << i;
-    }
+    // Each field within 1e-10 of its largest magnitude (the positions: of the displacement).
+    auto expect_close = [&](const char* name, auto field, auto reference) {
+        double scale = 0, worst = 0;
+        std::size_t at = 0;
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            scale = std::max(scale, std::abs(reference(i)));
+            const double d = std::abs(field(whole, i) - field(s, i));
+            if (d > worst) worst = d, at = i;
+        }
+        EXPECT_GT(scale, 0.0) << name;
+        EXPECT_LE(worst, 1e-10 * scale) << name << ": particle " << at;
+        std::printf("[ mpi ] %s: max deviation %.3e of its scale\n", name, worst / scale);
+    };
+    expect_close(
+        "x", [](const auto& f, std::size_t i) { return f.x[i]; },
+        [&](std::size_t i) { return s.x[i] - t.x0[i]; });
+    expect_close(
+        "vz", [](const auto& f, std::size_t i) { return f.vz[i]; },
+        [&](std::size_t i) { return s.vz[i]; });
+    expect_close(
+        "rho", [](const auto& f, std::size_t i) { return f.rho[i]; },
+        [&](std::size_t i) { return s.rho[i]; });
+    expect_close(
+        "sxz", [](const auto& f, std::size_t i) { return f.sxz[i]; },
+        [&](std::size_t i) { return s.sxz[i]; });
+    expect_close(
+        "u", [](const auto& f, std::size_t i) { return f.u[i]; },
+        [&](std::size_t i) { return s.u[i]; });
 }
 
 }  // namespace

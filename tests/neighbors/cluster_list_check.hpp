@@ -1,5 +1,7 @@
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <vector>
 
@@ -9,27 +11,88 @@
 
 namespace tribosph::test {
 
-/// By brute force: every particle (owned or ghost) of the members' body, or of any body with
-/// `cross_body`, closer than `radius` to a member of `cl` (the members themselves included),
-/// in ascending index — what VerletList::build must list for that cluster.
-inline std::vector<std::uint32_t> brute_force_cluster_list(const particles::ParticleState& s,
-                                                           const particles::ParticleTags& t,
-                                                           const neighbors::Cluster& cl,
-                                                           double radius, bool cross_body,
-                                                           particles::PeriodicY periodic = {}) {
-    std::vector<std::uint32_t> out;
-    for (std::size_t j = 0; j < s.size(); ++j) {
-        if (!cross_body && t.body[j] != t.body[cl.first]) continue;
-        for (std::size_t i = cl.first; i < cl.first + cl.count; ++i) {
-            const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
-            const double dy = periodic.separation(s.y[i] - s.y[j]);
-            if (dx * dx + dy * dy + dz * dz < radius * radius) {
-                out.push_back(static_cast<std::uint32_t>(j));
-                break;
-            }
-        }
+/// What VerletList::build must list for one owned particle.
+struct ExpectedEntries {
+    std::vector<std::uint32_t> pairs, others;
+};
+
+/// True when particles i and j are closer than `radius` and may interact (same body, or any
+/// with `cross_body`).
+inline bool within(const particles::ParticleState& s, const particles::ParticleTags& t,
+                   std::size_t i, std::size_t j, double radius, bool cross_body,
+                   particles::PeriodicY periodic) {
+    if (!cross_body && t.body[j] != t.body[i]) return false;
+    const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
+    const double dy = periodic.separation(s.y[i] - s.y[j]);
+    return dx * dx + dy * dy + dz * dz < radius * radius;
+}
+
+/// By brute force, from the list's clusters and slabs: the clusters D other than i's own, C,
+/// with a member within `radius` of i, in ascending index — as pair entries the owned full ones
+/// after C in (slab, index), as other entries the owned partial ones after C and the ghost ones.
+inline ExpectedEntries brute_force_entries(const particles::ParticleState& s,
+                                           const particles::ParticleTags& t,
+                                           const neighbors::VerletList& list, std::size_t i,
+                                           double radius, bool cross_body,
+                                           particles::PeriodicY periodic = {}) {
+    ExpectedEntries out;
+    const std::uint32_t c = list.cluster_of(i);
+    for (std::uint32_t d = 0; d < list.cluster_count(); ++d) {
+        if (d == c) continue;
+        const neighbors::Cluster D = list.cluster(d);
+        bool near = false;
+        for (std::uint32_t j = D.first; j < D.first + D.count; ++j)
+            near = near || within(s, t, i, j, radius, cross_body, periodic);
+        if (!near) continue;
+        const bool after = list.slab_of(c) < list.slab_of(d) ||
+                           (list.slab_of(c) == list.slab_of(d) && c < d);
+        if (!D.owned)
+            out.others.push_back(d);
+        else if (after)
+            (D.full() ? out.pairs : out.others).push_back(d);
     }
     return out;
+}
+
+/// The list's entries of owned particle i.
+inline ExpectedEntries listed_entries(const neighbors::VerletList& list, std::size_t i) {
+    return {{list.pairs_begin(i), list.pairs_end(i)}, {list.others_begin(i), list.others_end(i)}};
+}
+
+/// Every ordered pair (i, j) within `radius`, i owned, is computed exactly once from i's side:
+/// j in i's own cluster (the pair loop's own), or j's cluster on i's list, or, for an owned j,
+/// i's cluster on j's list — never both. Pair entries lie in i's slab or the next one.
+inline void expect_each_pair_once(const particles::ParticleState& s,
+                                  const particles::ParticleTags& t,
+                                  const neighbors::VerletList& list, double radius,
+                                  bool cross_body, particles::PeriodicY periodic = {}) {
+    auto lists = [&](std::size_t i, std::uint32_t d) {
+        int found = 0;
+        for (auto e = list.pairs_begin(i); e != list.pairs_end(i); ++e) found += *e == d;
+        for (auto e = list.others_begin(i); e != list.others_end(i); ++e) found += *e == d;
+        return found;
+    };
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (!t.owned[i]) continue;
+        const std::uint32_t c = list.cluster_of(i);
+        for (auto e = list.pairs_begin(i); e != list.pairs_end(i); ++e) {
+            EXPECT_GE(list.slab_of(*e), list.slab_of(c)) << i;
+            EXPECT_LE(list.slab_of(*e), list.slab_of(c) + 1) << i;
+        }
+        for (std::size_t j = 0; j < s.size(); ++j) {
+            if (j == i || !within(s, t, i, j, radius, cross_body, periodic)) continue;
+            const std::uint32_t d = list.cluster_of(j);
+            const int from_i = d == c ? 1 : lists(i, d);
+            const int from_j = d == c || !t.owned[j] ? 0 : lists(j, c);
+            if (t.owned[j])
+                EXPECT_EQ(from_i + from_j, 1) << "pair " << i << ", " << j;
+            else
+                EXPECT_EQ(from_i, 1) << "pair " << i << " with ghost " << j;
+            ++pairs;
+        }
+    }
+    EXPECT_GT(pairs, 0u);
 }
 
 }  // namespace tribosph::test

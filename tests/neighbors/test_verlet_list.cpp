@@ -1,8 +1,11 @@
-// The cluster Verlet list: owned particles grouped into clusters of up to 8 (one body, one block
-// of 8 global ids, consecutive indices), and each cluster's list against brute force, with
-// ghosts in the lists but not in clusters, for one and for two bodies.
+// The half Verlet list of clusters: all particles grouped into clusters of up to 8 (one body, one
+// block of 8 global ids, one ownership, consecutive indices), the owned clusters into slabs along
+// x, and each owned particle's entries against brute force — each pair of particles within the
+// list radius on exactly one list (or, in one cluster, the pair loop's own), ghosts on the lists
+// of owned particles only — for one and for two bodies.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -35,7 +38,9 @@ void add_block(Particles& p, int nx, int ny, int nz, double z0, particles::Body 
                 p.tags.body.push_back(body);
             }
     const std::size_t n = p.tags.gid.size();
-    p.state.resize(n);  // keeps x, y, z
+    const auto x = p.state.x, y = p.state.y, z = p.state.z;
+    p.state.resize(n);  // zeroes every field
+    p.state.x = x, p.state.y = y, p.state.z = z;
     p.tags.mass.assign(n, 1.0);
     p.tags.fixed.assign(n, 0);
 }
@@ -52,46 +57,93 @@ Particles two_bodies_with_ghosts() {
     return p;
 }
 
-TEST(VerletList, ClustersHoldEveryOwnedParticleOnceWithinOneBodyAndIdBlock) {
+TEST(VerletList, ClustersHoldEveryParticleOnceWithinOneBodyIdBlockAndOwnership) {
     const Particles p = two_bodies_with_ghosts();
     neighbors::VerletList list;
     list.build(p.state, p.tags, 2.0 * a, 0.2 * a, false);
     std::vector<int> seen(p.tags.gid.size(), 0);
-    std::size_t full = 0;
+    std::size_t full = 0, ghost_clusters = 0;
     for (std::size_t c = 0; c < list.cluster_count(); ++c) {
         const neighbors::Cluster cl = list.cluster(c);
         ASSERT_GE(cl.count, 1u);
         ASSERT_LE(cl.count, neighbors::Cluster::capacity);
-        full += cl.count == neighbors::Cluster::capacity;
+        full += cl.full();
+        ghost_clusters += !cl.owned;
         for (std::uint32_t i = cl.first; i < cl.first + cl.count; ++i) {
             ++seen[i];
-            EXPECT_TRUE(p.tags.owned[i]) << "ghost " << i << " in cluster " << c;
+            EXPECT_EQ(list.cluster_of(i), c);
+            EXPECT_EQ(p.tags.owned[i] != 0, cl.owned) << i << " in cluster " << c;
             EXPECT_EQ(p.tags.body[i], p.tags.body[cl.first]);
             EXPECT_EQ(p.tags.gid[i] / 8, p.tags.gid[cl.first] / 8);
         }
     }
-    for (std::size_t i = 0; i < seen.size(); ++i)
-        EXPECT_EQ(seen[i], p.tags.owned[i] ? 1 : 0) << "particle " << i;
+    for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], 1) << "particle " << i;
     EXPECT_GT(full, 0u);  // ghosts break some blocks, not all
+    EXPECT_GT(ghost_clusters, 0u);
 }
 
-TEST(VerletList, ClusterListsEqualBruteForceWithGhostsForOneAndTwoBodies) {
+TEST(VerletList, SlabsHoldEveryOwnedClusterOnceInAscendingOrderAlongX) {
+    // A bar long in x (its id blocks are rows of 8 along x), about one particle in five a ghost.
+    std::mt19937_64 rng(23);
+    Particles p;
+    add_block(p, 48, 3, 2, 0.0, particles::Body::substrate, rng);
+    std::bernoulli_distribution ghost(0.2);
+    p.tags.owned.resize(p.tags.gid.size());
+    for (auto& o : p.tags.owned) o = ghost(rng) ? 0 : 1;
+    neighbors::VerletList list;
+    list.build(p.state, p.tags, 1.5 * a, 0.2 * a, false);
+    test::expect_each_pair_once(p.state, p.tags, list, 1.7 * a, false);
+    std::vector<int> seen(list.cluster_count(), 0);
+    double x_before = -1e300;
+    ASSERT_GT(list.slab_count(), 1u);
+    for (std::size_t slab = 0; slab < list.slab_count(); ++slab) {
+        double x_lo = 1e300, x_hi = -1e300;
+        for (auto c = list.slab_begin(slab); c != list.slab_end(slab); ++c) {
+            if (c != list.slab_begin(slab)) EXPECT_LT(c[-1], c[0]);
+            ++seen[*c];
+            EXPECT_EQ(list.slab_of(*c), slab);
+            const neighbors::Cluster cl = list.cluster(*c);
+            double x = p.state.x[cl.first];
+            for (std::uint32_t i = cl.first; i < cl.first + cl.count; ++i)
+                x = std::min(x, p.state.x[i]);
+            x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
+        }
+        if (list.slab_begin(slab) == list.slab_end(slab)) continue;
+        EXPECT_GT(x_lo, x_before);  // slabs follow each other along x
+        x_before = x_hi;
+    }
+    for (std::size_t c = 0; c < list.cluster_count(); ++c)
+        EXPECT_EQ(seen[c], list.cluster(c).owned ? 1 : 0) << "cluster " << c;
+}
+
+TEST(VerletList, HalfListsEqualBruteForceAndHoldEachPairOnceWithGhostsForOneAndTwoBodies) {
     const Particles p = two_bodies_with_ghosts();
     const double kappa_h = 2.0 * a, skin = 0.2 * a;
     for (const bool cross_body : {false, true}) {
         neighbors::VerletList list;
         list.build(p.state, p.tags, kappa_h, skin, cross_body);
-        std::size_t entries = 0, ghosts_listed = 0;
-        for (std::size_t c = 0; c < list.cluster_count(); ++c) {
-            const auto expected = test::brute_force_cluster_list(p.state, p.tags, list.cluster(c),
-                                                                 kappa_h + skin, cross_body);
-            const std::vector<std::uint32_t> got(list.begin(c), list.end(c));
-            ASSERT_EQ(got, expected) << "cluster " << c << ", cross_body " << cross_body;
-            entries += got.size();
-            for (const std::uint32_t j : got) ghosts_listed += p.tags.owned[j] ? 0 : 1;
+        std::size_t entries = 0, pair_entries = 0, ghosts_listed = 0, partial_listed = 0;
+        for (std::size_t i = 0; i < p.state.size(); ++i) {
+            const test::ExpectedEntries got = test::listed_entries(list, i);
+            if (!p.tags.owned[i]) {
+                EXPECT_TRUE(got.pairs.empty() && got.others.empty()) << "ghost " << i;
+                continue;
+            }
+            const test::ExpectedEntries want = test::brute_force_entries(
+                p.state, p.tags, list, i, kappa_h + skin, cross_body);
+            ASSERT_EQ(got.pairs, want.pairs) << "particle " << i << ", cross_body " << cross_body;
+            ASSERT_EQ(got.others, want.others) << "particle " << i << ", cross_body " << cross_body;
+            entries += got.pairs.size() + got.others.size();
+            pair_entries += got.pairs.size();
+            for (const std::uint32_t d : got.others)
+                (list.cluster(d).owned ? partial_listed : ghosts_listed) += 1;
         }
         EXPECT_EQ(entries, list.total_entries());
+        EXPECT_EQ(pair_entries, list.pair_entries());
+        EXPECT_GT(pair_entries, 0u);
         EXPECT_GT(ghosts_listed, 0u);
+        EXPECT_GT(partial_listed, 0u);
+        test::expect_each_pair_once(p.state, p.tags, list, kappa_h + skin, cross_body);
     }
 }
 

@@ -388,9 +388,12 @@ TEST(SphRates, VerletListPathEqualsBruteForceForTwoBodies) {
                     cross_body, worst);
         // No list entry crosses bodies unless cross_body.
         std::size_t crossing = 0;
-        for (std::size_t c = 0; c < sys.list.cluster_count(); ++c)
-            for (auto it = sys.list.begin(c); it != sys.list.end(c); ++it)
-                crossing += sys.t.body[*it] != sys.t.body[sys.list.cluster(c).first];
+        for (std::size_t i = 0; i < sys.size(); ++i) {
+            for (auto it = sys.list.pairs_begin(i); it != sys.list.pairs_end(i); ++it)
+                crossing += sys.t.body[sys.list.cluster(*it).first] != sys.t.body[i];
+            for (auto it = sys.list.others_begin(i); it != sys.list.others_end(i); ++it)
+                crossing += sys.t.body[sys.list.cluster(*it).first] != sys.t.body[i];
+        }
         if (cross_body)
             EXPECT_GT(crossing, 0u);
         else
