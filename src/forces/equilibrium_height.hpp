@@ -1,6 +1,7 @@
 #pragma once
 
 #include "forces/force_model.hpp"
+#include "parallel/communicator.hpp"
 #include "particles/particle_state.hpp"
 
 namespace tribosph::forces {
@@ -18,10 +19,17 @@ enum class Balance { at_rest, sliding };
 /// over one a_CG (what a slider at V meets on average); with Balance::at_rest it is taken at the
 /// initial place. The slider is treated as rigid: its elastic compression under these forces
 /// (the interface pushes its lowest layer, springs and load act on all of it) is of order 1e-3
-/// of the interface overlap or less in the 16k model up to k_x = 2000 K. `state` and `tags` are the
-/// whole model at t = 0 (model::build_lattice). Found by bisection; throws config::ConfigError when
-/// nothing balances (no spring holds the slider and the load does not press it down).
-double equilibrium_lift(const ForceModel& model, const particles::ParticleState& state,
-                        const particles::ParticleTags& tags, double range, Balance balance);
+/// of the interface overlap or less in the 16k model up to k_x = 2000 K. Collective: each rank
+/// passes its own particles at t = 0 (`slider`, `slider_tags`: the slider's lowest layer and its
+/// free particles are taken from them) and the substrate's highest-layer particles those can
+/// meet (`substrate`, `substrate_tags`, built for the purpose; substrate_top is used); the sums
+/// go over the ranks. Found by bisection; throws config::ConfigError when nothing balances (no
+/// spring holds the slider and the load does not press it down).
+double equilibrium_lift(const ForceModel& model, const particles::ParticleState& slider,
+                        const particles::ParticleTags& slider_tags,
+                        const particles::ParticleState& substrate,
+                        const particles::ParticleTags& substrate_tags, double range,
+                        Balance balance,
+                        const parallel::Communicator& comm = parallel::Communicator::serial());
 
 }  // namespace tribosph::forces
