@@ -326,14 +326,14 @@ TEST_F(CliShortRun, SummaryHasSpecKeys) {
     EXPECT_EQ(s.at("steps").get<long>(), 20);
     EXPECT_EQ(s.at("state").get<std::string>(), "completed");
     EXPECT_NEAR(s.at("a_cg_m").get<double>(), 0.855e-6, 1e-12 * 0.855e-6);
-    // dt = "auto": Courant number run.courant = 0.8 on the longitudinal wave,
-    // c_L = sqrt(4/3) c_shear with p = 0: dt = 0.8 h0 / c_L ≈ 276.8 ps
-    EXPECT_NEAR(s.at("courant").get<double>(), 0.8, 1e-9);
+    // dt = "auto": Courant number run.courant = 0.7 on the longitudinal wave,
+    // c_L = sqrt(4/3) c_shear with p = 0: dt = 0.7 h0 / c_L ≈ 242.2 ps
+    EXPECT_NEAR(s.at("courant").get<double>(), 0.7, 1e-9);
     EXPECT_EQ(s.at("integrator").get<std::string>(), "staggered");
     EXPECT_NEAR(s.at("c_max_m_s").get<double>(), std::sqrt(4.0 / 3.0) * 2584.4, 0.5);
     EXPECT_EQ(s.at("dt_limited_by").get<std::string>(), "longitudinal wave");
-    EXPECT_NEAR(s.at("dt_s").get<double>(), 0.8 * 1.03259e-6 / (std::sqrt(4.0 / 3.0) * 2584.4),
-                1e-3 * 2.768e-10);
+    EXPECT_NEAR(s.at("dt_s").get<double>(), 0.7 * 1.03259e-6 / (std::sqrt(4.0 / 3.0) * 2584.4),
+                1e-3 * 2.422e-10);
     EXPECT_GT(s.at("wall_s").get<double>(), 0.0);
     EXPECT_GT(s.at("particle_steps_per_s").get<double>(), 0.0);
     EXPECT_GE(s.at("neighbour_rebuilds").get<long>(), 1);

@@ -153,7 +153,7 @@ TEST(ConfigDefaults, EqualSpecValues) {
     EXPECT_EQ(c.load.apply_to, "slider");
     EXPECT_FALSE(c.run.dt_ps.has_value());  // "auto"
     EXPECT_EQ(c.run.integrator, "staggered");
-    EXPECT_DOUBLE_EQ(c.run.courant, 0.8);
+    EXPECT_DOUBLE_EQ(c.run.courant, 0.7);
     EXPECT_DOUBLE_EQ(c.run.courant_warn, 1.0);
     EXPECT_DOUBLE_EQ(c.run.sliding_um, 8.55);
     EXPECT_EQ(c.run.steps, 0);
@@ -206,7 +206,7 @@ apply_to       = "slider"           # "slider" (all particles) or "slider_top_la
 
 [run]
 dt_ps        = "auto"               # or a number, e.g. the paper's 285.0
-courant      = 0.8                  # used by "auto" (SPEC: 0.1 on the shear wave, kdk scheme)
+courant      = 0.7                  # used by "auto" (SPEC: 0.1 on the shear wave, kdk scheme)
 courant_warn = 1.0                  # a numeric dt above this Courant number is warned about
 sliding_um   = 8.55                 # drive travel V*t; the run length (10 a_CG at N_l = 3000)
 steps        = 0                    # if > 0, overrides sliding_um
