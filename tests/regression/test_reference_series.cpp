@@ -5,11 +5,10 @@
 //   0.1 sqrt(4/3) on the longitudinal one): tests/data/reference-16k-200steps.csv, produced by
 //   commit 7fa5762 (before the pair loop was vectorised and std::exp replaced); 1e-6.
 // - the default (run.integrator = "staggered", run.courant = 0.7):
-//   tests/data/reference-16k-staggered-200steps.csv, produced by the commit that made it the
-//   default at C = 0.7 (the Newton-3 pair loop, AVX-512 clone; 1 and 2 threads gave the same
-//   bytes); 1e-9: room
-//   for another instruction set's fused multiply-adds and a pair loop that sums in another
-//   order, far below any change of the physics.
+//   tests/data/reference-16k-staggered-200steps.csv, produced by the commit that made C = 0.7
+//   the default (the Newton-3 pair loop, AVX-512 clone; 1 and 2 threads gave the same bytes);
+//   1e-9: room for another instruction set's fused multiply-adds and a pair loop that sums in
+//   another order, far below any change of the physics.
 #include <gtest/gtest.h>
 
 #include <algorithm>
