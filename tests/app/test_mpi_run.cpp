@@ -1,6 +1,6 @@
 // `mpirun -np N tribosph run` against the one-rank run of the reference case (200 steps, one
 // thread per rank): every time-series column within 1e-10 of its largest magnitude (the
-// per-particle fields are the same bits on any number of ranks, tests/mpi; the global sums
+// per-particle fields agree to round-off on any number of ranks, tests/mpi; the global sums
 // differ in rounding only), the same neighbour-list builds; a checkpoint written by 2 ranks
 // continued on 3, and one written by 3 ranks continued on 3 (bit-identical), 2 (as a 1 x 2 grid)
 // and 1; an output failure on rank 0 ends every rank with exit status 4; a rank killed with

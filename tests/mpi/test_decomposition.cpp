@@ -1,15 +1,18 @@
 // Domain decomposition on 1 to 4 ranks (run under mpirun by ctest), as x slabs and as x-y grids:
 // every particle owned exactly once, the halo complete and up to date, migration conserving
 // particles, the model built rank by rank equal to the one-rank model, and a decomposed
-// Simulation giving the serial run's state bit for bit (also with a periodic y cut in y).
+// Simulation giving the serial run's state to round-off (also with a periodic y cut in y).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <ostream>
 #include <random>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "config/config.hpp"
@@ -221,6 +224,24 @@ config::Config small_model(const Cut& cut) {
     return c;
 }
 
+/// Expects each value of `field` within 1e-10 of the largest magnitude of `scale_of` to its
+/// reference (exactly when that is 0) (a pair across a rank boundary is computed on both ranks, each adding its own
+/// side, a pair within a rank once, by Newton's third law: the sums near a boundary run in
+/// another order than on one rank, so the fields agree to round-off, not bit for bit).
+template <class Field, class Scale>
+void expect_close(const char* name, std::size_t n, Field field, Scale scale_of) {
+    double scale = 0, worst = 0;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        scale = std::max(scale, std::abs(scale_of(i)));
+        const auto [value, reference] = field(i);
+        const double d = std::abs(value - reference);
+        if (d > worst) worst = d, at = i;
+    }
+    EXPECT_LE(worst, 1e-10 * scale) << name << ": particle " << at;
+    std::printf("[ mpi ] %s: max deviation %.3e of its scale\n", name, worst / scale);
+}
+
 class DecomposedSimulation : public ::testing::TestWithParam<Cut> {};
 
 TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
@@ -272,13 +293,18 @@ TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
     EXPECT_EQ(tags.slider_bottom, t.slider_bottom);
     EXPECT_EQ(tags.substrate_top, t.substrate_top);
     EXPECT_EQ(tags.slider_top, t.slider_top);
-    EXPECT_EQ(rates.ax, serial.rates().ax);
-    EXPECT_EQ(rates.az, serial.rates().az);
-    EXPECT_EQ(rates.drho, serial.rates().drho);
-    EXPECT_EQ(rates.fz_int, serial.rates().fz_int);
+    // The first rates to round-off (see expect_close); the interface forces bit for bit.
+    const auto& r = serial.rates();
+    for (auto [name, field, reference] :
+         {std::tuple("ax", &rates.ax, &r.ax), std::tuple("az", &rates.az, &r.az),
+          std::tuple("drho", &rates.drho, &r.drho)})
+        expect_close(
+            name, n, [&](std::size_t i) { return std::pair((*field)[i], (*reference)[i]); },
+            [&](std::size_t i) { return (*reference)[i]; });
+    EXPECT_EQ(rates.fz_int, r.fz_int);
 }
 
-TEST_P(DecomposedSimulation, GivesTheSerialStateBitForBit) {
+TEST_P(DecomposedSimulation, GivesTheSerialStateToRoundOff) {
     // 30 steps with a list rebuild forced by a small skin.
     config::Config c = small_model(GetParam());
     c.neighbors.skin_h = 1e-5;
@@ -303,14 +329,25 @@ TEST_P(DecomposedSimulation, GivesTheSerialStateBitForBit) {
     EXPECT_EQ(split.contacts(), serial.contacts());
     if (!comm.is_root()) return;
     const auto& s = serial.state();
-    ASSERT_EQ(whole.size(), s.size());
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        ASSERT_EQ(whole.x[i], s.x[i]) << i;
-        ASSERT_EQ(whole.vz[i], s.vz[i]) << i;
-        ASSERT_EQ(whole.rho[i], s.rho[i]) << i;
-        ASSERT_EQ(whole.sxz[i], s.sxz[i]) << i;
-        ASSERT_EQ(whole.u[i], s.u[i]) << i;
-    }
+    const auto& t = serial.tags();
+    const std::size_t n = s.size();
+    ASSERT_EQ(whole.size(), n);
+    // The positions to their displacement, the density to its change.
+    expect_close(
+        "x", n, [&](std::size_t i) { return std::pair(whole.x[i], s.x[i]); },
+        [&](std::size_t i) { return s.x[i] - t.x0[i]; });
+    expect_close(
+        "vz", n, [&](std::size_t i) { return std::pair(whole.vz[i], s.vz[i]); },
+        [&](std::size_t i) { return s.vz[i]; });
+    expect_close(
+        "rho", n, [&](std::size_t i) { return std::pair(whole.rho[i], s.rho[i]); },
+        [&](std::size_t i) { return s.rho[i] - start.rho[i]; });
+    expect_close(
+        "sxz", n, [&](std::size_t i) { return std::pair(whole.sxz[i], s.sxz[i]); },
+        [&](std::size_t i) { return s.sxz[i]; });
+    expect_close(
+        "u", n, [&](std::size_t i) { return std::pair(whole.u[i], s.u[i]); },
+        [&](std::size_t i) { return s.u[i] - start.u[i]; });
 }
 
 INSTANTIATE_TEST_SUITE_P(Cuts, DecomposedSimulation,
