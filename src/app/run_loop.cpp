@@ -17,21 +17,25 @@ namespace {
 /// sqrt(10 / bound) on (100 steps at the default 1e-3): over the first n steps of a power that
 /// rises from zero (a start, a ramp) the trapezoidal works themselves are off by up to ~1/n² of
 /// the budget (measured: 0.5, 0.04, 0.01, 8e-5 after 1, 5, 10, 50 steps).
-std::optional<std::string> energy_problem(const analysis::EnergyLedger& ledger, double bound,
-                                          long step) {
+std::optional<std::string> energy_problem(const analysis::EnergyLedger& ledger,
+                                          const integrate::RunParams& run, long step) {
+    const double bound = run.max_energy_error;
     if (static_cast<double>(step) < std::sqrt(10.0 / bound)) return std::nullopt;
+    const std::string remedy = run.integrator == "kdk"
+                                   ? "use a smaller run.courant, or run.integrator = \"staggered\""
+                                   : "use a smaller run.courant";
     const analysis::EnergyBalance balance = ledger.balance();
     const double error = balance.error();
     if (error > bound)
         return fmt::format(
             "the energy balance error is {:.3g} (bound run.max_energy_error = {:.3g}): the scheme "
-            "creates energy; use a smaller run.courant, or run.integrator = \"staggered\"",
-            error, bound);
+            "creates energy; {}",
+            error, bound, remedy);
     if (ledger.internal_change() < -bound * balance.scale)
         return fmt::format(
             "the internal energy fell by {:.3g} J, {:.3g} of the energy budget's largest term "
-            "(bound run.max_energy_error = {:.3g}); use a smaller run.courant",
-            -ledger.internal_change(), -ledger.internal_change() / balance.scale, bound);
+            "(bound run.max_energy_error = {:.3g}); {}",
+            -ledger.internal_change(), -ledger.internal_change() / balance.scale, bound, remedy);
     return std::nullopt;
 }
 
@@ -48,7 +52,7 @@ LoopEnd run_loop(RunSetup& setup, RunOutputs& outputs, const SignalGuard& signal
         const analysis::Observables o = sim.observe();
         const auto ledger_before = setup.ledger.save();
         setup.ledger.advance(o, sim.dt());
-        if (auto problem = energy_problem(setup.ledger, setup.config.run.max_energy_error, n)) {
+        if (auto problem = energy_problem(setup.ledger, setup.config.run, n)) {
             setup.ledger.restore(ledger_before);  // the budget of the last good step
             return {"unstable", fmt::format("numerical instability at step {} (t = {:.6g} ns): {}",
                                             n, sim.state().time * 1e9, *problem)};

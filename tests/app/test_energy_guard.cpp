@@ -45,6 +45,7 @@ TEST(EnergyGuard, TheGuardStopsTheRunAsUnstableWithItsStateSaved) {
     EXPECT_EQ(r.status, 3) << r.err;
     EXPECT_TRUE(Contains(r.err, "energy balance error"));
     EXPECT_TRUE(Contains(r.err, "run.max_energy_error"));
+    EXPECT_TRUE(Contains(r.err, "or run.integrator = \"staggered\""));  // the remedy for kdk
     const auto s = read_json(out / "summary.json");
     EXPECT_EQ(s.at("state").get<std::string>(), "unstable");
     EXPECT_LT(s.at("steps").get<long>(), 600);

@@ -239,7 +239,10 @@ void expect_close(const char* name, std::size_t n, Field field, Scale scale_of) 
         if (d > worst) worst = d, at = i;
     }
     EXPECT_LE(worst, 1e-10 * scale) << name << ": particle " << at;
-    std::printf("[ mpi ] %s: max deviation %.3e of its scale\n", name, worst / scale);
+    if (scale > 0)
+        std::printf("[ mpi ] %s: max deviation %.3e of its scale\n", name, worst / scale);
+    else
+        std::printf("[ mpi ] %s: zero everywhere, deviation %.3e\n", name, worst);
 }
 
 class DecomposedSimulation : public ::testing::TestWithParam<Cut> {};
