@@ -5,6 +5,7 @@ list(FILTER TRIBOSPH_TEST_SOURCES EXCLUDE REGEX ".*/tests/mpi/.*")
 add_executable(tribosph_tests ${TRIBOSPH_TEST_SOURCES})
 target_link_libraries(tribosph_tests PRIVATE tribosph_core GTest::gtest_main)
 target_compile_options(tribosph_tests PRIVATE -Wno-psabi)  # sph/lanes.hpp, see ../CMakeLists.txt
+target_include_directories(tribosph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # single_thread.hpp
 target_compile_definitions(tribosph_tests PRIVATE
     TRIBOSPH_BINARY="$<TARGET_FILE:tribosph>"
     TRIBOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

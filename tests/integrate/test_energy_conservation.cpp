@@ -2,10 +2,6 @@
 // eq. 3, §5: run.integrator) with every external and interface force switched off.
 #include <gtest/gtest.h>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,25 +11,14 @@
 
 #include "config/config.hpp"
 #include "integrate/simulation.hpp"
+#include "single_thread.hpp"
 
 namespace config = tribosph::config;
 namespace integrate = tribosph::integrate;
 namespace particles = tribosph::particles;
 
-/// These systems have 192 particles: run them on one OpenMP thread (restored afterwards).
-/// With 2 threads on a machine whose 2 cores are busy, the many tiny parallel regions per step
-/// made a 600-step run take 35 s instead of 0.2 s.
-struct SingleThread {
-#ifdef _OPENMP
-    int saved = omp_get_max_threads();
-    SingleThread() {
-        omp_set_num_threads(1);
-    }
-    ~SingleThread() {
-        omp_set_num_threads(saved);
-    }
-#endif
-};
+/// These systems have 192 particles: they run on one OpenMP thread.
+using tribosph::testing_support::SingleThread;
 
 /// N_l = 3000 (a_CG = 0.855 µm): a 4×4×4 slider on an 8×4×4 substrate, no drive, no
 /// dissipation, no interface springs, no load, nothing fixed, slider at rest, u0 = 2e4 J/kg so

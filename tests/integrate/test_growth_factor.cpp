@@ -11,31 +11,18 @@
 // Störmer–Verlet for this pair: |μ| = 1 exactly for θ ≤ 2, unstable beyond.
 #include <gtest/gtest.h>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "integrate/growth_probe.hpp"
+#include "single_thread.hpp"
 
 namespace integrate = tribosph::integrate;
 
 namespace {
 
-struct SingleThread {
-#ifdef _OPENMP
-    int saved = omp_get_max_threads();
-    SingleThread() {
-        omp_set_num_threads(1);
-    }
-    ~SingleThread() {
-        omp_set_num_threads(saved);
-    }
-#endif
-};
+using tribosph::testing_support::SingleThread;
 
 double growth_per_step(const std::string& integrator, double courant, long steps) {
     return integrate::measure_growth(integrate::free_block_config(integrator, courant), steps)

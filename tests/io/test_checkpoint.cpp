@@ -7,10 +7,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +20,7 @@
 #include "io/checkpoint.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/input_error.hpp"
+#include "single_thread.hpp"
 
 namespace tribosph {
 namespace {
@@ -43,17 +40,7 @@ config::Config small_config() {
     return c;
 }
 
-struct SingleThread {
-#ifdef _OPENMP
-    int saved = omp_get_max_threads();
-    SingleThread() {
-        omp_set_num_threads(1);
-    }
-    ~SingleThread() {
-        omp_set_num_threads(saved);
-    }
-#endif
-};
+using tribosph::testing_support::SingleThread;
 
 struct TempFile {
     fs::path dir;
