@@ -20,7 +20,16 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 enable_language(C)  # FindHDF5 test-compiles a C program
-find_package(HDF5 REQUIRED COMPONENTS C)  # checkpoints and snapshots (C API)
+# Checkpoints and snapshots (C API). With MPI, the parallel library (Debian
+# libhdf5-openmpi-dev: h5pcc), whose MPI-IO driver lets every rank write its own rows; without,
+# the serial one (libhdf5-dev: h5cc). Both can be installed side by side.
+set(HDF5_PREFER_PARALLEL ${TRIBOSPH_ENABLE_MPI})
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(TRIBOSPH_ENABLE_MPI AND NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "TRIBOSPH_ENABLE_MPI needs the parallel HDF5 library (Debian "
+                      "libhdf5-openmpi-dev, scripts/install-deps.sh); found a serial one. "
+                      "Build without MPI with -DTRIBOSPH_ENABLE_MPI=OFF")
+endif()
 if(TRIBOSPH_ENABLE_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()

@@ -3,7 +3,7 @@
 # As root it runs apt-get; otherwise it prints the exact command and fails.
 set -euo pipefail
 packages=(g++ make cmake libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-          libgtest-dev libbenchmark-dev libhdf5-dev libopenmpi-dev openmpi-bin python3-matplotlib
+          libgtest-dev libbenchmark-dev libhdf5-dev libhdf5-openmpi-dev libopenmpi-dev openmpi-bin python3-matplotlib
           python3-numpy time)
 missing=()
 for p in "${packages[@]}"; do

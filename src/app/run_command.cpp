@@ -99,13 +99,18 @@ double number_or_nan(const nlohmann::json& j, const char* key) {
     return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
 }
 
-/// The end of a run after an output failure `e` (only the root rank writes, so only it gets
-/// here): says what failed and what is kept, tries to write summary.json ("state":
-/// "output_failed"; it may fail too on a full disk, and then says so) and ends every rank with
-/// exit status 4. No new checkpoint is written: the time series may lack the failed row, and
-/// the last whole checkpoint together with the series up to it is what a restart continues.
+/// The end of a run after an output failure `e`: the root rank (which alone writes its own files,
+/// while a checkpoint or snapshot fails on every rank together) says what failed and what is
+/// kept, tries to write summary.json ("state": "output_failed"; it may fail too on a full disk,
+/// and then says so) and ends every rank with exit status 4; the other ranks wait for that. No
+/// new checkpoint is written: the time series may lack the failed row, and the last whole
+/// checkpoint together with the series up to it is what a restart continues.
 int stop_after_output_failure(const RunSetup& setup, io::RunInfo info, const io::OutputError& e,
                               std::optional<long> checkpoint) {
+    if (const auto& comm = setup.sim->comm(); !comm.is_root()) {
+        comm.barrier();  // which the root rank never joins: it ends this one (MPI_Abort)
+        return exit_output_failed;
+    }
     const std::string restart = fmt::format("tribosph run --restart {}", setup.dir.string());
     const std::string kept =
         checkpoint ? fmt::format(
@@ -177,10 +182,8 @@ int run_command(const RunOptions& options) {
         progress.finish();
         if (end.state == "unstable") {
             // Keep the last good state: as CSV, and (rates re-evaluated there) as the checkpoint.
-            const auto last_good = sim.gathered_last_good_state();
-            const auto tags = sim.gathered_tags();
-            if (comm.is_root())
-                io::write_state_csv(setup.dir / "last_good_state.csv", last_good, tags);
+            io::write_state_csv(setup.dir / "last_good_state.csv", sim.last_good_state(),
+                                sim.tags(), comm);
             integrate::SimulationCheckpoint::rewind_to_last_good(sim);
         }
         outputs.write_checkpoint();

@@ -71,16 +71,10 @@ void RunOutputs::write_row(long n, const analysis::Observables& o) {
 
 void RunOutputs::write_checkpoint() {
     const auto& sim = *setup_.sim;
-    const auto file = setup_.dir / "checkpoint.h5";
-    if (sim.comm().size() == 1) {  // written from the simulation's arrays: no copy of them
-        io::write_checkpoint(
-            file, {config_toml_, integrate::SimulationCheckpoint::view_in_place(sim), sim.tags(),
-                   setup_.ledger.save()});
-    } else {
-        const io::Checkpoint c{config_toml_, integrate::SimulationCheckpoint::capture(sim),
-                               sim.gathered_tags(), setup_.ledger.save()};
-        if (root_) io::write_checkpoint(file, c);
-    }
+    io::write_checkpoint(setup_.dir / "checkpoint.h5",
+                         {config_toml_, integrate::SimulationCheckpoint::view_in_place(sim),
+                          sim.tags(), setup_.ledger.save()},
+                         sim.comm());
     checkpoint_step_ = sim.steps_done();
 }
 

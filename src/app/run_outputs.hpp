@@ -12,9 +12,10 @@ namespace tribosph::app {
 
 /// The files of a run directory while it runs: config.toml, timeseries.csv, checkpoint.h5 and
 /// the snapshot series. Every file but the time series (appended and flushed row by row) is
-/// written whole or not at all. Every rank has one (snapshots and checkpoints gather the whole
-/// model: the calls are collective); only the root rank writes, and a write that fails throws
-/// io::OutputError there.
+/// written whole or not at all. Every rank has one: the root rank writes config.toml, the time
+/// series and the snapshot index, every rank its own particles' rows of each checkpoint and
+/// snapshot (the calls are collective). A write that fails throws io::OutputError: on the root
+/// rank for its files, on every rank for a checkpoint or snapshot.
 class RunOutputs {
   public:
     /// Writes nothing yet (start() does).

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <array>
 #include <optional>
 #include <string>
 
@@ -24,8 +23,8 @@ namespace tribosph::integrate {
 ///
 /// With a communicator of several ranks, each Simulation holds its rank's part of the model
 /// (parallel::Decomposition: owned particles and ghosts, sorted by global id); state(), tags(),
-/// derived() and rates() are then that part, while observe(), check_stability(), courant() and
-/// the gathered_*() views are of the whole model and collective (every rank must call them).
+/// derived() and rates() are then that part, while observe(), check_stability() and courant()
+/// are of the whole model and collective (every rank must call them).
 class Simulation {
   public:
     /// Builds the CG model and this rank's part of the lattice (the particles it owns; their
@@ -58,12 +57,6 @@ class Simulation {
     const particles::ParticleTags& tags() const { return tags_; }
     const particles::DerivedFields& derived() const { return derived_; }
     const particles::Rates& rates() const { return rates_; }
-    // The whole model by global id, assembled on the root rank (empty elsewhere). Collective.
-    particles::ParticleState gathered_state() const;
-    particles::ParticleState gathered_last_good_state() const;
-    particles::ParticleTags gathered_tags() const;
-    particles::DerivedFields gathered_derived() const;
-    particles::Rates gathered_rates() const;
 
     const sph::SphModel& sph_model() const { return sph_; }
     const forces::ForceModel& force_model() const { return forces_; }
@@ -102,11 +95,6 @@ class Simulation {
     double max_signal_speed() const;
     double min_smoothing_length() const;
     double kappa_h_max() const;
-    /// Gathers this rank's owned values of `local` into `whole` (by gid) on the root.
-    template <class Fields>
-    void gather_fields(const Fields& local, Fields& whole) const;
-    /// list_origin_ positions of the whole model (x, y, z) on the root. Collective.
-    std::array<std::vector<double>, 3> gathered_list_origin() const;
 
     config::Config config_;
     model::CgModel cg_;

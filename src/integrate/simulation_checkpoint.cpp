@@ -12,25 +12,7 @@
 
 namespace tribosph::integrate {
 
-SimulationCheckpoint SimulationCheckpoint::capture(const Simulation& sim) {
-    SimulationCheckpoint c;
-    c.steps_done = sim.steps_done_;
-    c.dt = sim.dt_;
-    c.state = sim.gathered_state();
-    c.rates = sim.gathered_rates();
-    c.contacts = sim.contacts_;
-    auto origin = sim.gathered_list_origin();
-    c.list_x = std::move(origin[0]);
-    c.list_y = std::move(origin[1]);
-    c.list_z = std::move(origin[2]);
-    c.list_kappa_h_max = sim.list_origin_.kappa_h_max;
-    c.neighbour_builds = sim.neighbour_rebuilds();
-    return c;
-}
-
 SimulationCheckpointView SimulationCheckpoint::view_in_place(const Simulation& sim) {
-    if (sim.comm().size() != 1)
-        throw std::logic_error("SimulationCheckpoint::view_in_place needs a one-rank simulation");
     const auto& o = sim.list_origin_;
     return {sim.steps_done_,
             sim.dt_,

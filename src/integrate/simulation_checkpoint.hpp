@@ -10,7 +10,8 @@ namespace tribosph::integrate {
 class Simulation;
 
 /// The parts of a SimulationCheckpoint (below) by reference: what a checkpoint file is written
-/// from, without copying the particles where they are all in one place already.
+/// from, each rank's own arrays (its owned particles and ghosts; the writer takes the owned
+/// ones' rows), without a copy.
 struct SimulationCheckpointView {
     long steps_done;
     double dt;
@@ -46,18 +47,9 @@ struct SimulationCheckpoint {
     double list_kappa_h_max = 0;                 ///< κ h_max at that build [m]
     std::size_t neighbour_builds = 0;
 
-    /// Copies what `sim` carries over steps (gathered on the root rank). Collective.
-    static SimulationCheckpoint capture(const Simulation& sim);
-
-    /// What capture would copy, in place: on one rank the simulation's arrays are the whole
-    /// model in global-id order already. Throws std::logic_error on more than one rank.
+    /// What `sim` carries over steps, in place: this rank's arrays (owned particles and ghosts,
+    /// sorted by global id; io::write_checkpoint writes the owned ones).
     static SimulationCheckpointView view_in_place(const Simulation& sim);
-
-    SimulationCheckpointView view() const {
-        return {
-            steps_done,      dt, state, rates, contacts, list_x, list_y, list_z, list_kappa_h_max,
-            neighbour_builds};
-    }
 
     /// Puts the captured state into `sim`, which must be built from the same configuration
     /// (same particles, tags and dt): the arrays hold the rows of the particles `sim` owns, in

@@ -12,12 +12,14 @@
 #include "io/fnv1a_hash.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/input_error.hpp"
+#include "io/row_checksum.hpp"
 
 namespace tribosph::io {
 namespace {
 
 constexpr const char* kFormat = "tribosph checkpoint";
-constexpr std::int64_t kFormatVersion = 1;
+/// 3: the checksum of each dataset a RowChecksum (was: FNV-1a of the whole array, version 1).
+constexpr std::int64_t kFormatVersion = 3;
 
 using State = particles::ParticleState;
 using Rates = particles::Rates;
@@ -120,9 +122,12 @@ void hash_named(Fnv1aHash& hash, const std::string& name, const void* data, std:
     hash.add(data, bytes);
 }
 
+/// Writes every field, each rank its own rows, and hashes them (collective).
 class Writer {
   public:
-    Writer(Hdf5File& file, Fnv1aHash& hash) : file_(file), hash_(hash) {}
+    Writer(Hdf5File& file, const Hdf5File::OwnedRows& rows, const particles::ParticleTags& tags,
+           const parallel::Communicator& comm, Fnv1aHash& hash)
+        : file_(file), rows_(rows), tags_(tags), comm_(comm), hash_(hash) {}
 
     template <class T>
     void scalar(const char* object, const char* name, const T& value) {
@@ -136,13 +141,21 @@ class Writer {
     }
     template <class T>
     void array(const std::string& path, const std::vector<T>& values) {
-        const auto* data = reinterpret_cast<const StoredElement<T>*>(values.data());
-        file_.write_dataset(path, data, values.size());
-        hash_named(hash_, path, values.data(), values.size() * sizeof(T));
+        using S = StoredElement<T>;
+        file_.write_rows<S>(path, rows_, 1,
+                            [&](std::size_t i, S* row) { *row = static_cast<S>(values[i]); });
+        RowChecksum sum;
+        for (std::size_t i = 0; i < values.size(); ++i)
+            if (tags_.owned[i]) sum.add(tags_.gid[i], static_cast<S>(values[i]));
+        const std::uint64_t whole = comm_.sum(sum.value());
+        hash_named(hash_, path, &whole, sizeof whole);
     }
 
   private:
     Hdf5File& file_;
+    const Hdf5File::OwnedRows& rows_;
+    const particles::ParticleTags& tags_;
+    const parallel::Communicator& comm_;
     Fnv1aHash& hash_;
 };
 
@@ -168,20 +181,21 @@ class Reader {
     template <class T>
     void array(const std::string& path, std::vector<T>& values) {
         using S = StoredElement<T>;
-        static_assert(sizeof(S) == sizeof(T), "the checksum is of the values' bytes");
         const auto shape = file_.dataset_shape(path);
         if (shape.size() != 1 || shape[0] != n_)
             throw std::runtime_error(
                 fmt::format("{}: dataset {} does not hold {} values (n_particles)",
                             file_.path().string(), path, n_));
-        if (hash_) {  // the same bytes as the writer hashed, name first, chunk by chunk
-            hash_->add(path);
+        if (hash_) {  // the writer's RowChecksum, chunk by chunk
+            RowChecksum sum;
             std::vector<S> chunk(std::max<std::size_t>(1, std::min(chunk_rows_, n_)));
             for (std::size_t first = 0; first < n_; first += chunk.size()) {
                 const std::size_t count = std::min(chunk.size(), n_ - first);
                 file_.read_dataset_slab(path, first, count, chunk.data());
-                hash_->add(chunk.data(), count * sizeof(S));
+                for (std::size_t k = 0; k < count; ++k) sum.add(first + k, chunk[k]);
             }
+            const std::uint64_t whole = sum.value();
+            hash_named(*hash_, path, &whole, sizeof whole);
             return;
         }
         const auto stored =
@@ -229,21 +243,26 @@ void read_fields(const std::filesystem::path& file, F&& f) {
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& file, const CheckpointView& checkpoint) {
-    replace_file_atomically(file, [&](const std::filesystem::path& tmp) {
-        Hdf5File h5 = Hdf5File::create(tmp);
-        h5.write_attribute<std::string>("/", "format", kFormat);
-        h5.write_attribute("/", "format_version", kFormatVersion);
-        h5.write_attribute<std::string>("/", "tribosph_version", TRIBOSPH_VERSION);
-        for (const char* group : {"/state", "/rates", "/tags", "/neighbors", "/ledger"})
-            h5.create_group(group);
-        Fnv1aHash hash;
-        Writer writer(h5, hash);
-        writer.scalar("/", "n_particles", checkpoint.simulation.state.size());
-        visit_fields(checkpoint, writer);
-        h5.write_attribute("/", "checksum_fnv1a64", hash.value());
-        h5.close();
-    });
+void write_checkpoint(const std::filesystem::path& file, const CheckpointView& checkpoint,
+                      const parallel::Communicator& comm) {
+    const Hdf5File::OwnedRows rows(comm, checkpoint.tags.gid, checkpoint.tags.owned);
+    replace_file_atomically(
+        file,
+        [&](const std::filesystem::path& tmp) {
+            Hdf5File h5 = Hdf5File::create(tmp, comm);
+            h5.write_attribute<std::string>("/", "format", kFormat);
+            h5.write_attribute("/", "format_version", kFormatVersion);
+            h5.write_attribute<std::string>("/", "tribosph_version", TRIBOSPH_VERSION);
+            for (const char* group : {"/state", "/rates", "/tags", "/neighbors", "/ledger"})
+                h5.create_group(group);
+            Fnv1aHash hash;
+            Writer writer(h5, rows, checkpoint.tags, comm, hash);
+            writer.scalar("/", "n_particles", rows.total());
+            visit_fields(checkpoint, writer);
+            h5.write_attribute("/", "checksum", hash.value());
+            h5.close();
+        },
+        comm);
 }
 
 void verify_checkpoint(const std::filesystem::path& file, std::size_t chunk_rows) {
@@ -254,7 +273,7 @@ void verify_checkpoint(const std::filesystem::path& file, std::size_t chunk_rows
         Reader reader(h5, n, &hash, chunk_rows, nullptr);
         reader.scalar("/", "n_particles", stored_n);
         visit_fields(fields, reader);
-        const auto stored = h5.read_attribute<std::uint64_t>("/", "checksum_fnv1a64");
+        const auto stored = h5.read_attribute<std::uint64_t>("/", "checksum");
         if (stored != hash.value())
             throw InputError(
                 fmt::format("{}: checksum mismatch (stored {:#018x}, computed {:#018x}): "

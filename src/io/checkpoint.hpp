@@ -8,6 +8,7 @@
 
 #include "analysis/energy_ledger.hpp"
 #include "integrate/simulation_checkpoint.hpp"
+#include "parallel/communicator.hpp"
 #include "particles/particle_state.hpp"
 
 namespace tribosph::io {
@@ -23,8 +24,10 @@ struct Checkpoint {
     std::size_t n_particles = 0;  ///< of the model, as read (the arrays may hold some rows only)
 };
 
-/// A Checkpoint's parts by reference (the ledger's few numbers by value): what write_checkpoint
-/// reads, so that a one-rank run writes straight from its own arrays.
+/// What write_checkpoint reads: the simulation's parts by reference (the ledger's few numbers by
+/// value), so that each rank writes straight from its own arrays: those of its particles (owned
+/// and ghosts, sorted by global id), of which it writes the owned ones (`tags.gid`,
+/// `tags.owned`).
 struct CheckpointView {
     const std::string& config_toml;
     integrate::SimulationCheckpointView simulation;
@@ -32,25 +35,22 @@ struct CheckpointView {
     analysis::EnergyLedger::Saved ledger;
 };
 
-inline CheckpointView view_of(const Checkpoint& c) {
-    return {c.config_toml, c.simulation.view(), c.tags, c.ledger};
-}
-
 /// Writes `checkpoint` to `file` whole or not at all (FILE.tmp, synced, then renamed over
-/// `file`), with a 64-bit FNV-1a checksum of every dataset and attribute stored as the root
-/// attribute `checksum_fnv1a64`. Throws std::runtime_error if it cannot be written.
+/// `file`), every rank of `comm` its owned particles' rows (collective; one file through MPI-IO
+/// on several ranks), with a checksum of every dataset and attribute that does not depend on
+/// the rank count, stored as the root attribute `checksum`: a 64-bit FNV-1a hash of the
+/// attributes' names and values and of each dataset's name and RowChecksum, in the file's order.
+/// Throws io::OutputError (on every rank) if it cannot be written.
 ///
-/// Layout: root attributes `format` ("tribosph checkpoint"), `format_version`, `config_toml`,
-/// `n_particles`, `step`, `dt_s`, `time_s`, `contacts`, `neighbour_builds`,
-/// `list_kappa_h_max_m`; groups `state` (x y z vx vy vz rho u sxx syy szz sxy sxz syz),
-/// `rates` (drho du du_visc ax ay az dsxx dsyy dszz dsxy dsxz dsyz fx_int fy_int fz_int),
-/// `tags` (mass x0 y0 z0 body layer fixed), `neighbors` (x_build y_build z_build), each a
-/// dataset of n_particles values in SI units, and `ledger` (attributes: the works and the
-/// previous observation's fields).
-void write_checkpoint(const std::filesystem::path& file, const CheckpointView& checkpoint);
-inline void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint) {
-    write_checkpoint(file, view_of(checkpoint));
-}
+/// Layout (format version 3): root attributes `format` ("tribosph checkpoint"),
+/// `format_version`, `config_toml`, `n_particles`, `step`, `dt_s`, `time_s`, `contacts`,
+/// `neighbour_builds`, `list_kappa_h_max_m`; groups `state` (x y z vx vy vz rho u sxx syy szz sxy
+/// sxz syz), `rates` (drho du du_visc ax ay az dsxx dsyy dszz dsxy dsxz dsyz fx_int fy_int
+/// fz_int), `tags` (mass x0 y0 z0 body layer fixed), `neighbors` (x_build y_build z_build), each
+/// a dataset of n_particles values in SI units by global id, and `ledger` (attributes: the works
+/// and the previous observation's fields).
+void write_checkpoint(const std::filesystem::path& file, const CheckpointView& checkpoint,
+                      const parallel::Communicator& comm = parallel::Communicator::serial());
 
 /// Reads and verifies a checkpoint, every row. Throws io::InputError (exit status 2) naming the
 /// file if it is missing, unreadable, not a tribosph checkpoint, of another format version,

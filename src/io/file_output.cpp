@@ -18,21 +18,45 @@ namespace tribosph::io {
 namespace fs = std::filesystem;
 
 void replace_file_atomically(const fs::path& file,
-                             const std::function<void(const fs::path& tmp)>& write) {
+                             const std::function<void(const fs::path& tmp)>& write,
+                             const parallel::Communicator& comm) {
     const fs::path tmp = file.string() + ".tmp";
     try {
-        write(tmp);
-        sync_file(tmp);
-        int err = injected_write_fault(file, "rename");
-        if (err == 0 && std::rename(tmp.c_str(), file.c_str()) != 0) err = errno;
-        if (err != 0)
-            throw OutputError(file, fmt::format("replace it by {}", tmp.string()),
-                              std::strerror(err));
+        write_on_every_rank(comm, [&] { write(tmp); });
+        // (With MPI-IO the file is synced by every rank as it is closed, MPI_File_close; rank
+        // 0's fsync then finds nothing left to write.)
+        write_on_every_rank(comm, [&] {
+            if (!comm.is_root()) return;
+            sync_file(tmp);
+            int err = injected_write_fault(file, "rename");
+            if (err == 0 && std::rename(tmp.c_str(), file.c_str()) != 0) err = errno;
+            if (err != 0)
+                throw OutputError(file, fmt::format("replace it by {}", tmp.string()),
+                                  std::strerror(err));
+        });
     } catch (...) {
         std::error_code ec;
-        fs::remove(tmp, ec);
+        if (comm.is_root()) fs::remove(tmp, ec);
         throw;
     }
+}
+
+void write_on_every_rank(const parallel::Communicator& comm, const std::function<void()>& write) {
+    if (comm.size() == 1) return write();
+    std::string error;  // file, action and reason, separated by NULs
+    bool failed = false;
+    try {
+        write();
+    } catch (const OutputError& e) {
+        error = e.file().string() + '\0' + e.action() + '\0' + e.reason();
+        failed = true;
+    }
+    const int last = comm.size() - 1;
+    const int first = last - comm.max(failed ? last - comm.rank() : -1);
+    if (first > last) return;
+    const std::string parts = comm.broadcast_from(error, comm.rank() == first);
+    const auto a = parts.find('\0'), b = parts.find('\0', a + 1);
+    throw OutputError(parts.substr(0, a), parts.substr(a + 1, b - a - 1), parts.substr(b + 1));
 }
 
 void write_file_atomically(const fs::path& file, const std::string& content) {

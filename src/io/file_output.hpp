@@ -4,6 +4,8 @@
 #include <functional>
 #include <string>
 
+#include "parallel/communicator.hpp"
+
 namespace tribosph::io {
 
 // Every function here that writes throws io::OutputError (exit status 4) naming the file and the
@@ -11,8 +13,18 @@ namespace tribosph::io {
 
 /// Replaces `file` whole or not at all: `write` fills FILE.tmp, which is then synced to disk and
 /// renamed over `file`; if anything throws, the temporary is removed and `file` is untouched.
-void replace_file_atomically(const std::filesystem::path& file,
-                             const std::function<void(const std::filesystem::path& tmp)>& write);
+/// With several ranks in `comm` (collective: a file they write together, Hdf5File), `write`
+/// runs on every rank, then rank 0 syncs and renames the file, and an io::OutputError on any
+/// rank is thrown on every rank (write_on_every_rank).
+void replace_file_atomically(
+    const std::filesystem::path& file,
+    const std::function<void(const std::filesystem::path& tmp)>& write,
+    const parallel::Communicator& comm = parallel::Communicator::serial());
+
+/// Runs `write` on every rank of `comm` (collective): if it throws io::OutputError on one rank
+/// or several, every rank throws the error of the lowest of them, so that the ranks stop
+/// together (exit status 4). On one rank it just runs `write`.
+void write_on_every_rank(const parallel::Communicator& comm, const std::function<void()>& write);
 
 /// Writes `content` to `file` whole or not at all (FILE.tmp, synced to disk, then renamed over
 /// `file`; the temporary is removed if writing fails).

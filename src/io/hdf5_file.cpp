@@ -11,8 +11,13 @@
 #include <type_traits>
 #include <utility>
 
+#include "io/file_output.hpp"
 #include "io/output_error.hpp"
 #include "io/write_fault.hpp"
+
+#if defined(TRIBOSPH_HAVE_MPI) && !defined(H5_HAVE_PARALLEL)
+#error "an MPI build needs the parallel HDF5 library (CMakeLists.txt: HDF5_PREFER_PARALLEL)"
+#endif
 
 namespace tribosph::io {
 namespace {
@@ -30,11 +35,47 @@ class Id {
     Id& operator=(const Id&) = delete;
     hid_t get() const { return id_; }
     bool ok() const { return id_ >= 0; }
+    /// Takes `id` (closing the one held).
+    void reset(hid_t id) {
+        if (id_ >= 0) close_(id_);
+        id_ = id;
+    }
+    hid_t release() { return std::exchange(id_, -1); }
 
   private:
     hid_t id_;
     herr_t (*close_)(hid_t);
 };
+
+/// A new file access property list for `ranks` ranks writing together: the MPI-IO driver on
+/// several (tribosph's communicators are MPI_COMM_WORLD or serial), the default (POSIX) one on
+/// one; negative if HDF5 refuses.
+hid_t file_access(int ranks) {
+    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+#ifdef TRIBOSPH_HAVE_MPI
+    if (fapl >= 0 && ranks > 1 && H5Pset_fapl_mpio(fapl, MPI_COMM_WORLD, MPI_INFO_NULL) < 0) {
+        H5Pclose(fapl);
+        return -1;
+    }
+#else
+    (void)ranks;
+#endif
+    return fapl;
+}
+
+/// A new data transfer property list for `ranks` ranks: collective MPI-IO on several.
+hid_t data_transfer(int ranks) {
+    const hid_t dxpl = H5Pcreate(H5P_DATASET_XFER);
+#ifdef TRIBOSPH_HAVE_MPI
+    if (dxpl >= 0 && ranks > 1 && H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE) < 0) {
+        H5Pclose(dxpl);
+        return -1;
+    }
+#else
+    (void)ranks;
+#endif
+    return dxpl;
+}
 
 /// Switches HDF5's error printing off, and its exit handler: HDF5 1.10's H5Fclose of a file
 /// whose flush failed (a full disk) leaves the file's identifier registered with its memory
@@ -90,13 +131,20 @@ hid_t file_type() {
 
 }  // namespace
 
-Hdf5File Hdf5File::create(const std::filesystem::path& path) {
+Hdf5File Hdf5File::create(const std::filesystem::path& path,
+                           const parallel::Communicator& comm) {
     prepare_hdf5();
-    if (const int err = injected_write_fault(path, "create"))
-        throw OutputError(path, "create the HDF5 file", std::strerror(err));
-    const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (id < 0) throw OutputError(path, "create the HDF5 file", failure_reason());
-    return Hdf5File(path, id);
+    Id file(-1, H5Fclose);  // (closed again if another rank failed)
+    write_on_every_rank(comm, [&] {
+        const std::string what = "create the HDF5 file";
+        if (const int err = injected_write_fault(path, "create"))
+            throw OutputError(path, what, std::strerror(err));
+        const Id fapl(file_access(comm.size()), H5Pclose);
+        if (!fapl.ok()) throw OutputError(path, what, failure_reason());
+        file.reset(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()));
+        if (!file.ok()) throw OutputError(path, what, failure_reason());
+    });
+    return Hdf5File(path, file.release(), comm);
 }
 
 Hdf5File Hdf5File::open_read_only(const std::filesystem::path& path) {
@@ -108,10 +156,11 @@ Hdf5File Hdf5File::open_read_only(const std::filesystem::path& path) {
     if (id < 0)
         throw std::runtime_error(
             fmt::format("{}: cannot open: not an HDF5 file, or damaged", path.string()));
-    return Hdf5File(path, id);
+    return Hdf5File(path, id, parallel::Communicator::serial());
 }
 
-Hdf5File::Hdf5File(Hdf5File&& other) noexcept : path_(std::move(other.path_)), id_(other.id_) {
+Hdf5File::Hdf5File(Hdf5File&& other) noexcept
+    : path_(std::move(other.path_)), id_(other.id_), comm_(other.comm_) {
     other.id_ = -1;
 }
 
@@ -121,15 +170,21 @@ Hdf5File::~Hdf5File() {
 
 void Hdf5File::close() {
     if (id_ < 0) return;
-    const std::string what = "flush and close the HDF5 file";
-    if (const int err = injected_write_fault(path_, "close"))
-        throw OutputError(path_, what, std::strerror(err));  // the destructor closes it
-    const herr_t flushed = H5Fflush(id_, H5F_SCOPE_GLOBAL);
-    const std::string reason = flushed < 0 ? failure_reason() : "";
-    const herr_t closed = H5Fclose(id_);
-    id_ = -1;
-    if (flushed < 0) throw OutputError(path_, what, reason);
-    if (closed < 0) throw OutputError(path_, what, failure_reason());
+    collectively([&] {
+        const std::string what = "flush and close the HDF5 file";
+        if (const int err = injected_write_fault(path_, "close"))
+            throw OutputError(path_, what, std::strerror(err));  // the destructor closes it
+        const herr_t flushed = H5Fflush(id_, H5F_SCOPE_GLOBAL);
+        const std::string reason = flushed < 0 ? failure_reason() : "";
+        const herr_t closed = H5Fclose(id_);
+        id_ = -1;
+        if (flushed < 0) throw OutputError(path_, what, reason);
+        if (closed < 0) throw OutputError(path_, what, failure_reason());
+    });
+}
+
+void Hdf5File::collectively(const std::function<void()>& write) const {
+    write_on_every_rank(comm_, write);
 }
 
 void Hdf5File::fail(const std::string& what) const {
@@ -146,10 +201,12 @@ void Hdf5File::fail_write(const std::string& what) const {
 }
 
 void Hdf5File::create_group(const std::string& path) {
-    const std::string what = fmt::format("create group {}", path);
-    check_write(path, what);
-    Id g(H5Gcreate2(id_, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-    if (!g.ok()) fail_write(what);
+    collectively([&] {
+        const std::string what = fmt::format("create group {}", path);
+        check_write(path, what);
+        Id g(H5Gcreate2(id_, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+        if (!g.ok()) fail_write(what);
+    });
 }
 
 bool Hdf5File::exists(const std::string& path) const {
@@ -163,21 +220,113 @@ bool Hdf5File::exists(const std::string& path) const {
     return true;
 }
 
+Hdf5File::OwnedRows::OwnedRows(const parallel::Communicator& comm,
+                               const std::vector<std::uint32_t>& gid,
+                               const std::vector<std::uint8_t>& owned,
+                               std::size_t rows_per_write)
+    : gid_(gid),
+      owned_(owned),
+      ranks_(comm.size()),
+      rank_(comm.rank()),
+      per_write_(std::max<std::size_t>(1, rows_per_write)) {
+    if (gid.size() != owned.size())
+        throw std::logic_error("Hdf5File::OwnedRows: as many owned flags as global ids needed");
+    const auto mine = static_cast<std::uint64_t>(std::count(owned.begin(), owned.end(), 1));
+    total_ = static_cast<std::size_t>(comm.sum(mine));
+    const std::size_t window = per_write_ * static_cast<std::size_t>(ranks_);
+    windows_ = (total_ + window - 1) / window;
+    // Which of this rank's rows each value it will receive is: the global ids, sent as the
+    // values will be.
+    const auto ranks = static_cast<std::size_t>(ranks_);
+    std::vector<double> send;
+    std::vector<std::size_t> counts(ranks), received;
+    std::size_t i = 0;
+    for (std::size_t k = 0; k < windows_; ++k) {
+        const std::size_t first = window_first(k), end = std::min(total_, first + window);
+        send.clear();
+        std::fill(counts.begin(), counts.end(), 0);
+        for (; i < gid.size() && gid[i] < end; ++i) {
+            if (!owned[i]) continue;
+            if (gid[i] < first || (!send.empty() && gid[i] <= send.back()))
+                throw std::logic_error("Hdf5File::OwnedRows: global ids not ascending");
+            send.push_back(gid[i]);
+            ++counts[(gid[i] - first) / per_write_];
+        }
+        if (ranks_ == 1) continue;
+        const std::size_t at = std::min(end, first + static_cast<std::size_t>(rank_) * per_write_);
+        const std::vector<double> ids = comm.exchange(send, counts, received);
+        if (ids.size() != std::min(end, at + per_write_) - at)
+            throw std::logic_error("Hdf5File::OwnedRows: the ranks do not own every row once");
+        for (const double g : ids) place_.push_back(static_cast<std::uint32_t>(g - at));
+    }
+    if (i < gid.size() && std::count(owned.begin() + i, owned.end(), 1) > 0)
+        throw std::logic_error("Hdf5File::OwnedRows: a global id beyond the rows");
+}
+
+std::size_t Hdf5File::OwnedRows::window_first(std::size_t k) const {
+    return k * per_write_ * static_cast<std::size_t>(ranks_);
+}
+
 template <class T>
-void Hdf5File::write_dataset(const std::string& path, const T* data, std::size_t rows,
-                             std::size_t cols) {
+void Hdf5File::write_rows(const std::string& path, const OwnedRows& rows, std::size_t cols,
+                          const RowFill<T>& fill) {
     const std::string what = fmt::format("write dataset {}", path);
-    check_write(path, what);
-    const hsize_t dims[2] = {rows, cols};
-    Id space(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-    if (!space.ok()) fail_write(what);
-    Id set(H5Dcreate2(id_, path.c_str(), file_type<T>(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                      H5P_DEFAULT),
-           H5Dclose);
-    if (!set.ok()) fail_write(what);
-    if (rows * cols == 0) return;
-    if (H5Dwrite(set.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-        fail_write(what);
+    const hsize_t dims[2] = {rows.total_, cols};
+    Id set(-1, H5Dclose);
+    const Id dxpl(data_transfer(comm_.size()), H5Pclose);
+    collectively([&] {
+        check_write(path, what);
+        Id space(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose);
+        // Parallel HDF5 allocates every dataset when it is created: no fill values written too.
+        Id create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+        if (!dxpl.ok() || !space.ok() || !create.ok() ||
+            H5Pset_fill_time(create.get(), H5D_FILL_TIME_NEVER) < 0)
+            fail_write(what);
+        set.reset(H5Dcreate2(id_, path.c_str(), file_type<T>(), space.get(), H5P_DEFAULT,
+                             create.get(), H5P_DEFAULT));
+        if (!set.ok()) fail_write(what);
+    });
+    const std::size_t per = rows.per_write_, window = per * static_cast<std::size_t>(rows.ranks_);
+    std::vector<T> row(cols), mine(std::max<std::size_t>(1, std::min(per, rows.total_) * cols));
+    std::vector<double> send;
+    std::vector<std::size_t> counts(static_cast<std::size_t>(rows.ranks_)), received;
+    std::size_t i = 0, placed = 0;  // the next local particle, the next place_
+    for (std::size_t k = 0; k < rows.windows_; ++k) {
+        // This window's values of this rank's owned rows, to the ranks that write them.
+        const std::size_t first = rows.window_first(k), end = std::min(rows.total_, first + window);
+        send.clear();
+        std::fill(counts.begin(), counts.end(), 0);
+        for (; i < rows.gid_.size() && rows.gid_[i] < end; ++i) {
+            if (!rows.owned_[i]) continue;
+            fill(i, row.data());
+            send.insert(send.end(), row.begin(), row.end());
+            counts[(rows.gid_[i] - first) / per] += cols;
+        }
+        const std::size_t at = std::min(end, first + static_cast<std::size_t>(rows.rank_) * per);
+        const std::size_t count = std::min(end, at + per) - at;
+        if (rows.ranks_ == 1) {
+            std::copy(send.begin(), send.end(), mine.begin());
+        } else {
+            const std::vector<double> values = comm_.exchange(send, counts, received);
+            for (std::size_t r = 0; r < count; ++r, ++placed)
+                for (std::size_t c = 0; c < cols; ++c)
+                    mine[rows.place_[placed] * cols + c] = static_cast<T>(values[r * cols + c]);
+        }
+        collectively([&] {
+            Id file(H5Dget_space(set.get()), H5Sclose);
+            const hsize_t length[1] = {std::max<std::size_t>(1, count * cols)};
+            Id memory(H5Screate_simple(1, length, nullptr), H5Sclose);
+            if (!file.ok() || !memory.ok()) fail_write(what);
+            const hsize_t start[2] = {at, 0}, extent[2] = {count, cols};
+            const herr_t selected =
+                count == 0 ? std::min(H5Sselect_none(file.get()), H5Sselect_none(memory.get()))
+                           : H5Sselect_hyperslab(file.get(), H5S_SELECT_SET, start, nullptr,
+                                                 extent, nullptr);
+            if (selected < 0 || H5Dwrite(set.get(), memory_type<T>(), memory.get(), file.get(),
+                                         dxpl.get(), mine.data()) < 0)
+                fail_write(what);
+        });
+    }
 }
 
 std::vector<std::size_t> Hdf5File::dataset_shape(const std::string& path) const {
@@ -214,6 +363,12 @@ std::vector<T> Hdf5File::read_dataset(const std::string& path) const {
 
 template <class T>
 void Hdf5File::write_attribute(const std::string& object, const std::string& name, const T& value) {
+    collectively([&] { write_attribute_here(object, name, value); });
+}
+
+template <class T>
+void Hdf5File::write_attribute_here(const std::string& object, const std::string& name,
+                                    const T& value) {
     const std::string what = fmt::format("write attribute {} of {}", name, object);
     check_write(object + "@" + name, what);
     Id obj(H5Oopen(id_, object.c_str(), H5P_DEFAULT), H5Oclose);
@@ -332,12 +487,12 @@ template void Hdf5File::read_dataset_slab<std::int32_t>(const std::string&, std:
 template void Hdf5File::read_dataset_slab<std::uint8_t>(const std::string&, std::size_t,
                                                         std::size_t, std::uint8_t*) const;
 
-template void Hdf5File::write_dataset<double>(const std::string&, const double*, std::size_t,
-                                              std::size_t);
-template void Hdf5File::write_dataset<std::int32_t>(const std::string&, const std::int32_t*,
-                                                    std::size_t, std::size_t);
-template void Hdf5File::write_dataset<std::uint8_t>(const std::string&, const std::uint8_t*,
-                                                    std::size_t, std::size_t);
+template void Hdf5File::write_rows<double>(const std::string&, const OwnedRows&, std::size_t,
+                                           const RowFill<double>&);
+template void Hdf5File::write_rows<std::int32_t>(const std::string&, const OwnedRows&,
+                                                 std::size_t, const RowFill<std::int32_t>&);
+template void Hdf5File::write_rows<std::uint8_t>(const std::string&, const OwnedRows&,
+                                                 std::size_t, const RowFill<std::uint8_t>&);
 template std::vector<double> Hdf5File::read_dataset<double>(const std::string&) const;
 template std::vector<std::int32_t> Hdf5File::read_dataset<std::int32_t>(const std::string&) const;
 template std::vector<std::uint8_t> Hdf5File::read_dataset<std::uint8_t>(const std::string&) const;

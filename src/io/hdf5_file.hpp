@@ -2,23 +2,34 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "parallel/communicator.hpp"
 
 namespace tribosph::io {
 
 /// A thin owner of one HDF5 file (C API) with the few operations tribosph's checkpoints and
-/// snapshots need: groups, one- or two-dimensional datasets of numbers, and scalar attributes
-/// (numbers or text) on the root or a group. Object paths are HDF5 paths ("/state/x"). Every
-/// failure throws naming the file and the object: io::OutputError with the system's reason
-/// (from HDF5's error stack) when writing, std::runtime_error when reading; HDF5's own error
-/// printing is switched off. Every write operation passes io::injected_write_fault ("create",
-/// the object's path, "OBJECT@ATTRIBUTE", "close"). Element types: double, std::int32_t,
-/// std::uint8_t (datasets); double, std::int64_t, std::uint64_t, std::string (attributes).
+/// snapshots need: groups, one- or two-dimensional per-particle datasets of numbers, and scalar
+/// attributes (numbers or text) on the root or a group. Object paths are HDF5 paths
+/// ("/state/x"). Every failure throws naming the file and the object: io::OutputError with the
+/// system's reason (from HDF5's error stack) when writing, std::runtime_error when reading;
+/// HDF5's own error printing is switched off. Every write operation passes
+/// io::injected_write_fault ("create", the object's path, "OBJECT@ATTRIBUTE", "close").
+/// Element types: double, std::int32_t, std::uint8_t (datasets); double, std::int64_t,
+/// std::uint64_t, std::string (attributes).
+///
+/// A file created for the ranks of a communicator is written by all of them together, through
+/// HDF5's MPI-IO driver with several ranks: every write operation is then collective (every rank
+/// calls it, in the same order, with the same arguments but for the rows each writes), and if it
+/// fails on any rank it throws the same io::OutputError on every rank (write_on_every_rank), so
+/// that they stop together. Reading is always one rank's own.
 class Hdf5File {
   public:
-    /// Creates (or truncates) `path` for writing.
-    static Hdf5File create(const std::filesystem::path& path);
+    /// Creates (or truncates) `path` for writing by every rank of `comm` (collective).
+    static Hdf5File create(const std::filesystem::path& path,
+                           const parallel::Communicator& comm = parallel::Communicator::serial());
     /// Opens an existing file read-only.
     static Hdf5File open_read_only(const std::filesystem::path& path);
 
@@ -35,14 +46,44 @@ class Hdf5File {
     /// Whether a link `path` exists (each component of the path is checked).
     bool exists(const std::string& path) const;
 
-    /// Writes a rows × cols dataset (1-D if cols == 1) from row-major `data`.
+    /// How the ranks write the per-particle datasets: each owns some particles (`owned`, of
+    /// its particles sorted by global id `gid`), not contiguous in global id (the Morton order
+    /// of the lattice cut into blocks), and the ranks' owned particles together are every row
+    /// once (total() in all). The rows are written `rows_per_write` × ranks at a time: each
+    /// rank sends the values of its owned rows in that window to the ranks that write them,
+    /// rows_per_write consecutive rows each, and writes its rows as one hyperslab (an HDF5
+    /// selection of each rank's own scattered rows took 8-30 times as long through MPI-IO,
+    /// BENCHMARKS.md). The constructor works out, once for every dataset of a file, where each
+    /// received value goes (collective). The arrays must outlive it.
+    class OwnedRows {
+      public:
+        OwnedRows(const parallel::Communicator& comm, const std::vector<std::uint32_t>& gid,
+                  const std::vector<std::uint8_t>& owned,
+                  std::size_t rows_per_write = std::size_t{1} << 16);
+        std::size_t total() const { return total_; }
+
+      private:
+        friend class Hdf5File;
+        /// The window of writes `k`: the global ids [first, end); this rank writes
+        /// [first + rank · per_write_, ...) of it, at most per_write_ rows.
+        std::size_t window_first(std::size_t k) const;
+
+        const std::vector<std::uint32_t>& gid_;
+        const std::vector<std::uint8_t>& owned_;
+        int ranks_ = 1, rank_ = 0;
+        std::size_t total_ = 0, per_write_, windows_ = 0;
+        /// For each window in turn, where in this rank's rows each value received goes (from
+        /// rank 0, 1, ... in turn, each in ascending global id); empty on one rank (in order).
+        std::vector<std::uint32_t> place_;
+    };
+    /// Puts the `cols` values of local particle i into `row`.
     template <class T>
-    void write_dataset(const std::string& path, const T* data, std::size_t rows,
-                       std::size_t cols = 1);
+    using RowFill = std::function<void(std::size_t i, T* row)>;
+    /// Writes the dataset `path` of rows.total() rows × `cols` (1-D if cols == 1), the values of
+    /// each rank's owned rows from `fill` (OwnedRows). Collective.
     template <class T>
-    void write_dataset(const std::string& path, const std::vector<T>& data) {
-        write_dataset(path, data.data(), data.size(), 1);
-    }
+    void write_rows(const std::string& path, const OwnedRows& rows, std::size_t cols,
+                    const RowFill<T>& fill);
     /// Reads a whole dataset (converted to T), row-major.
     template <class T>
     std::vector<T> read_dataset(const std::string& path) const;
@@ -84,14 +125,20 @@ class Hdf5File {
     const std::filesystem::path& path() const { return path_; }
 
   private:
-    Hdf5File(std::filesystem::path path, std::int64_t id) : path_(std::move(path)), id_(id) {}
+    Hdf5File(std::filesystem::path path, std::int64_t id, const parallel::Communicator& comm)
+        : path_(std::move(path)), id_(id), comm_(comm) {}
     [[noreturn]] void fail(const std::string& what) const;
     /// Throws OutputError(what) if the fault hook fails the operation `label`.
     void check_write(const std::string& label, const std::string& what) const;
     [[noreturn]] void fail_write(const std::string& what) const;
+    /// Runs one write operation on every rank (write_on_every_rank).
+    void collectively(const std::function<void()>& write) const;
+    template <class T>
+    void write_attribute_here(const std::string& object, const std::string& name, const T& value);
 
     std::filesystem::path path_;
     std::int64_t id_ = -1;  ///< hid_t
+    parallel::Communicator comm_ = parallel::Communicator::serial();  ///< the ranks writing it
 };
 
 }  // namespace tribosph::io

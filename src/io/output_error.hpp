@@ -12,12 +12,19 @@ class OutputError : public std::runtime_error {
   public:
     OutputError(const std::filesystem::path& file, const std::string& what,
                 const std::string& reason)
-        : std::runtime_error(file.string() + ": cannot " + what + ": " + reason), file_(file) {}
+        : std::runtime_error(file.string() + ": cannot " + what + ": " + reason),
+          file_(file),
+          action_(what),
+          reason_(reason) {}
 
     const std::filesystem::path& file() const { return file_; }
+    /// What could not be done ("write dataset /state/x"), and the system's reason.
+    const std::string& action() const { return action_; }
+    const std::string& reason() const { return reason_; }
 
   private:
     std::filesystem::path file_;
+    std::string action_, reason_;
 };
 
 }  // namespace tribosph::io

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <regex>
 
 #include "integrate/simulation.hpp"
@@ -20,69 +21,58 @@ namespace fs = std::filesystem;
 const char* const kXdmfName = "snapshots.xdmf";
 const std::regex kSnapshotName(R"(snapshot_(\d+)\.h5)");
 
-std::vector<double> interleave(const std::vector<double>& x, const std::vector<double>& y,
-                               const std::vector<double>& z) {
-    std::vector<double> out(3 * x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        out[3 * i] = x[i];
-        out[3 * i + 1] = y[i];
-        out[3 * i + 2] = z[i];
-    }
-    return out;
-}
-
-template <class T>
-std::vector<std::int32_t> as_int32(const std::vector<T>& v) {
-    std::vector<std::int32_t> out(v.size());
-    std::transform(v.begin(), v.end(), out.begin(),
-                   [](T x) { return static_cast<std::int32_t>(x); });
-    return out;
-}
-
-/// The whole model at one step, gathered from the ranks.
-struct Whole {
-    long step;
-    particles::ParticleState state;
-    particles::ParticleTags tags;
-    particles::Rates rates;
-};
-
-void write_snapshot_file(const fs::path& file, const Whole& whole, const sph::SphModel& sph) {
-    const auto& s = whole.state;
-    const auto& t = whole.tags;
-    const auto& r = whole.rates;
-    const std::size_t n = s.size();
-    std::vector<double> pressure(n), von_mises(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        pressure[i] = sph::equation_of_state(sph, s.rho[i], s.u[i]).p;
+/// Writes the snapshot of `sim`'s current state to `file`, every rank its own particles' rows
+/// (collective), each dataset straight from the simulation's arrays.
+void write_snapshot_file(const fs::path& file, const integrate::Simulation& sim) {
+    const auto& s = sim.state();
+    const auto& t = sim.tags();
+    const auto& r = sim.rates();
+    const sph::SphModel& sph = sim.sph_model();
+    const Hdf5File::OwnedRows rows(sim.comm(), t.gid, t.owned);
+    Hdf5File h5 = Hdf5File::create(file, sim.comm());
+    h5.write_attribute<std::string>("/", "format", "tribosph snapshot");
+    h5.write_attribute("/", "step", static_cast<std::int64_t>(sim.steps_done()));
+    h5.write_attribute("/", "time_s", s.time);
+    h5.write_attribute("/", "n_particles", static_cast<std::uint64_t>(rows.total()));
+    const auto vector = [&](const char* name, const std::vector<double>& x,
+                            const std::vector<double>& y, const std::vector<double>& z) {
+        h5.write_rows<double>(name, rows, 3, [&](std::size_t i, double* row) {
+            row[0] = x[i], row[1] = y[i], row[2] = z[i];
+        });
+    };
+    const auto scalar = [&](const char* name, const Hdf5File::RowFill<double>& value) {
+        h5.write_rows<double>(name, rows, 1, value);
+    };
+    const auto field = [&](const char* name, const std::vector<double>& v) {
+        scalar(name, [&](std::size_t i, double* row) { *row = v[i]; });
+    };
+    const auto integer = [&](const char* name, const auto& v) {
+        h5.write_rows<std::int32_t>(name, rows, 1, [&](std::size_t i, std::int32_t* row) {
+            *row = static_cast<std::int32_t>(v[i]);
+        });
+    };
+    vector(kSnapshotPositions, s.x, s.y, s.z);
+    vector("velocity_m_s", s.vx, s.vy, s.vz);
+    integer("body", t.body);
+    integer("layer", t.layer);
+    integer("fixed", t.fixed);
+    field("density_kg_m3", s.rho);
+    scalar("pressure_Pa", [&](std::size_t i, double* row) {
+        *row = sph::equation_of_state(sph, s.rho[i], s.u[i]).p;
+    });
+    field("internal_energy_J_kg", s.u);
+    field("S_xx_Pa", s.sxx);
+    field("S_yy_Pa", s.syy);
+    field("S_zz_Pa", s.szz);
+    field("S_xy_Pa", s.sxy);
+    field("S_xz_Pa", s.sxz);
+    field("S_yz_Pa", s.syz);
+    scalar("von_mises_Pa", [&](std::size_t i, double* row) {
         const double normal = s.sxx[i] * s.sxx[i] + s.syy[i] * s.syy[i] + s.szz[i] * s.szz[i];
         const double shear = s.sxy[i] * s.sxy[i] + s.sxz[i] * s.sxz[i] + s.syz[i] * s.syz[i];
-        von_mises[i] = std::sqrt(1.5 * (normal + 2.0 * shear));
-    }
-    Hdf5File h5 = Hdf5File::create(file);
-    h5.write_attribute<std::string>("/", "format", "tribosph snapshot");
-    h5.write_attribute("/", "step", static_cast<std::int64_t>(whole.step));
-    h5.write_attribute("/", "time_s", s.time);
-    h5.write_attribute("/", "n_particles", static_cast<std::uint64_t>(n));
-    const auto position = interleave(s.x, s.y, s.z);
-    const auto velocity = interleave(s.vx, s.vy, s.vz);
-    const auto force = interleave(r.fx_int, r.fy_int, r.fz_int);
-    h5.write_dataset(kSnapshotPositions, position.data(), n, 3);
-    h5.write_dataset("velocity_m_s", velocity.data(), n, 3);
-    h5.write_dataset("body", as_int32(t.body));
-    h5.write_dataset("layer", t.layer);
-    h5.write_dataset("fixed", as_int32(t.fixed));
-    h5.write_dataset("density_kg_m3", s.rho);
-    h5.write_dataset("pressure_Pa", pressure);
-    h5.write_dataset("internal_energy_J_kg", s.u);
-    h5.write_dataset("S_xx_Pa", s.sxx);
-    h5.write_dataset("S_yy_Pa", s.syy);
-    h5.write_dataset("S_zz_Pa", s.szz);
-    h5.write_dataset("S_xy_Pa", s.sxy);
-    h5.write_dataset("S_xz_Pa", s.sxz);
-    h5.write_dataset("S_yz_Pa", s.syz);
-    h5.write_dataset("von_mises_Pa", von_mises);
-    h5.write_dataset("interface_force_N", force.data(), n, 3);
+        *row = std::sqrt(1.5 * (normal + 2.0 * shear));
+    });
+    vector("interface_force_N", r.fx_int, r.fy_int, r.fz_int);
     h5.close();
 }
 
@@ -96,17 +86,17 @@ std::string SnapshotWriter::file_name(long step) {
 }
 
 void SnapshotWriter::write(const integrate::Simulation& sim) {
-    const Whole whole{sim.steps_done(), sim.gathered_state(), sim.gathered_tags(),
-                      sim.gathered_rates()};
-    if (!sim.comm().is_root()) return;
-    io::create_directories(dir_);
-    const std::string name = file_name(whole.step);
-    replace_file_atomically(dir_ / name, [&](const fs::path& tmp) {
-        write_snapshot_file(tmp, whole, sim.sph_model());
+    const auto& comm = sim.comm();
+    const long step = sim.steps_done();
+    write_on_every_rank(comm, [&] {
+        if (comm.is_root()) io::create_directories(dir_);
     });
-    std::erase_if(entries_, [&](const SnapshotEntry& e) { return e.step == whole.step; });
-    entries_.push_back({whole.step, whole.state.time, whole.state.size(), name});
-    write_index();
+    const std::string name = file_name(step);
+    replace_file_atomically(
+        dir_ / name, [&](const fs::path& tmp) { write_snapshot_file(tmp, sim); }, comm);
+    std::erase_if(entries_, [&](const SnapshotEntry& e) { return e.step == step; });
+    entries_.push_back({step, sim.state().time, static_cast<std::size_t>(sim.cg().n_cg), name});
+    if (comm.is_root()) write_index();
 }
 
 void SnapshotWriter::write_index() const {

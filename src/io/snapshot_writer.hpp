@@ -21,8 +21,8 @@ class SnapshotWriter {
     /// (see scan()).
     explicit SnapshotWriter(std::filesystem::path dir, std::vector<SnapshotEntry> existing = {});
 
-    /// Writes the snapshot of `sim`'s current state (the whole model: collective, the root
-    /// rank writes) and rewrites the XDMF file.
+    /// Writes the snapshot of `sim`'s current state, every rank its own particles (collective),
+    /// and rewrites the XDMF file (the root rank).
     void write(const integrate::Simulation& sim);
 
     /// Rewrites the XDMF file from the entries (after a restart has dropped later snapshots).

@@ -167,30 +167,4 @@ void Decomposition::update_ghosts(const FieldSet& fields) const {
         for (const std::size_t i : ghost_[r]) fields.unpack(i, row), row += w;
 }
 
-void gather_to_root(const Communicator& comm, const FieldSet& local,
-                    const std::vector<std::uint32_t>& gid, const std::vector<std::uint8_t>& owned,
-                    const FieldSet& global, std::size_t n) {
-    if (comm.size() == 1) {  // straight copy, without the row buffers
-        global.resize(n);
-        for (std::size_t i = 0; i < local.size(); ++i)
-            if (owned[i]) global.assign(gid[i], local, i);
-        return;
-    }
-    std::vector<double> rows;
-    rows.reserve(local.size() * (local.width() + 1));
-    for (std::size_t i = 0; i < local.size(); ++i) {
-        if (!owned[i]) continue;
-        rows.push_back(static_cast<double>(gid[i]));
-        local.pack(i, rows);
-    }
-    const std::vector<double> all = comm.gather_to_root(rows);
-    if (!comm.is_root()) return;
-    global.resize(n);
-    const std::size_t w = local.width() + 1;
-    if (all.size() != n * w)
-        throw std::logic_error("gather_to_root: the ranks do not own every particle exactly once");
-    for (std::size_t k = 0; k < all.size(); k += w)
-        global.unpack(static_cast<std::size_t>(all[k]), all.data() + k + 1);
-}
-
 }  // namespace tribosph::parallel

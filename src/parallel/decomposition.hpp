@@ -81,10 +81,4 @@ class Decomposition {
     std::size_t owned_count_ = 0, ghost_count_ = 0, arrivals_ = 0;
 };
 
-/// Assembles the owned particles of every rank, by gid, into `global` (n particles) on the
-/// root; `local` and `global` hold the same arrays in the same order. Collective.
-void gather_to_root(const Communicator& comm, const FieldSet& local,
-                    const std::vector<std::uint32_t>& gid, const std::vector<std::uint8_t>& owned,
-                    const FieldSet& global, std::size_t n);
-
 }  // namespace tribosph::parallel

@@ -11,14 +11,14 @@ namespace tribosph::parallel {
 /// A set of per-particle arrays of one owner (e.g. a Simulation's state, tags and spring
 /// anchors), moved together: a particle is packed into one row of doubles (integers and tags
 /// convert exactly), unpacked at another index, or kept by a selection. This is how particles
-/// migrate between ranks and how ghosts and gathered outputs are filled.
+/// migrate between ranks, how ghosts are filled and how a restart puts its rows in place.
 class FieldSet {
   public:
     template <class T>
     void add(std::vector<T>& v) {
         fields_.push_back(Field{&v, &get<T>, &set<T>, &resize<T>, &select<T>, &size_of<T>});
     }
-    /// An array that is only packed (a source of migration or gathering): never written.
+    /// An array that is only read (the source of a restore): never written.
     template <class T>
     void add_read_only(const std::vector<T>& v) {
         read_only_ = true;

@@ -7,7 +7,7 @@
 namespace tribosph::particles {
 
 // Visitors over the per-particle arrays of each struct (f is called with each std::vector), so
-// that resizing, selecting, migrating and gathering particles never misses a field. A field
+// that resizing, selecting, migrating and writing particles never misses a field. A field
 // added to a struct must be added to its visitor (tests/parallel checks the counts).
 
 /// The 14 evolved fields of ParticleState (not the time).

@@ -2,22 +2,27 @@
 // thread per rank): every time-series column within 1e-10 of its largest magnitude (the
 // per-particle fields are the same bits on any number of ranks, tests/mpi; the global sums
 // differ in rounding only), the same neighbour-list builds; a checkpoint written by 2 ranks
-// continued on 3, and one written by 3 ranks continued on 3 (bit-identical), 2 (as a 1 x 2 grid)
-// and 1; an output failure on rank 0 ends every rank with exit status 4; a rank killed with
-// SIGKILL leaves the last periodic checkpoint, which continues on 2 and on 3 ranks. Skipped when
-// tribosph is built without MPI.
+// continued on 3, one written by 3 ranks continued on 3 (bit-identical), 2 (as a 1 x 2 grid)
+// and 1, and one of 1 rank rewritten on 3 and 2 with the same checksum and continued on 3; an
+// output failure in each part of a checkpoint or a snapshot ends every rank with exit status 4
+// and the checkpoint kept continues on another rank count; an unstable run keeps the one-rank
+// run's last good state; a rank killed with SIGKILL leaves the last periodic checkpoint, which
+// continues on 2 and on 3 ranks. Skipped when tribosph is built without MPI.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdlib>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <utility>
 
 #include "io/checkpoint.hpp"
 #include "io/csv_table.hpp"
+#include "io/hdf5_file.hpp"
 #include "run_dir_helpers.hpp"
 
 namespace tribosph::e2e {
@@ -134,26 +139,129 @@ TEST(MpiRun, CheckpointOfThreeRanksContinuesOnThreeTwoAndOne) {
     expect_same_series(one / "timeseries.csv", on1 / "timeseries.csv", 1e-10);
 }
 
-/// An output that rank 0 cannot write (the test hook fails the second checkpoint) ends every
-/// rank with exit status 4 (MPI_Abort with it), and the checkpoint kept continues on 3 ranks.
-TEST(MpiRun, AnOutputFailureOnRank0EndsEveryRankWithStatus4) {
+TEST(MpiRun, CheckpointOfOneRankContinuesOnThreeWithTheSameChecksum) {
+    // Rewritten on 3 ranks (a restart with no step left) and on 2, the checkpoint of one rank
+    // keeps its checksum: each dataset's is a sum over its rows, whoever writes them.
     TempDir tmp;
-    const fs::path whole = tmp.root / "whole", failed = tmp.root / "failed";
-    const std::string every = " --set run.checkpoint_every=8";
-    ASSERT_EQ(run_tribosph(run_args(whole, 24), tmp.root / "io", "whole").status, 0);
-    const Result r = run_on_ranks(2, run_args(failed, 24) + every, tmp.root / "io", "failed",
-                                  "TRIBOSPH_FAIL_WRITE=checkpoint.h5.tmp:/state/x#2");
+    const fs::path io = tmp.root / "io";
+    const fs::path whole = tmp.root / "whole", one = tmp.root / "one";
+    ASSERT_EQ(run_tribosph(run_args(whole, 60), io, "whole").status, 0);
+    ASSERT_EQ(run_tribosph(run_args(one, 30), io, "one").status, 0);
+    const auto checksum = [&] {
+        return io::Hdf5File::open_read_only(one / "checkpoint.h5")
+            .read_attribute<std::uint64_t>("/", "checksum");
+    };
+    const std::uint64_t written = checksum();
+    for (const int ranks : {3, 2}) {
+        const Result r = run_on_ranks(ranks, "run --restart " + quote(one) + " --quiet", io,
+                                      "again" + std::to_string(ranks));
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(checksum(), written) << ranks << " ranks";
+    }
+    const Result r =
+        run_on_ranks(3, "run --restart " + quote(one) + " --quiet --set run.steps=60", io, "on3");
+    ASSERT_EQ(r.status, 0) << r.err;
+    expect_same_series(whole / "timeseries.csv", one / "timeseries.csv", 1e-10);
+}
+
+/// An output that cannot be written (the test hook fails it on every rank) ends every rank with
+/// exit status 4 (rank 0 MPI_Aborts with it after the summary), and the checkpoint kept
+/// continues on other rank counts: a part of a checkpoint or snapshot (written by every rank
+/// together, so failing on every rank), the sync and rename of a checkpoint (rank 0's).
+struct RankFault {
+    const char* name;    ///< test name
+    int ranks;           ///< of the run that fails
+    const char* plan;    ///< TRIBOSPH_FAIL_WRITE
+    const char* file;    ///< the file the message names, in the run directory
+    const char* what;    ///< what could not be done ({dir}: the run's)
+    long stopped_after;  ///< the step after which the run stopped
+    long checkpoint;     ///< the step of the checkpoint kept
+};
+
+std::ostream& operator<<(std::ostream& os, const RankFault& f) {
+    return os << f.plan << " on " << f.ranks << " ranks";
+}
+
+class MpiOutputFailure : public ::testing::TestWithParam<RankFault> {
+  protected:
+    static void SetUpTestSuite() {
+        dir_ = new TempDir("mpi_output_failure_");
+        const Result r = run_tribosph(failing_run(dir_->root / "whole"), dir_->io, "whole");
+        ASSERT_EQ(r.status, 0) << r.err;
+    }
+    static void TearDownTestSuite() { delete dir_; }
+    /// 24 steps with a checkpoint and a snapshot every 8.
+    static std::string failing_run(const fs::path& dir) {
+        return run_args(dir, 24) + " --set run.checkpoint_every=8 --set run.snapshot_every=8";
+    }
+    static TempDir* dir_;
+};
+
+TempDir* MpiOutputFailure::dir_ = nullptr;
+
+TEST_P(MpiOutputFailure, EndsEveryRankWithStatus4AndTheCheckpointContinuesOnOtherRanks) {
+    const RankFault& f = GetParam();
+    const fs::path dir = dir_->root / f.name, whole = dir_->root / "whole";
+    const Result r = run_on_ranks(f.ranks, failing_run(dir), dir_->io, std::string(f.name),
+                                  std::string("TRIBOSPH_FAIL_WRITE='") + f.plan + "'");
     EXPECT_EQ(r.status, 4) << r.err;
-    EXPECT_TRUE(Contains(r.err, "error: " + (failed / "checkpoint.h5.tmp").string() +
-                                    ": cannot write dataset /state/x: No space left on device\n"
-                                    "the run stopped after step 16 of 24; the last whole "
-                                    "checkpoint is " +
-                                    (failed / "checkpoint.h5").string() + " (step 8)"));
-    EXPECT_TRUE(Contains(read_text(failed / "summary.json"), "\"state\": \"output_failed\""));
-    const Result rest =
-        run_on_ranks(3, "run --restart " + quote(failed) + " --quiet", tmp.root / "io", "rest");
+    std::string what = f.what;
+    if (const auto at = what.find("{dir}"); at != std::string::npos)
+        what.replace(at, 5, dir.string());
+    EXPECT_TRUE(Contains(r.err, "error: " + (dir / f.file).string() + ": cannot " + what +
+                                    ": No space left on device\n"
+                                    "the run stopped after step " +
+                                    std::to_string(f.stopped_after) +
+                                    " of 24; the last whole checkpoint is " +
+                                    (dir / "checkpoint.h5").string() + " (step " +
+                                    std::to_string(f.checkpoint) + ")"));
+    EXPECT_EQ(r.err.find("error"), r.err.rfind("error")) << r.err;  // said once, by rank 0
+    for (const auto& name : listing(dir)) EXPECT_FALSE(name.ends_with(".tmp")) << name;
+    EXPECT_EQ(io::read_checkpoint(dir / "checkpoint.h5").simulation.steps_done, f.checkpoint);
+    EXPECT_TRUE(Contains(read_text(dir / "summary.json"), "\"state\": \"output_failed\""));
+    const int other = f.ranks == 3 ? 2 : 3;
+    const Result rest = run_on_ranks(other, "run --restart " + quote(dir) + " --quiet", dir_->io,
+                                     std::string(f.name) + "_rest");
     ASSERT_EQ(rest.status, 0) << rest.err;
-    expect_same_series(whole / "timeseries.csv", failed / "timeseries.csv", 1e-10);
+    expect_same_series(whole / "timeseries.csv", dir / "timeseries.csv", 1e-10);
+    EXPECT_EQ(read_text(whole / "snapshots/snapshots.xdmf"),
+              read_text(dir / "snapshots/snapshots.xdmf"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EachPart, MpiOutputFailure,
+    ::testing::Values(
+        RankFault{"dataset", 2, "checkpoint.h5.tmp:/state/x#2", "checkpoint.h5.tmp",
+                  "write dataset /state/x", 16, 8},
+        RankFault{"create", 3, "checkpoint.h5.tmp:create#2", "checkpoint.h5.tmp",
+                  "create the HDF5 file", 16, 8},
+        RankFault{"rates", 3, "checkpoint.h5.tmp:/rates/du_visc#2", "checkpoint.h5.tmp",
+                  "write dataset /rates/du_visc", 16, 8},
+        RankFault{"ledger", 3, "checkpoint.h5.tmp:/ledger@previous_power_viscosity#2",
+                  "checkpoint.h5.tmp", "write attribute previous_power_viscosity of /ledger", 16,
+                  8},
+        RankFault{"close", 3, "checkpoint.h5.tmp:close#2", "checkpoint.h5.tmp",
+                  "flush and close the HDF5 file", 16, 8},
+        RankFault{"rename", 3, "checkpoint.h5:rename#2", "checkpoint.h5",
+                  "replace it by {dir}/checkpoint.h5.tmp", 16, 8},
+        RankFault{"snapshot", 3, "snapshot_000016.h5.tmp:interface_force_N",
+                  "snapshots/snapshot_000016.h5.tmp", "write dataset interface_force_N", 16, 8}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(MpiRun, AnUnstableRunOnThreeRanksKeepsTheOneRanksLastGoodState) {
+    // A density bound of 1 + 1e-10 is crossed at step 3; the last good state is written by
+    // rank 0 from the ranks' rows a chunk at a time, by global id as on one rank.
+    TempDir tmp;
+    const std::string bound = " --set run.max_density_ratio=1.0000000001";
+    const fs::path one = tmp.root / "one", three = tmp.root / "three";
+    ASSERT_EQ(run_tribosph(run_args(one, 8) + bound, tmp.root / "io", "one").status, 3);
+    const Result r = run_on_ranks(3, run_args(three, 8) + bound, tmp.root / "io", "three");
+    ASSERT_EQ(r.status, 3) << r.err;
+    const std::string state = read_text(one / "last_good_state.csv");
+    EXPECT_EQ(count_lines(one / "last_good_state.csv"), 2 + 16000);
+    EXPECT_EQ(read_text(three / "last_good_state.csv"), state);
+    EXPECT_EQ(io::read_checkpoint(three / "checkpoint.h5").simulation.steps_done,
+              io::read_checkpoint(one / "checkpoint.h5").simulation.steps_done);
 }
 
 /// A rank killed with SIGKILL (mpirun then ends the others) leaves the last periodic checkpoint

@@ -24,6 +24,7 @@
 #include "io/checkpoint.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/input_error.hpp"
+#include "io/output_error.hpp"
 
 namespace tribosph {
 namespace {
@@ -89,10 +90,12 @@ void advance(integrate::Simulation& sim, analysis::EnergyLedger& ledger, long st
     }
 }
 
-io::Checkpoint capture(const config::Config& config, const integrate::Simulation& sim,
-                       const analysis::EnergyLedger& ledger) {
-    return {config::to_toml(config), integrate::SimulationCheckpoint::capture(sim), sim.tags(),
-            ledger.save()};
+/// Writes the checkpoint of `sim` (one rank: its arrays are the whole model) and `ledger`.
+void write(const fs::path& file, const config::Config& config, const integrate::Simulation& sim,
+           const analysis::EnergyLedger& ledger) {
+    io::write_checkpoint(file, {config::to_toml(config),
+                                integrate::SimulationCheckpoint::view_in_place(sim), sim.tags(),
+                                ledger.save()});
 }
 
 /// Every evolved field, bit for bit.
@@ -121,7 +124,7 @@ class CheckpointFile : public ::testing::Test {
         ledger_.start(sim_->observe());
         advance(*sim_, ledger_, 7);
         file_ = tmp_ / "checkpoint.h5";
-        io::write_checkpoint(file_, capture(config_, *sim_, ledger_));
+        write(file_, config_, *sim_, ledger_);
     }
 
     SingleThread single_;
@@ -134,9 +137,9 @@ class CheckpointFile : public ::testing::Test {
 
 TEST_F(CheckpointFile, RoundTripKeepsEveryFieldBitForBit) {
     const io::Checkpoint c = io::read_checkpoint(file_);
-    const auto expected = capture(config_, *sim_, ledger_);
+    const auto expected = integrate::SimulationCheckpoint::view_in_place(*sim_);
     EXPECT_FALSE(fs::exists(file_.string() + ".tmp"));
-    EXPECT_EQ(c.config_toml, expected.config_toml);
+    EXPECT_EQ(c.config_toml, config::to_toml(config_));
     EXPECT_EQ(c.simulation.steps_done, 7);
     EXPECT_EQ(c.simulation.dt, sim_->dt());
     expect_same_state(c.simulation.state, sim_->state());
@@ -153,8 +156,8 @@ TEST_F(CheckpointFile, RoundTripKeepsEveryFieldBitForBit) {
     EXPECT_EQ(r.fx_int, e.fx_int);
     EXPECT_EQ(r.fz_int, e.fz_int);
     EXPECT_EQ(c.simulation.contacts, sim_->contacts());
-    EXPECT_EQ(c.simulation.list_x, expected.simulation.list_x);
-    EXPECT_EQ(c.simulation.list_kappa_h_max, expected.simulation.list_kappa_h_max);
+    EXPECT_EQ(c.simulation.list_x, expected.list_x);
+    EXPECT_EQ(c.simulation.list_kappa_h_max, expected.list_kappa_h_max);
     EXPECT_EQ(c.simulation.neighbour_builds, sim_->neighbour_rebuilds());
     EXPECT_EQ(c.tags.mass, sim_->tags().mass);
     EXPECT_EQ(c.tags.x0, sim_->tags().x0);
@@ -163,7 +166,7 @@ TEST_F(CheckpointFile, RoundTripKeepsEveryFieldBitForBit) {
     EXPECT_EQ(c.tags.fixed, sim_->tags().fixed);
     EXPECT_EQ(c.ledger.work_drive, ledger_.work_drive());
     EXPECT_EQ(c.ledger.heat_viscosity, ledger_.heat_viscosity());
-    EXPECT_EQ(c.ledger.previous.power_interface, expected.ledger.previous.power_interface);
+    EXPECT_EQ(c.ledger.previous.power_interface, ledger_.save().previous.power_interface);
 }
 
 TEST_F(CheckpointFile, RestoredSimulationContinuesBitIdentically) {
@@ -302,7 +305,7 @@ TEST_F(CheckpointFile, TruncatedForeignOrMissingFilesAreRefused) {
     }
     {  // an HDF5 file that is not a checkpoint
         io::Hdf5File h5 = io::Hdf5File::create(file_);
-        h5.write_dataset("x", std::vector<double>{1.0, 2.0});
+        h5.write_attribute("/", "x", 1.0);
         h5.close();
     }
     EXPECT_THROW(io::read_checkpoint(file_), io::InputError);
@@ -311,12 +314,11 @@ TEST_F(CheckpointFile, TruncatedForeignOrMissingFilesAreRefused) {
 
 TEST_F(CheckpointFile, FailedWriteLeavesNoTemporary) {
     const fs::path missing_dir = tmp_ / "no_such_dir" / "checkpoint.h5";
-    EXPECT_THROW(io::write_checkpoint(missing_dir, capture(config_, *sim_, ledger_)),
-                 std::runtime_error);
+    EXPECT_THROW(write(missing_dir, config_, *sim_, ledger_), io::OutputError);
     EXPECT_FALSE(fs::exists(missing_dir.string() + ".tmp"));
     // Writing over an existing checkpoint replaces it whole.
     advance(*sim_, ledger_, 9);
-    io::write_checkpoint(file_, capture(config_, *sim_, ledger_));
+    write(file_, config_, *sim_, ledger_);
     EXPECT_EQ(io::read_checkpoint(file_).simulation.steps_done, 9);
     EXPECT_FALSE(fs::exists(file_.string() + ".tmp"));
 }

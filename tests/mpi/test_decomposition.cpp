@@ -17,6 +17,7 @@
 #include "parallel/communicator.hpp"
 #include "parallel/decomposition.hpp"
 #include "parallel/grid_choice.hpp"
+#include "whole_model.hpp"
 
 namespace tribosph::parallel {
 namespace {
@@ -247,35 +248,33 @@ TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
     if (std::string(GetParam().mode) == "slabs_x") EXPECT_EQ(ghosts, estimate);
     EXPECT_LE(ghosts, estimate);
     if (comm.size() > 1) EXPECT_GT(ghosts, estimate / 2);
-    const auto state = split.gathered_state();
-    const auto tags = split.gathered_tags();
-    const auto rates = split.gathered_rates();
     EXPECT_EQ(split.contacts(), serial.contacts());
     EXPECT_EQ(split.dt(), serial.dt());
-    if (!comm.is_root()) return;
     const auto& s = serial.state();
     const auto& t = serial.tags();
-    ASSERT_EQ(state.size(), n);
-    EXPECT_EQ(state.x, s.x);
-    EXPECT_EQ(state.y, s.y);
-    EXPECT_EQ(state.z, s.z);
-    EXPECT_EQ(state.vx, s.vx);
-    EXPECT_EQ(state.rho, s.rho);
-    EXPECT_EQ(state.u, s.u);
-    EXPECT_EQ(tags.mass, t.mass);
-    EXPECT_EQ(tags.x0, t.x0);
-    EXPECT_EQ(tags.y0, t.y0);
-    EXPECT_EQ(tags.z0, t.z0);
-    EXPECT_EQ(tags.body, t.body);
-    EXPECT_EQ(tags.layer, t.layer);
-    EXPECT_EQ(tags.fixed, t.fixed);
-    EXPECT_EQ(tags.slider_bottom, t.slider_bottom);
-    EXPECT_EQ(tags.substrate_top, t.substrate_top);
-    EXPECT_EQ(tags.slider_top, t.slider_top);
-    EXPECT_EQ(rates.ax, serial.rates().ax);
-    EXPECT_EQ(rates.az, serial.rates().az);
-    EXPECT_EQ(rates.drho, serial.rates().drho);
-    EXPECT_EQ(rates.fz_int, serial.rates().fz_int);
+    const auto& st = split.state();
+    const auto& tt = split.tags();
+    const auto& r = split.rates();
+    EXPECT_EQ(whole(comm, tt, st.x), s.x);
+    EXPECT_EQ(whole(comm, tt, st.y), s.y);
+    EXPECT_EQ(whole(comm, tt, st.z), s.z);
+    EXPECT_EQ(whole(comm, tt, st.vx), s.vx);
+    EXPECT_EQ(whole(comm, tt, st.rho), s.rho);
+    EXPECT_EQ(whole(comm, tt, st.u), s.u);
+    EXPECT_EQ(whole(comm, tt, tt.mass), t.mass);
+    EXPECT_EQ(whole(comm, tt, tt.x0), t.x0);
+    EXPECT_EQ(whole(comm, tt, tt.y0), t.y0);
+    EXPECT_EQ(whole(comm, tt, tt.z0), t.z0);
+    EXPECT_EQ(whole(comm, tt, tt.body), t.body);
+    EXPECT_EQ(whole(comm, tt, tt.layer), t.layer);
+    EXPECT_EQ(whole(comm, tt, tt.fixed), t.fixed);
+    EXPECT_EQ(whole_list(comm, tt, tt.slider_bottom), t.slider_bottom);
+    EXPECT_EQ(whole_list(comm, tt, tt.substrate_top), t.substrate_top);
+    EXPECT_EQ(whole_list(comm, tt, tt.slider_top), t.slider_top);
+    EXPECT_EQ(whole(comm, tt, r.ax), serial.rates().ax);
+    EXPECT_EQ(whole(comm, tt, r.az), serial.rates().az);
+    EXPECT_EQ(whole(comm, tt, r.drho), serial.rates().drho);
+    EXPECT_EQ(whole(comm, tt, r.fz_int), serial.rates().fz_int);
 }
 
 TEST_P(DecomposedSimulation, GivesTheSerialStateBitForBit) {
@@ -296,21 +295,17 @@ TEST_P(DecomposedSimulation, GivesTheSerialStateBitForBit) {
     for (int n = 0; n < 30; ++n) serial.step(), split.step();
     EXPECT_GT(split.neighbour_rebuilds(), 1u);
     EXPECT_EQ(serial.neighbour_rebuilds(), split.neighbour_rebuilds());
-    const auto whole = split.gathered_state();
     const auto o_serial = serial.observe(), o_split = split.observe();
     EXPECT_NEAR(o_split.F_fri, o_serial.F_fri, 1e-12 * std::abs(o_serial.F_nor));
     EXPECT_NEAR(o_split.kinetic, o_serial.kinetic, 1e-12 * o_serial.kinetic);
     EXPECT_EQ(split.contacts(), serial.contacts());
-    if (!comm.is_root()) return;
     const auto& s = serial.state();
-    ASSERT_EQ(whole.size(), s.size());
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        ASSERT_EQ(whole.x[i], s.x[i]) << i;
-        ASSERT_EQ(whole.vz[i], s.vz[i]) << i;
-        ASSERT_EQ(whole.rho[i], s.rho[i]) << i;
-        ASSERT_EQ(whole.sxz[i], s.sxz[i]) << i;
-        ASSERT_EQ(whole.u[i], s.u[i]) << i;
-    }
+    const auto& t = split.tags();
+    EXPECT_EQ(whole(comm, t, split.state().x), s.x);
+    EXPECT_EQ(whole(comm, t, split.state().vz), s.vz);
+    EXPECT_EQ(whole(comm, t, split.state().rho), s.rho);
+    EXPECT_EQ(whole(comm, t, split.state().sxz), s.sxz);
+    EXPECT_EQ(whole(comm, t, split.state().u), s.u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cuts, DecomposedSimulation,
