@@ -18,7 +18,9 @@ namespace tribosph::io {
 namespace {
 
 constexpr const char* kFormat = "tribosph checkpoint";
-/// 3: the checksum of each dataset a RowChecksum (was: FNV-1a of the whole array, version 1).
+/// 2: the ledger holds the energies at t = 0; 3: the checksum of each dataset a RowChecksum
+/// (independent of the rank count; was FNV-1a of the whole array). Older versions are refused
+/// by name (read_fields): their checksum cannot be verified the new way.
 constexpr std::int64_t kFormatVersion = 3;
 
 using State = particles::ParticleState;
@@ -95,6 +97,9 @@ void visit_fields(C& c, F& f) {
     f.scalar("/ledger", "work_load_J", l.work_load);
     f.scalar("/ledger", "work_interface_J", l.work_interface);
     f.scalar("/ledger", "heat_viscosity_J", l.heat_viscosity);
+    f.scalar("/ledger", "kinetic_start_J", l.kinetic_start);
+    f.scalar("/ledger", "internal_start_J", l.internal_start);
+    f.scalar("/ledger", "spring_start_J", l.spring_start);
     for (const auto& [name, field] : kObservedFields)
         f.scalar("/ledger", (std::string("previous_") + name).c_str(), l.previous.*field);
 }

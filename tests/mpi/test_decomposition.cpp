@@ -1,15 +1,18 @@
 // Domain decomposition on 1 to 4 ranks (run under mpirun by ctest), as x slabs and as x-y grids:
 // every particle owned exactly once, the halo complete and up to date, migration conserving
 // particles, the model built rank by rank equal to the one-rank model, and a decomposed
-// Simulation giving the serial run's state bit for bit (also with a periodic y cut in y).
+// Simulation giving the serial run's state to round-off (also with a periodic y cut in y).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <ostream>
 #include <random>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "config/config.hpp"
@@ -222,6 +225,24 @@ config::Config small_model(const Cut& cut) {
     return c;
 }
 
+/// Expects each value of `field` within 1e-10 of the largest magnitude of `scale_of` to its
+/// reference (exactly when that is 0) (a pair across a rank boundary is computed on both ranks, each adding its own
+/// side, a pair within a rank once, by Newton's third law: the sums near a boundary run in
+/// another order than on one rank, so the fields agree to round-off, not bit for bit).
+template <class Field, class Scale>
+void expect_close(const char* name, std::size_t n, Field field, Scale scale_of) {
+    double scale = 0, worst = 0;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        scale = std::max(scale, std::abs(scale_of(i)));
+        const auto [value, reference] = field(i);
+        const double d = std::abs(value - reference);
+        if (d > worst) worst = d, at = i;
+    }
+    EXPECT_LE(worst, 1e-10 * scale) << name << ": particle " << at;
+    std::printf("[ mpi ] %s: max deviation %.3e of its scale\n", name, worst / scale);
+}
+
 class DecomposedSimulation : public ::testing::TestWithParam<Cut> {};
 
 TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
@@ -254,7 +275,6 @@ TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
     const auto& t = serial.tags();
     const auto& st = split.state();
     const auto& tt = split.tags();
-    const auto& r = split.rates();
     EXPECT_EQ(whole(comm, tt, st.x), s.x);
     EXPECT_EQ(whole(comm, tt, st.y), s.y);
     EXPECT_EQ(whole(comm, tt, st.z), s.z);
@@ -271,13 +291,22 @@ TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
     EXPECT_EQ(whole_list(comm, tt, tt.slider_bottom), t.slider_bottom);
     EXPECT_EQ(whole_list(comm, tt, tt.substrate_top), t.substrate_top);
     EXPECT_EQ(whole_list(comm, tt, tt.slider_top), t.slider_top);
-    EXPECT_EQ(whole(comm, tt, r.ax), serial.rates().ax);
-    EXPECT_EQ(whole(comm, tt, r.az), serial.rates().az);
-    EXPECT_EQ(whole(comm, tt, r.drho), serial.rates().drho);
-    EXPECT_EQ(whole(comm, tt, r.fz_int), serial.rates().fz_int);
+    // The first rates to round-off (see expect_close); the interface forces bit for bit.
+    const auto& r = serial.rates();
+    const auto& rs = split.rates();
+    for (auto [name, field, reference] :
+         {std::tuple("ax", &rs.ax, &r.ax), std::tuple("az", &rs.az, &r.az),
+          std::tuple("drho", &rs.drho, &r.drho)}) {
+        const auto values = whole(comm, tt, *field);
+        ASSERT_EQ(values.size(), n) << name;
+        expect_close(
+            name, n, [&](std::size_t i) { return std::pair(values[i], (*reference)[i]); },
+            [&](std::size_t i) { return (*reference)[i]; });
+    }
+    EXPECT_EQ(whole(comm, tt, rs.fz_int), r.fz_int);
 }
 
-TEST_P(DecomposedSimulation, GivesTheSerialStateBitForBit) {
+TEST_P(DecomposedSimulation, GivesTheSerialStateToRoundOff) {
     // 30 steps with a list rebuild forced by a small skin.
     config::Config c = small_model(GetParam());
     c.neighbors.skin_h = 1e-5;
@@ -300,12 +329,29 @@ TEST_P(DecomposedSimulation, GivesTheSerialStateBitForBit) {
     EXPECT_NEAR(o_split.kinetic, o_serial.kinetic, 1e-12 * o_serial.kinetic);
     EXPECT_EQ(split.contacts(), serial.contacts());
     const auto& s = serial.state();
-    const auto& t = split.tags();
-    EXPECT_EQ(whole(comm, t, split.state().x), s.x);
-    EXPECT_EQ(whole(comm, t, split.state().vz), s.vz);
-    EXPECT_EQ(whole(comm, t, split.state().rho), s.rho);
-    EXPECT_EQ(whole(comm, t, split.state().sxz), s.sxz);
-    EXPECT_EQ(whole(comm, t, split.state().u), s.u);
+    const auto& t = serial.tags();
+    const std::size_t n = s.size();
+    const auto& tt = split.tags();
+    const auto x = whole(comm, tt, split.state().x), vz = whole(comm, tt, split.state().vz);
+    const auto rho = whole(comm, tt, split.state().rho), sxz = whole(comm, tt, split.state().sxz);
+    const auto u = whole(comm, tt, split.state().u);
+    ASSERT_EQ(x.size(), n);
+    // The positions to their displacement, the density to its change.
+    expect_close(
+        "x", n, [&](std::size_t i) { return std::pair(x[i], s.x[i]); },
+        [&](std::size_t i) { return s.x[i] - t.x0[i]; });
+    expect_close(
+        "vz", n, [&](std::size_t i) { return std::pair(vz[i], s.vz[i]); },
+        [&](std::size_t i) { return s.vz[i]; });
+    expect_close(
+        "rho", n, [&](std::size_t i) { return std::pair(rho[i], s.rho[i]); },
+        [&](std::size_t i) { return s.rho[i] - start.rho[i]; });
+    expect_close(
+        "sxz", n, [&](std::size_t i) { return std::pair(sxz[i], s.sxz[i]); },
+        [&](std::size_t i) { return s.sxz[i]; });
+    expect_close(
+        "u", n, [&](std::size_t i) { return std::pair(u[i], s.u[i]); },
+        [&](std::size_t i) { return s.u[i] - start.u[i]; });
 }
 
 INSTANTIATE_TEST_SUITE_P(Cuts, DecomposedSimulation,

@@ -1,0 +1,75 @@
+// The time step of integrate::Simulation, one function per Integrator (SPEC §5).
+#include "integrate/leapfrog.hpp"
+#include "integrate/simulation.hpp"
+#include "particles/parallel_threshold.hpp"
+#include "sph/sph_rates.hpp"
+
+namespace tribosph::integrate {
+
+void Simulation::step() {
+    copy_state(state_, last_good_);
+    if (integrator_ == Integrator::kdk)
+        step_kdk();
+    else
+        step_staggered();
+    ++steps_done_;
+}
+
+void Simulation::step_kdk() {
+    const bool evolve_fixed = config_.model.fixed_layers_evolve_state;
+    const double half = 0.5 * dt_;
+    kick(state_, rates_, tags_, half, evolve_fixed);
+    drift(state_, tags_, dt_);
+    // the predicted full-step v, ρ, u, S go to half_ and are swapped in: the rates are evaluated
+    // at the prediction while half_ keeps the half-step values, which the second kick starts from
+    kick_into(state_, rates_, tags_, half, evolve_fixed, half_);
+    swap_kicked_fields(state_, half_);
+    state_.time = last_good_.time + dt_;
+    evaluate_rates();
+    swap_kicked_fields(state_, half_);
+    kick(state_, rates_, tags_, half, evolve_fixed);
+    project_traceless(state_);
+}
+
+void Simulation::step_staggered() {
+    const bool evolve_fixed = config_.model.fixed_layers_evolve_state;
+    const double half = 0.5 * dt_;
+    // v^{n+1/2} = v^n + dt/2 a^n, x^{n+1} = x^n + dt v^{n+1/2}
+    kick_velocity(state_, rates_, tags_, half);
+    drift(state_, tags_, dt_);
+    state_.time = last_good_.time + dt_;
+    // first pass at (x^{n+1}, v^{n+1/2}, h^n): dρ (1), dS (7)–(9); ρ^{n+1}, S^{n+1}
+    prepare_pair_pass(false);
+    sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_, sph::RatePass::state,
+                           rate_workspace_);
+    hold_fixed_layers_state(sph::RatePass::state);
+    kick_density_and_stress(state_, rates_, tags_, dt_, evolve_fixed);
+    project_traceless(state_);
+    // second pass at (x^{n+1}, v^{n+1/2}, ρ^{n+1}, S^{n+1}, u*): a^{n+1} (2); du (3) with the
+    // bracket averaged over the step, so that the energy gained matches the work of the
+    // half-kicks with a^n and a^{n+1} (eqs. 2–3 share their bracket). u* = u^n + dt du^{n−1}
+    // (the last step's rate) is u^{n+1} to O(dt²): with u^n instead, the pressure of a^{n+1}
+    // would lag by dt du and the budget drift at first order.
+    previous_du_.assign(rates_.du.begin(), rates_.du.end());
+    kick_internal_energy(state_, rates_, tags_, dt_, evolve_fixed);  // u*
+    {
+        parallel::FieldSet updated;
+        updated.add(state_.rho), updated.add(state_.u);
+        updated.add(state_.sxx), updated.add(state_.syy), updated.add(state_.szz);
+        updated.add(state_.sxy), updated.add(state_.sxz), updated.add(state_.syz);
+        decomposition_.update_ghosts(updated);
+    }
+    sph::update_derived_fields(sph_, state_, tags_, derived_, /*step_mean=*/true);
+    sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_,
+                           sph::RatePass::accelerations, rate_workspace_);
+    hold_fixed_layers_state(sph::RatePass::accelerations);
+    add_forces();
+    // u^{n+1} = u^n + dt du^n = u* + dt (du^n − du^{n−1})
+    const std::size_t n = state_.size();
+#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
+    for (std::size_t i = 0; i < n; ++i)
+        if (evolve_fixed || !tags_.fixed[i]) state_.u[i] += dt_ * (rates_.du[i] - previous_du_[i]);
+    kick_velocity(state_, rates_, tags_, half);  // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
+}
+
+}  // namespace tribosph::integrate
