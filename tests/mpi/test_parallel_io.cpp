@@ -1,9 +1,9 @@
 // Parallel output on 1 to 4 ranks (run under mpirun by ctest): every rank writes its own rows of
 // one HDF5 file (io::Hdf5File::write_rows through MPI-IO) and the file holds each row at its
 // global id whatever the rows per write; an output error on some ranks is thrown on every rank,
-// the lowest failing rank's; a checkpoint, a snapshot and the last-good-state CSV written by a
-// decomposed Simulation are those of the one-rank Simulation: the same values in every dataset
-// and attribute, the same checksum, the same CSV text.
+// the lowest failing rank's; a checkpoint, a snapshot and the state CSV written by a decomposed
+// Simulation holding the one-rank Simulation's state are those the one rank writes: the same
+// values in every dataset and attribute, the same checksum, the same CSV text.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -139,11 +139,16 @@ TEST(ParallelIo, AnOutputErrorOnSomeRanksIsTheLowestOnesOnEveryRank) {
 }
 
 /// 2 000 particles (N_l = 6000), one thread, after 12 steps with a list rebuild (a small skin)
-/// from a thermal-like velocity field: the one-rank Simulation, and one cut over the ranks.
+/// from a thermal-like velocity field: the one-rank Simulation, and one cut over the ranks that
+/// holds the same state. (A decomposed run agrees with one rank to round-off only, Newton's
+/// third law summing pairs across a boundary in another order; to compare the files bit for bit
+/// the split one takes the one-rank state, through the one-rank checkpoint `one.h5` in `dir`,
+/// each rank its own rows as a restart does.)
 struct TwoRuns {
     config::Config config;
     Communicator comm = Communicator::world();
     integrate::Simulation serial, split;
+    analysis::EnergyLedger::Saved ledger;  // the same for both (their sums differ in rounding)
 
     static config::Config small_model() {
         config::Config c;
@@ -152,7 +157,7 @@ struct TwoRuns {
         c.neighbors.skin_h = 1e-5;
         return c;
     }
-    TwoRuns()
+    explicit TwoRuns(const SharedDir& dir)
         : config(small_model()), serial(config, Communicator::serial()), split(config, comm) {
         particles::ParticleState start = serial.state();
         std::mt19937_64 rng(42);
@@ -160,25 +165,29 @@ struct TwoRuns {
         for (std::size_t i = 0; i < start.size(); ++i)
             start.vx[i] += kick(rng), start.vy[i] += kick(rng), start.vz[i] += kick(rng);
         serial.restore(start, 0);
-        split.restore(start, 0);
-        for (int n = 0; n < 12; ++n) serial.step(), split.step();
+        for (int n = 0; n < 12; ++n) serial.step();
+        ledger.work_drive = 1.25e-18, ledger.previous.F_fri = -3.5e-9;
+        if (comm.is_root()) write(serial, dir / "one.h5");
+        comm.barrier();
+        std::vector<std::uint32_t> rows;
+        for (std::size_t i = 0; i < split.tags().gid.size(); ++i)
+            if (split.tags().owned[i]) rows.push_back(split.tags().gid[i]);
+        read_checkpoint_rows(dir / "one.h5", rows).simulation.restore(split);
+    }
+    /// Writes the checkpoint of `sim` (on its ranks) to `file`.
+    void write(const integrate::Simulation& sim, const fs::path& file) const {
+        write_checkpoint(file,
+                         {config::to_toml(config),
+                          integrate::SimulationCheckpoint::view_in_place(sim), sim.tags(), ledger},
+                         sim.comm());
     }
 };
 
 TEST(ParallelIo, ACheckpointOfPRanksIsTheOneRanksWithTheSameChecksum) {
-    TwoRuns runs;
-    EXPECT_GT(runs.split.neighbour_rebuilds(), 1u);
     SharedDir tmp;
-    analysis::EnergyLedger::Saved ledger;  // the same on both (their sums differ in rounding)
-    ledger.work_drive = 1.25e-18, ledger.previous.F_fri = -3.5e-9;
-    const std::string toml = config::to_toml(runs.config);
-    const auto write = [&](const integrate::Simulation& sim, const fs::path& file) {
-        write_checkpoint(
-            file, {toml, integrate::SimulationCheckpoint::view_in_place(sim), sim.tags(), ledger},
-            sim.comm());
-    };
-    if (runs.comm.is_root()) write(runs.serial, tmp / "one.h5");
-    write(runs.split, tmp / "split.h5");
+    const TwoRuns runs(tmp);
+    EXPECT_GT(runs.serial.neighbour_rebuilds(), 1u);
+    runs.write(runs.split, tmp / "split.h5");
     runs.comm.barrier();
     const Checkpoint one = read_checkpoint(tmp / "one.h5");  // both verified: the checksum
     const Checkpoint split = read_checkpoint(tmp / "split.h5");
@@ -198,13 +207,13 @@ TEST(ParallelIo, ACheckpointOfPRanksIsTheOneRanksWithTheSameChecksum) {
     EXPECT_EQ(split.tags.body, one.tags.body);
     EXPECT_EQ(split.tags.layer, one.tags.layer);
     EXPECT_EQ(split.tags.fixed, one.tags.fixed);
-    EXPECT_EQ(split.ledger.work_drive, ledger.work_drive);
-    EXPECT_EQ(split.ledger.previous.F_fri, ledger.previous.F_fri);
+    EXPECT_EQ(split.ledger.work_drive, runs.ledger.work_drive);
+    EXPECT_EQ(split.ledger.previous.F_fri, runs.ledger.previous.F_fri);
 }
 
 TEST(ParallelIo, ASnapshotOfPRanksHoldsTheOneRanksValues) {
-    TwoRuns runs;
     SharedDir tmp;
+    const TwoRuns runs(tmp);
     if (runs.comm.is_root()) SnapshotWriter(tmp / "one").write(runs.serial);
     SnapshotWriter(tmp / "split").write(runs.split);
     runs.comm.barrier();
@@ -225,14 +234,14 @@ TEST(ParallelIo, ASnapshotOfPRanksHoldsTheOneRanksValues) {
 }
 
 TEST(ParallelIo, TheLastGoodStateCsvOfPRanksIsTheOneRanksText) {
-    TwoRuns runs;
     SharedDir tmp;
+    const TwoRuns runs(tmp);
     if (runs.comm.is_root())
-        write_state_csv(tmp / "one.csv", runs.serial.last_good_state(), runs.serial.tags(),
+        write_state_csv(tmp / "one.csv", runs.serial.state(), runs.serial.tags(),
                         Communicator::serial());
     for (const std::size_t chunk : {std::size_t{7}, std::size_t{1} << 14}) {
         const fs::path file = tmp / ("split_" + std::to_string(chunk) + ".csv");
-        write_state_csv(file, runs.split.last_good_state(), runs.split.tags(), runs.comm, chunk);
+        write_state_csv(file, runs.split.state(), runs.split.tags(), runs.comm, chunk);
         runs.comm.barrier();
         EXPECT_EQ(read_text(file), read_text(tmp / "one.csv")) << chunk << " rows per chunk";
         EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
