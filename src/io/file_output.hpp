@@ -16,10 +16,9 @@ namespace tribosph::io {
 /// With several ranks in `comm` (collective: a file they write together, Hdf5File), `write`
 /// runs on every rank, then rank 0 syncs and renames the file, and an io::OutputError on any
 /// rank is thrown on every rank (write_on_every_rank).
-void replace_file_atomically(
-    const std::filesystem::path& file,
-    const std::function<void(const std::filesystem::path& tmp)>& write,
-    const parallel::Communicator& comm = parallel::Communicator::serial());
+void replace_file_atomically(const std::filesystem::path& file,
+                             const std::function<void(const std::filesystem::path& tmp)>& write,
+                             const parallel::Communicator& comm = parallel::Communicator::serial());
 
 /// Runs `write` on every rank of `comm` (collective): if it throws io::OutputError on one rank
 /// or several, every rank throws the error of the lowest of them, so that the ranks stop

@@ -131,8 +131,7 @@ hid_t file_type() {
 
 }  // namespace
 
-Hdf5File Hdf5File::create(const std::filesystem::path& path,
-                           const parallel::Communicator& comm) {
+Hdf5File Hdf5File::create(const std::filesystem::path& path, const parallel::Communicator& comm) {
     prepare_hdf5();
     Id file(-1, H5Fclose);  // (closed again if another rank failed)
     write_on_every_rank(comm, [&] {
@@ -222,8 +221,7 @@ bool Hdf5File::exists(const std::string& path) const {
 
 Hdf5File::OwnedRows::OwnedRows(const parallel::Communicator& comm,
                                const std::vector<std::uint32_t>& gid,
-                               const std::vector<std::uint8_t>& owned,
-                               std::size_t rows_per_write)
+                               const std::vector<std::uint8_t>& owned, std::size_t rows_per_write)
     : gid_(gid),
       owned_(owned),
       ranks_(comm.size()),
@@ -320,8 +318,8 @@ void Hdf5File::write_rows(const std::string& path, const OwnedRows& rows, std::s
             const hsize_t start[2] = {at, 0}, extent[2] = {count, cols};
             const herr_t selected =
                 count == 0 ? std::min(H5Sselect_none(file.get()), H5Sselect_none(memory.get()))
-                           : H5Sselect_hyperslab(file.get(), H5S_SELECT_SET, start, nullptr,
-                                                 extent, nullptr);
+                           : H5Sselect_hyperslab(file.get(), H5S_SELECT_SET, start, nullptr, extent,
+                                                 nullptr);
             if (selected < 0 || H5Dwrite(set.get(), memory_type<T>(), memory.get(), file.get(),
                                          dxpl.get(), mine.data()) < 0)
                 fail_write(what);
@@ -489,10 +487,10 @@ template void Hdf5File::read_dataset_slab<std::uint8_t>(const std::string&, std:
 
 template void Hdf5File::write_rows<double>(const std::string&, const OwnedRows&, std::size_t,
                                            const RowFill<double>&);
-template void Hdf5File::write_rows<std::int32_t>(const std::string&, const OwnedRows&,
-                                                 std::size_t, const RowFill<std::int32_t>&);
-template void Hdf5File::write_rows<std::uint8_t>(const std::string&, const OwnedRows&,
-                                                 std::size_t, const RowFill<std::uint8_t>&);
+template void Hdf5File::write_rows<std::int32_t>(const std::string&, const OwnedRows&, std::size_t,
+                                                 const RowFill<std::int32_t>&);
+template void Hdf5File::write_rows<std::uint8_t>(const std::string&, const OwnedRows&, std::size_t,
+                                                 const RowFill<std::uint8_t>&);
 template std::vector<double> Hdf5File::read_dataset<double>(const std::string&) const;
 template std::vector<std::int32_t> Hdf5File::read_dataset<std::int32_t>(const std::string&) const;
 template std::vector<std::uint8_t> Hdf5File::read_dataset<std::uint8_t>(const std::string&) const;

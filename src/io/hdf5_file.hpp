@@ -137,7 +137,7 @@ class Hdf5File {
     void write_attribute_here(const std::string& object, const std::string& name, const T& value);
 
     std::filesystem::path path_;
-    std::int64_t id_ = -1;  ///< hid_t
+    std::int64_t id_ = -1;                                            ///< hid_t
     parallel::Communicator comm_ = parallel::Communicator::serial();  ///< the ranks writing it
 };
 

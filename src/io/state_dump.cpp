@@ -24,8 +24,8 @@ std::string csv_row(const double* r) {
         "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
         static_cast<std::uint64_t>(r[0]),
         r[1] == static_cast<double>(particles::Body::slider) ? "slider" : "substrate",
-        static_cast<std::int32_t>(r[2]), static_cast<int>(r[3]), r[4], r[5], r[6], r[7], r[8],
-        r[9], r[10], r[11], r[12], r[13], r[14], r[15], r[16], r[17]);
+        static_cast<std::int32_t>(r[2]), static_cast<int>(r[3]), r[4], r[5], r[6], r[7], r[8], r[9],
+        r[10], r[11], r[12], r[13], r[14], r[15], r[16], r[17]);
 }
 
 }  // namespace
@@ -58,10 +58,10 @@ void write_state_csv(const std::filesystem::path& file, const particles::Particl
                 rows.clear();
                 for (; i < tags.gid.size() && tags.gid[i] < end; ++i) {
                     if (!tags.owned[i]) continue;
-                    rows.insert(rows.end(), {static_cast<double>(tags.gid[i]),
-                                             static_cast<double>(tags.body[i]),
-                                             static_cast<double>(tags.layer[i]),
-                                             static_cast<double>(tags.fixed[i])});
+                    rows.insert(
+                        rows.end(),
+                        {static_cast<double>(tags.gid[i]), static_cast<double>(tags.body[i]),
+                         static_cast<double>(tags.layer[i]), static_cast<double>(tags.fixed[i])});
                     particles::for_each_field(s, [&](const auto& v) { rows.push_back(v[i]); });
                 }
                 write_on_every_rank(comm, [&] {

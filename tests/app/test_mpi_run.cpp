@@ -230,22 +230,22 @@ TEST_P(MpiOutputFailure, EndsEveryRankWithStatus4AndTheCheckpointContinuesOnOthe
 
 INSTANTIATE_TEST_SUITE_P(
     EachPart, MpiOutputFailure,
-    ::testing::Values(
-        RankFault{"dataset", 2, "checkpoint.h5.tmp:/state/x#2", "checkpoint.h5.tmp",
-                  "write dataset /state/x", 16, 8},
-        RankFault{"create", 3, "checkpoint.h5.tmp:create#2", "checkpoint.h5.tmp",
-                  "create the HDF5 file", 16, 8},
-        RankFault{"rates", 3, "checkpoint.h5.tmp:/rates/du_visc#2", "checkpoint.h5.tmp",
-                  "write dataset /rates/du_visc", 16, 8},
-        RankFault{"ledger", 3, "checkpoint.h5.tmp:/ledger@previous_power_viscosity#2",
-                  "checkpoint.h5.tmp", "write attribute previous_power_viscosity of /ledger", 16,
-                  8},
-        RankFault{"close", 3, "checkpoint.h5.tmp:close#2", "checkpoint.h5.tmp",
-                  "flush and close the HDF5 file", 16, 8},
-        RankFault{"rename", 3, "checkpoint.h5:rename#2", "checkpoint.h5",
-                  "replace it by {dir}/checkpoint.h5.tmp", 16, 8},
-        RankFault{"snapshot", 3, "snapshot_000016.h5.tmp:interface_force_N",
-                  "snapshots/snapshot_000016.h5.tmp", "write dataset interface_force_N", 16, 8}),
+    ::testing::Values(RankFault{"dataset", 2, "checkpoint.h5.tmp:/state/x#2", "checkpoint.h5.tmp",
+                                "write dataset /state/x", 16, 8},
+                      RankFault{"create", 3, "checkpoint.h5.tmp:create#2", "checkpoint.h5.tmp",
+                                "create the HDF5 file", 16, 8},
+                      RankFault{"rates", 3, "checkpoint.h5.tmp:/rates/du_visc#2",
+                                "checkpoint.h5.tmp", "write dataset /rates/du_visc", 16, 8},
+                      RankFault{"ledger", 3, "checkpoint.h5.tmp:/ledger@previous_power_viscosity#2",
+                                "checkpoint.h5.tmp",
+                                "write attribute previous_power_viscosity of /ledger", 16, 8},
+                      RankFault{"close", 3, "checkpoint.h5.tmp:close#2", "checkpoint.h5.tmp",
+                                "flush and close the HDF5 file", 16, 8},
+                      RankFault{"rename", 3, "checkpoint.h5:rename#2", "checkpoint.h5",
+                                "replace it by {dir}/checkpoint.h5.tmp", 16, 8},
+                      RankFault{"snapshot", 3, "snapshot_000016.h5.tmp:interface_force_N",
+                                "snapshots/snapshot_000016.h5.tmp",
+                                "write dataset interface_force_N", 16, 8}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(MpiRun, AnUnstableRunOnThreeRanksKeepsTheOneRanksLastGoodState) {

@@ -93,9 +93,9 @@ void advance(integrate::Simulation& sim, analysis::EnergyLedger& ledger, long st
 /// Writes the checkpoint of `sim` (one rank: its arrays are the whole model) and `ledger`.
 void write(const fs::path& file, const config::Config& config, const integrate::Simulation& sim,
            const analysis::EnergyLedger& ledger) {
-    io::write_checkpoint(file, {config::to_toml(config),
-                                integrate::SimulationCheckpoint::view_in_place(sim), sim.tags(),
-                                ledger.save()});
+    io::write_checkpoint(
+        file, {config::to_toml(config), integrate::SimulationCheckpoint::view_in_place(sim),
+               sim.tags(), ledger.save()});
 }
 
 /// Every evolved field, bit for bit.

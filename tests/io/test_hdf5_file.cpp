@@ -41,8 +41,8 @@ struct Particles {
 TEST(Hdf5File, WriteRowsPutsEachOwnedRowAtItsGlobalId) {
     const Particles p;
     const auto comm = parallel::Communicator::serial();
-    for (const std::size_t per_write : {std::size_t{1}, std::size_t{4}, std::size_t{11},
-                                        std::size_t{1} << 16}) {
+    for (const std::size_t per_write :
+         {std::size_t{1}, std::size_t{4}, std::size_t{11}, std::size_t{1} << 16}) {
         TempDir tmp;
         const fs::path file = tmp.dir / "rows.h5";
         {

@@ -78,8 +78,8 @@ TEST(ParallelIo, EveryRanksRowsLandAtTheirGlobalIds) {
     std::vector<std::uint8_t> owned;
     for (std::uint32_t g = 0; g < n; ++g) {
         const bool mine = owner[g] == comm.rank();
-        const bool near = (g > 0 && owner[g - 1] == comm.rank()) ||
-                          (g + 1 < n && owner[g + 1] == comm.rank());
+        const bool near =
+            (g > 0 && owner[g - 1] == comm.rank()) || (g + 1 < n && owner[g + 1] == comm.rank());
         if (mine || near) gid.push_back(g), owned.push_back(mine ? 1 : 0);
     }
     for (const std::size_t per_write : {std::size_t{3}, std::size_t{64}, std::size_t{1} << 16}) {
@@ -191,8 +191,9 @@ TEST(ParallelIo, ACheckpointOfPRanksIsTheOneRanksWithTheSameChecksum) {
     runs.comm.barrier();
     const Checkpoint one = read_checkpoint(tmp / "one.h5");  // both verified: the checksum
     const Checkpoint split = read_checkpoint(tmp / "split.h5");
-    EXPECT_EQ(Hdf5File::open_read_only(tmp / "split.h5").read_attribute<std::uint64_t>("/", "checksum"),
-              Hdf5File::open_read_only(tmp / "one.h5").read_attribute<std::uint64_t>("/", "checksum"));
+    EXPECT_EQ(
+        Hdf5File::open_read_only(tmp / "split.h5").read_attribute<std::uint64_t>("/", "checksum"),
+        Hdf5File::open_read_only(tmp / "one.h5").read_attribute<std::uint64_t>("/", "checksum"));
     EXPECT_EQ(split.n_particles, one.n_particles);
     EXPECT_EQ(split.simulation.steps_done, 12);
     EXPECT_EQ(split.simulation.contacts, one.simulation.contacts);
@@ -224,13 +225,16 @@ TEST(ParallelIo, ASnapshotOfPRanksHoldsTheOneRanksValues) {
         EXPECT_EQ(split.read_attribute<std::int64_t>("/", a),
                   one.read_attribute<std::int64_t>("/", a))
             << a;
-    EXPECT_EQ(split.read_attribute<double>("/", "time_s"), one.read_attribute<double>("/", "time_s"));
-    EXPECT_EQ(split.read_dataset<double>(kSnapshotPositions), one.read_dataset<double>(kSnapshotPositions));
+    EXPECT_EQ(split.read_attribute<double>("/", "time_s"),
+              one.read_attribute<double>("/", "time_s"));
+    EXPECT_EQ(split.read_dataset<double>(kSnapshotPositions),
+              one.read_dataset<double>(kSnapshotPositions));
     for (const auto& f : kSnapshotFields) {
         EXPECT_EQ(split.dataset_shape(f.name), one.dataset_shape(f.name)) << f.name;
         EXPECT_EQ(split.read_dataset<double>(f.name), one.read_dataset<double>(f.name)) << f.name;
     }
-    EXPECT_EQ(read_text(tmp / "split" / "snapshots.xdmf"), read_text(tmp / "one" / "snapshots.xdmf"));
+    EXPECT_EQ(read_text(tmp / "split" / "snapshots.xdmf"),
+              read_text(tmp / "one" / "snapshots.xdmf"));
 }
 
 TEST(ParallelIo, TheLastGoodStateCsvOfPRanksIsTheOneRanksText) {
