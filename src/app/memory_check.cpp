@@ -54,9 +54,8 @@ void check_memory(const config::Config& config, const parallel::Communicator& co
                           enough, format_bytes(available),
                           format_bytes(estimate(config, enough, restart).bytes_per_rank))
             : std::string(
-                  "no number of ranks brings it below that (every rank builds the "
-                  "whole lattice at the start, and rank 0 gathers the whole model for "
-                  "checkpoints)");
+                  "no number of ranks brings it below that (every rank holds at least its "
+                  "ghosts, the lattice planes of its neighbours within the list radius)");
     throw config::ConfigError(fmt::format(
         "run: not enough memory: the model ({} particles{}) needs about {} per rank{}, but this "
         "process may use {} ({}); {} rank{} of this size would fit here, and {}. Choose a "

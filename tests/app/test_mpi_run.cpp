@@ -215,7 +215,8 @@ TEST_P(MpiOutputFailure, EndsEveryRankWithStatus4AndTheCheckpointContinuesOnOthe
                                     " of 24; the last whole checkpoint is " +
                                     (dir / "checkpoint.h5").string() + " (step " +
                                     std::to_string(f.checkpoint) + ")"));
-    EXPECT_EQ(r.err.find("error"), r.err.rfind("error")) << r.err;  // said once, by rank 0
+    // Said once, by rank 0 (OpenMPI's own notice of the abort says "errorcode 4").
+    EXPECT_EQ(r.err.find("error: "), r.err.rfind("error: ")) << r.err;
     for (const auto& name : listing(dir)) EXPECT_FALSE(name.ends_with(".tmp")) << name;
     EXPECT_EQ(io::read_checkpoint(dir / "checkpoint.h5").simulation.steps_done, f.checkpoint);
     EXPECT_TRUE(Contains(read_text(dir / "summary.json"), "\"state\": \"output_failed\""));

@@ -1,5 +1,5 @@
 // Per-particle datasets (io/hdf5_file.hpp, Hdf5File::write_rows) on one rank: the owned rows
-// of a rank's particles, ghosts among them, land at their global ids, whatever the number of
+// of a rank's particles, ghosts besides them, land at their global ids, whatever the number of
 // rows per write (one window or many, the last one partly filled), for scalars and 3-vectors of
 // each element type; global ids out of order or beyond the rows are refused.
 #include <gtest/gtest.h>
@@ -29,11 +29,12 @@ struct TempDir {
     }
 };
 
-/// 11 owned particles (global ids 0 to 10, ascending) with 4 ghosts among them, whose ids are
-/// those of other ranks' particles (ignored here).
+/// 11 owned particles (global ids 0 to 10) and 4 ghosts, all sorted by global id as a rank
+/// keeps them: on one rank a ghost's id can only be beyond the rows (in a split model it is
+/// another rank's row, tests/mpi/test_parallel_io.cpp), so the ghosts come last.
 struct Particles {
-    std::vector<std::uint32_t> gid = {0, 1, 20, 2, 3, 4, 21, 5, 6, 22, 7, 8, 9, 23, 10};
-    std::vector<std::uint8_t> owned = {1, 1, 0, 1, 1, 1, 0, 1, 1, 0, 1, 1, 1, 0, 1};
+    std::vector<std::uint32_t> gid = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 20, 21, 22, 23};
+    std::vector<std::uint8_t> owned = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0};
     /// A value per local particle: 100 × its global id + 0.5 for owned ones, -1 for ghosts.
     double value(std::size_t i) const { return owned[i] ? 100.0 * gid[i] + 0.5 : -1.0; }
 };
