@@ -230,10 +230,11 @@ void read_fields(const std::filesystem::path& file, F&& f) {
         if (h5.read_attribute<std::string>("/", "format") != kFormat)
             throw std::runtime_error(fmt::format("{}: not a tribosph checkpoint", file.string()));
         const auto version = h5.read_attribute<std::int64_t>("/", "format_version");
-        if (version != kFormatVersion)
-            throw std::runtime_error(
-                fmt::format("{}: checkpoint format version {}, this tribosph "
-                            "reads version {}",
+        if (version != kFormatVersion)  // not damage: said as it is
+            throw InputError(
+                fmt::format("{}: checkpoint format version {}, this tribosph reads version {} "
+                            "only: continue it with the tribosph that wrote it (its attribute "
+                            "tribosph_version), or start the run anew",
                             file.string(), version, kFormatVersion));
         const auto n =
             static_cast<std::size_t>(h5.read_attribute<std::uint64_t>("/", "n_particles"));

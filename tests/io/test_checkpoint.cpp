@@ -12,6 +12,7 @@
 #endif
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -310,6 +311,27 @@ TEST_F(CheckpointFile, TruncatedForeignOrMissingFilesAreRefused) {
     }
     EXPECT_THROW(io::read_checkpoint(file_), io::InputError);
     EXPECT_THROW(io::read_checkpoint(tmp_ / "no_such.h5"), io::InputError);
+}
+
+TEST_F(CheckpointFile, AnOlderFormatVersionIsRefusedByName) {
+    // Version 2 (the FNV-1a checksum of whole arrays) cannot be verified the way version 3 is.
+    {
+        io::Hdf5File h5 = io::Hdf5File::create(file_);
+        h5.write_attribute<std::string>("/", "format", "tribosph checkpoint");
+        h5.write_attribute("/", "format_version", std::int64_t{2});
+        h5.close();
+    }
+    try {
+        io::read_checkpoint(file_);
+        ADD_FAILURE() << "a version-2 checkpoint was accepted";
+    } catch (const io::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(file_.string() +
+                                             ": checkpoint format version 2, this tribosph "
+                                             "reads version 3 only"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(io::verify_checkpoint(file_), io::InputError);
 }
 
 TEST_F(CheckpointFile, FailedWriteLeavesNoTemporary) {
