@@ -11,34 +11,39 @@ constexpr double MiB = 1024.0 * 1024.0;
 // Calibration: peak RSS (Maximum resident set size of /usr/bin/time -v) of
 //   tribosph run configs/paper/reference-432k.toml --out /tmp/x --force --quiet --set run.steps=2
 // (with --set model.n_l=3000 / 1000 / 500 for 16k / 432k / 3 456k particles; 2 OpenMP threads,
-// GCC 12, 2026-12-15). One rank:
-//   N          measured     estimate    (fixed 17.4 MiB + 792 B per particle)
-//   16 000     28.3 MiB     29.5 MiB    +4.2 %
-//   432 000    338.4 MiB    343.7 MiB   +1.6 %
-//   3 456 000  2 622.9 MiB  2 627.7 MiB +0.2 %
-// (BENCHMARKS.md: 821 B per particle at 432k, 796 B at 3 456k, with the fixed part in them.)
-constexpr double kSerialFixed = 17.4 * MiB;
-constexpr double kSerialPerParticle = 792.0;
+// GCC 12, 2026-12-15, the staggered integrator and Newton-3 pair loop of issue 13). One rank:
+//   N          measured     estimate    (fixed 18.5 MiB + 807 B per particle)
+//   16 000     30.4 MiB     30.8 MiB    +1.4 %
+//   432 000    349.3 MiB    351.0 MiB   +0.5 %
+//   3 456 000  2 676.7 MiB  2 678.3 MiB +0.1 %
+constexpr double kSerialFixed = 18.5 * MiB;
+constexpr double kSerialPerParticle = 807.0;
 
-// Several ranks (mpirun -np P ... --set run.threads=1, each rank under /usr/bin/time; rank 0,
-// which gathers the whole model for the checkpoint, is the largest):
-//   N, P        rank 0 (owned + ghosts)  measured    estimate
-//   16k, 2      8 000 + 1 200            36.5 MiB    38.8 MiB   +6.5 %
-//   16k, 3      5 400 + 1 200            36.4 MiB    36.5 MiB   +0.4 %
-//   432k, 2     216 000 + 10 800         374.1 MiB   378.7 MiB  +1.2 %
-//   432k, 3     144 000 + 10 800         308.9 MiB   313.5 MiB  +1.5 %
-// with fixed 25 MiB + 950 B per owned or ghost particle + 360 B per particle of the whole
-// model (the gathered checkpoint). Not measured beyond 432k or 3 ranks.
-constexpr double kParallelFixed = 25.0 * MiB;
-constexpr double kParallelPerParticle = 950.0;
-constexpr double kGatheredPerParticle = 360.0;
+// Several ranks (bench/rank_memory.sh P ... --set run.threads=1: each rank's VmHWM at its end,
+// the end-of-run checkpoint included; the largest rank; the estimate's particles are owned +
+// the ghosts of x slabs, more than those of the x-y grid the runs chose):
+//   N, P        estimate's particles   measured    estimate
+//   16k, 2      9 200                  33.1 MiB    35.8 MiB   +8.2 %
+//   16k, 3      7 734                  34.6 MiB    34.6 MiB   +0.1 %
+//   432k, 2     226 800                202.9 MiB   216.4 MiB  +6.6 %
+//   432k, 3     165 600                161.3 MiB   165.6 MiB  +2.7 %
+//   432k, 8     75 600                 90.3 MiB    90.9 MiB   +0.7 %
+//   3 456k, 4   950 400                763.6 MiB   816.7 MiB  +7.0 %
+//   3 456k, 8   518 400                435.5 MiB   458.3 MiB  +5.2 %
+// with fixed 28.2 MiB (MPI and MPI-IO) + 870 B per owned or ghost particle. No rank holds the
+// whole model: checkpoints (in these peaks) and snapshots are written by every rank from its
+// own arrays through buffers of 2^16 rows; a snapshot every step added 3.0 MiB (432k, one rank:
+// 352.3 MiB) and 3.9 MiB (3 ranks: 165.2 MiB), taken as 4 MiB.
+constexpr double kParallelFixed = 28.2 * MiB;
+constexpr double kParallelPerParticle = 870.0;
+constexpr double kSnapshotBuffers = 4.0 * MiB;
 
-// A snapshot copies the whole model on rank 0 (432k, one rank, run.snapshot_every = 1: 487.7
-// MiB, 349 B per particle above the run without; taken as 360). A restart holds the checkpoint
-// it read and the lattice it checks it against while the simulation is built (432k, one rank:
-// 527.6 MiB, 446 B per particle above the new run; taken as 460).
-constexpr double kSnapshotPerParticle = 360.0;
-constexpr double kRestartPerParticle = 460.0;
+// A restart holds the checkpoint rows it read (each rank its own) and, until they are in place,
+// the model it built: 432k, one rank, 487.6 MiB, 336 B per particle above the new run (taken
+// as 340); several ranks, per owned particle of the largest rank: 3 ranks 257.1 MiB (+670 B
+// over the estimate of a new run), 8 ranks 122.5 MiB (+610 B); taken as 670.
+constexpr double kSerialRestartPerParticle = 340.0;
+constexpr double kParallelRestartPerOwned = 670.0;
 
 /// Ghost particles of a rank with `sides` slab boundaries: per body, the lattice planes within
 /// the neighbour-list radius on each side (README: Running with MPI), at most the body's
@@ -62,21 +67,20 @@ MemoryEstimate estimate_memory(const model::CgModel& cg, const config::Config& c
     e.ranks = std::max(ranks, 1);
     e.particles = cg.n_cg;
     const double n = static_cast<double>(cg.n_cg);
-    const double snapshot = config.run.snapshot_every > 0 ? kSnapshotPerParticle * n : 0.0;
-    const double whole_copies = restart ? kRestartPerParticle * n : 0.0;
+    const double snapshot = config.run.snapshot_every > 0 ? kSnapshotBuffers : 0.0;
     if (e.ranks == 1) {
         e.particles_per_rank = cg.n_cg;
-        e.bytes_per_rank = kSerialFixed + kSerialPerParticle * n + snapshot + whole_copies;
+        e.bytes_per_rank = kSerialFixed + kSerialPerParticle * n + snapshot +
+                           (restart ? kSerialRestartPerParticle * n : 0.0);
         return e;
     }
     const long owned = (cg.n_cg + e.ranks - 1) / e.ranks;
     const long first = owned + ghosts(cg, config, e.ranks, 1);  // rank 0: one neighbour
     const long inner = owned + ghosts(cg, config, e.ranks, e.ranks > 2 ? 2 : 1);
     e.particles_per_rank = std::max(first, inner);
-    const double rank0 = kParallelFixed + kParallelPerParticle * static_cast<double>(first) +
-                         std::max(kGatheredPerParticle * n, snapshot);
-    const double other = kParallelFixed + kParallelPerParticle * static_cast<double>(inner);
-    e.bytes_per_rank = std::max(rank0, other) + whole_copies;
+    e.bytes_per_rank = kParallelFixed +
+                       kParallelPerParticle * static_cast<double>(e.particles_per_rank) + snapshot +
+                       (restart ? kParallelRestartPerOwned * static_cast<double>(owned) : 0.0);
     return e;
 }
 

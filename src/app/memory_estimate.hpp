@@ -10,19 +10,19 @@ struct MemoryEstimate {
     int ranks = 1;
     long particles = 0;           ///< N, the whole model
     long particles_per_rank = 0;  ///< owned and ghost particles of the rank with the most
-    double bytes_per_rank = 0;    ///< the largest rank's peak (rank 0's with several ranks)
+    double bytes_per_rank = 0;    ///< the largest rank's peak
 };
 
 /// The peak resident memory of `tribosph run` (a new run, or `restart`) of the model `cg` of
 /// `config` on `ranks` MPI ranks, from a model calibrated against measured peaks (the constants
 /// and their measurements are in memory_estimate.cpp):
-///   fixed + per_particle × (owned + ghost particles of the rank)
-///   + on rank 0, the larger of its copies of the whole model: a checkpoint gathered from the
-///     ranks (several ranks only), a snapshot (with run.snapshot_every > 0)
-///   + on a restart, every rank's copy of the whole checkpoint and of the lattice it is
-///     checked against.
-/// It is within a few per cent above the measured peaks (none below); the thread count and the
-/// rank layout on the machines are not in it.
+///   fixed + per_particle × (owned + ghost particles of the rank, the ghosts of x slabs)
+///   + with snapshots (run.snapshot_every > 0), the writer's buffers
+///   + on a restart, the checkpoint rows the rank read (per owned particle).
+/// No rank holds the whole model (checkpoints and snapshots are written by every rank from its
+/// own arrays), so the estimate falls with the rank count down to the ghosts and the fixed part.
+/// It is within a few per cent above the measured peaks (none below; 8 % for the smallest model
+/// on 2 ranks); the thread count and the rank layout on the machines are not in it.
 MemoryEstimate estimate_memory(const model::CgModel& cg, const config::Config& config, int ranks,
                                bool restart);
 

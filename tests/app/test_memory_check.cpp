@@ -41,7 +41,7 @@ TEST(MemoryCheck, NamesAnAddressSpaceLimitAndCanBeSkipped) {
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_TRUE(Contains(r.err, "(RLIMIT_AS (ulimit -v) of 0.931 GiB, less the "));
     EXPECT_TRUE(Contains(r.err,
-                         "; 0 ranks of this size would fit here, and on 10 ranks, each "
+                         "; 0 ranks of this size would fit here, and on 2 ranks, each "
                          "with "));
     // N_l = 200 (54 million particles) in 150 MB: skipped, the check lets the run start
     // building the model, which fails to allocate at once (a plain error, exit status 1).
@@ -60,7 +60,7 @@ TEST(MemoryCheck, ModelPrintsTheEstimatePerRank) {
     Result r = run_tribosph("model " + quote(kReference16k), tmp.io, "one");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(Contains(r.out,
-                         "memory per rank        29.5 MiB (1 rank, 16000 particles on the "
+                         "memory per rank        30.8 MiB (1 rank, 16000 particles on the "
                          "largest)\nmemory available       "));
     r = run_tribosph("model " + quote(kReference16k) + " --ranks 3 --json", tmp.io, "three");
     ASSERT_EQ(r.status, 0) << r.err;

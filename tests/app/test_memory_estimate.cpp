@@ -1,6 +1,7 @@
 // The memory estimate (app/memory_estimate.cpp) against the peaks it was calibrated on: the
-// measured peak RSS of `tribosph run` (README: Memory) on 1, 2 and 3 ranks; the estimate must be
-// at or above each measurement and at most 7 % above it.
+// measured peak RSS of `tribosph run` (README: Memory) on 1, 2, 3, 4 and 8 ranks; the estimate
+// must be at or above each measurement and at most 7 % above it on one rank, 9 % on several
+// (it counts the ghosts of x slabs, the runs cut an x-y grid with fewer).
 #include <gtest/gtest.h>
 
 #include "app/memory_estimate.hpp"
@@ -29,21 +30,27 @@ struct Measured {
 
 TEST(MemoryEstimate, IsAtOrJustAboveTheMeasuredPeaks) {
     for (const Measured m :
-         {Measured{3000, 1, 28.3}, Measured{1000, 1, 338.4}, Measured{500, 1, 2622.9},
-          Measured{3000, 2, 36.5}, Measured{3000, 3, 36.4}, Measured{1000, 2, 374.1},
-          Measured{1000, 3, 308.9}}) {
+         {Measured{3000, 1, 30.4}, Measured{1000, 1, 349.3}, Measured{500, 1, 2676.7},
+          Measured{3000, 2, 33.1}, Measured{3000, 3, 34.6}, Measured{1000, 2, 202.9},
+          Measured{1000, 3, 161.3}, Measured{1000, 8, 90.3}, Measured{500, 4, 763.6},
+          Measured{500, 8, 435.5}}) {
         const double e = estimate(m.n_l, m.ranks).bytes_per_rank / MiB;
+        const double above = m.ranks == 1 ? 1.07 : 1.09;
         EXPECT_GE(e, m.peak_mib) << "n_l " << m.n_l << ", " << m.ranks << " ranks";
-        EXPECT_LE(e, 1.07 * m.peak_mib) << "n_l " << m.n_l << ", " << m.ranks << " ranks";
+        EXPECT_LE(e, above * m.peak_mib) << "n_l " << m.n_l << ", " << m.ranks << " ranks";
     }
-    // A restart and a run with snapshots (432k, one rank).
-    const double restart = estimate(1000, 1, true).bytes_per_rank / MiB;
-    EXPECT_GE(restart, 527.6);
-    EXPECT_LE(restart, 1.07 * 527.6);
+    // Restarts (432k, 1, 3 and 8 ranks), and a run with a snapshot every step (432k, one rank:
+    // the writer's buffers only).
+    for (const Measured m :
+         {Measured{1000, 1, 487.6}, Measured{1000, 3, 257.1}, Measured{1000, 8, 122.5}}) {
+        const double restart = estimate(m.n_l, m.ranks, true).bytes_per_rank / MiB;
+        EXPECT_GE(restart, m.peak_mib) << m.ranks << " ranks";
+        EXPECT_LE(restart, 1.07 * m.peak_mib) << m.ranks << " ranks";
+    }
     const double snapshots =
         estimate(1000, 1, false, {"run.snapshot_every=1"}).bytes_per_rank / MiB;
-    EXPECT_GE(snapshots, 487.7);
-    EXPECT_LE(snapshots, 1.07 * 487.7);
+    EXPECT_GE(snapshots, 352.3);
+    EXPECT_LE(snapshots, 1.07 * 352.3);
 }
 
 TEST(MemoryEstimate, CountsTheGhostsOfTheSlabs) {
@@ -55,12 +62,13 @@ TEST(MemoryEstimate, CountsTheGhostsOfTheSlabs) {
     EXPECT_EQ(estimate(3000, 1).particles_per_rank, 16000);
 }
 
-TEST(MemoryEstimate, Rank0KeepsTheWholeModelsShare) {
-    // The gathered checkpoint on rank 0 (360 B per particle) bounds the estimate from below
-    // whatever the rank count.
-    const MemoryEstimate many = estimate(1000, 1024);
-    EXPECT_GT(many.bytes_per_rank, 360.0 * 432000);
-    EXPECT_LT(many.bytes_per_rank, estimate(1000, 2).bytes_per_rank);
+TEST(MemoryEstimate, NoRankKeepsTheWholeModel) {
+    // Checkpoints and snapshots are written by every rank from its own arrays: the largest rank
+    // shrinks with the rank count, down to its ghosts and the fixed part.
+    const double one = estimate(500, 1).bytes_per_rank;
+    EXPECT_LT(estimate(500, 8).bytes_per_rank, 0.18 * one);
+    EXPECT_LT(estimate(500, 64).bytes_per_rank, estimate(500, 8).bytes_per_rank);
+    EXPECT_LT(estimate(500, 8, false, {"run.snapshot_every=1"}).bytes_per_rank, 0.18 * one);
 }
 
 }  // namespace
