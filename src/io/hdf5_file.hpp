@@ -51,9 +51,10 @@ class Hdf5File {
     /// of the lattice cut into blocks), and the ranks' owned particles together are every row
     /// once (total() in all). The rows are written `rows_per_write` × ranks at a time: each
     /// rank sends the values of its owned rows in that window to the ranks that write them,
-    /// rows_per_write consecutive rows each, and writes its rows as one hyperslab (an HDF5
-    /// selection of each rank's own scattered rows took 8-30 times as long through MPI-IO,
-    /// BENCHMARKS.md). The constructor works out, once for every dataset of a file, where each
+    /// rows_per_write consecutive rows each, and writes its rows as one hyperslab: one
+    /// contiguous block per rank is MPI-IO's fast case, where a selection of each rank's own
+    /// scattered rows (runs of a few rows in Morton order) becomes many small non-contiguous
+    /// accesses. The constructor works out, once for every dataset of a file, where each
     /// received value goes (collective). The arrays must outlive it.
     class OwnedRows {
       public:
