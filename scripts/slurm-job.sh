@@ -2,6 +2,10 @@
 # Example Slurm job script for one tribosph run on several nodes (README: Running with MPI).
 # Submit:  sbatch scripts/slurm-job.sh configs/paper/reference-432k.toml results/432k
 # Re-submitting the same command continues the run from its checkpoint (tribosph run --restart).
+# RUN_DIR must be on a file system that every node sees (Lustre, GPFS, BeeGFS): each checkpoint
+# and snapshot is one HDF5 file that every rank writes its own rows of through MPI-IO, and a
+# restart on any number of ranks reads each rank's rows of it. (On Lustre, striping the
+# directory over several targets, `lfs setstripe -c 8 RUN_DIR`, spreads those writes.)
 #SBATCH --job-name=tribosph
 #SBATCH --nodes=2
 #SBATCH --ntasks-per-node=8        # MPI ranks per node
