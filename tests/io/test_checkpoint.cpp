@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,6 +21,7 @@
 #include "io/checkpoint.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/input_error.hpp"
+#include "io/output_error.hpp"
 #include "single_thread.hpp"
 
 namespace tribosph {
@@ -76,10 +78,12 @@ void advance(integrate::Simulation& sim, analysis::EnergyLedger& ledger, long st
     }
 }
 
-io::Checkpoint capture(const config::Config& config, const integrate::Simulation& sim,
-                       const analysis::EnergyLedger& ledger) {
-    return {config::to_toml(config), integrate::SimulationCheckpoint::capture(sim), sim.tags(),
-            ledger.save()};
+/// Writes the checkpoint of `sim` (one rank: its arrays are the whole model) and `ledger`.
+void write(const fs::path& file, const config::Config& config, const integrate::Simulation& sim,
+           const analysis::EnergyLedger& ledger) {
+    io::write_checkpoint(
+        file, {config::to_toml(config), integrate::SimulationCheckpoint::view_in_place(sim),
+               sim.tags(), ledger.save()});
 }
 
 /// Every evolved field, bit for bit.
@@ -108,7 +112,7 @@ class CheckpointFile : public ::testing::Test {
         ledger_.start(sim_->observe());
         advance(*sim_, ledger_, 7);
         file_ = tmp_ / "checkpoint.h5";
-        io::write_checkpoint(file_, capture(config_, *sim_, ledger_));
+        write(file_, config_, *sim_, ledger_);
     }
 
     SingleThread single_;
@@ -121,9 +125,9 @@ class CheckpointFile : public ::testing::Test {
 
 TEST_F(CheckpointFile, RoundTripKeepsEveryFieldBitForBit) {
     const io::Checkpoint c = io::read_checkpoint(file_);
-    const auto expected = capture(config_, *sim_, ledger_);
+    const auto expected = integrate::SimulationCheckpoint::view_in_place(*sim_);
     EXPECT_FALSE(fs::exists(file_.string() + ".tmp"));
-    EXPECT_EQ(c.config_toml, expected.config_toml);
+    EXPECT_EQ(c.config_toml, config::to_toml(config_));
     EXPECT_EQ(c.simulation.steps_done, 7);
     EXPECT_EQ(c.simulation.dt, sim_->dt());
     expect_same_state(c.simulation.state, sim_->state());
@@ -140,8 +144,8 @@ TEST_F(CheckpointFile, RoundTripKeepsEveryFieldBitForBit) {
     EXPECT_EQ(r.fx_int, e.fx_int);
     EXPECT_EQ(r.fz_int, e.fz_int);
     EXPECT_EQ(c.simulation.contacts, sim_->contacts());
-    EXPECT_EQ(c.simulation.list_x, expected.simulation.list_x);
-    EXPECT_EQ(c.simulation.list_kappa_h_max, expected.simulation.list_kappa_h_max);
+    EXPECT_EQ(c.simulation.list_x, expected.list_x);
+    EXPECT_EQ(c.simulation.list_kappa_h_max, expected.list_kappa_h_max);
     EXPECT_EQ(c.simulation.neighbour_builds, sim_->neighbour_rebuilds());
     EXPECT_EQ(c.tags.mass, sim_->tags().mass);
     EXPECT_EQ(c.tags.x0, sim_->tags().x0);
@@ -150,7 +154,7 @@ TEST_F(CheckpointFile, RoundTripKeepsEveryFieldBitForBit) {
     EXPECT_EQ(c.tags.fixed, sim_->tags().fixed);
     EXPECT_EQ(c.ledger.work_drive, ledger_.work_drive());
     EXPECT_EQ(c.ledger.heat_viscosity, ledger_.heat_viscosity());
-    EXPECT_EQ(c.ledger.previous.power_interface, expected.ledger.previous.power_interface);
+    EXPECT_EQ(c.ledger.previous.power_interface, ledger_.save().previous.power_interface);
 }
 
 TEST_F(CheckpointFile, RestoredSimulationContinuesBitIdentically) {
@@ -289,21 +293,41 @@ TEST_F(CheckpointFile, TruncatedForeignOrMissingFilesAreRefused) {
     }
     {  // an HDF5 file that is not a checkpoint
         io::Hdf5File h5 = io::Hdf5File::create(file_);
-        h5.write_dataset("x", std::vector<double>{1.0, 2.0});
+        h5.write_attribute("/", "x", 1.0);
         h5.close();
     }
     EXPECT_THROW(io::read_checkpoint(file_), io::InputError);
     EXPECT_THROW(io::read_checkpoint(tmp_ / "no_such.h5"), io::InputError);
 }
 
+TEST_F(CheckpointFile, AnOlderFormatVersionIsRefusedByName) {
+    // Version 2 (the FNV-1a checksum of whole arrays) cannot be verified the way version 3 is.
+    {
+        io::Hdf5File h5 = io::Hdf5File::create(file_);
+        h5.write_attribute<std::string>("/", "format", "tribosph checkpoint");
+        h5.write_attribute("/", "format_version", std::int64_t{2});
+        h5.close();
+    }
+    try {
+        io::read_checkpoint(file_);
+        ADD_FAILURE() << "a version-2 checkpoint was accepted";
+    } catch (const io::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(file_.string() +
+                                             ": checkpoint format version 2, this tribosph "
+                                             "reads version 3 only"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(io::verify_checkpoint(file_), io::InputError);
+}
+
 TEST_F(CheckpointFile, FailedWriteLeavesNoTemporary) {
     const fs::path missing_dir = tmp_ / "no_such_dir" / "checkpoint.h5";
-    EXPECT_THROW(io::write_checkpoint(missing_dir, capture(config_, *sim_, ledger_)),
-                 std::runtime_error);
+    EXPECT_THROW(write(missing_dir, config_, *sim_, ledger_), io::OutputError);
     EXPECT_FALSE(fs::exists(missing_dir.string() + ".tmp"));
     // Writing over an existing checkpoint replaces it whole.
     advance(*sim_, ledger_, 9);
-    io::write_checkpoint(file_, capture(config_, *sim_, ledger_));
+    write(file_, config_, *sim_, ledger_);
     EXPECT_EQ(io::read_checkpoint(file_).simulation.steps_done, 9);
     EXPECT_FALSE(fs::exists(file_.string() + ".tmp"));
 }

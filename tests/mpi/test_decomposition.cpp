@@ -20,6 +20,7 @@
 #include "parallel/communicator.hpp"
 #include "parallel/decomposition.hpp"
 #include "parallel/grid_choice.hpp"
+#include "whole_model.hpp"
 
 namespace tribosph::parallel {
 namespace {
@@ -271,40 +272,41 @@ TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
     if (std::string(GetParam().mode) == "slabs_x") EXPECT_EQ(ghosts, estimate);
     EXPECT_LE(ghosts, estimate);
     if (comm.size() > 1) EXPECT_GT(ghosts, estimate / 2);
-    const auto state = split.gathered_state();
-    const auto tags = split.gathered_tags();
-    const auto rates = split.gathered_rates();
     EXPECT_EQ(split.contacts(), serial.contacts());
     EXPECT_EQ(split.dt(), serial.dt());
-    if (!comm.is_root()) return;
     const auto& s = serial.state();
     const auto& t = serial.tags();
-    ASSERT_EQ(state.size(), n);
-    EXPECT_EQ(state.x, s.x);
-    EXPECT_EQ(state.y, s.y);
-    EXPECT_EQ(state.z, s.z);
-    EXPECT_EQ(state.vx, s.vx);
-    EXPECT_EQ(state.rho, s.rho);
-    EXPECT_EQ(state.u, s.u);
-    EXPECT_EQ(tags.mass, t.mass);
-    EXPECT_EQ(tags.x0, t.x0);
-    EXPECT_EQ(tags.y0, t.y0);
-    EXPECT_EQ(tags.z0, t.z0);
-    EXPECT_EQ(tags.body, t.body);
-    EXPECT_EQ(tags.layer, t.layer);
-    EXPECT_EQ(tags.fixed, t.fixed);
-    EXPECT_EQ(tags.slider_bottom, t.slider_bottom);
-    EXPECT_EQ(tags.substrate_top, t.substrate_top);
-    EXPECT_EQ(tags.slider_top, t.slider_top);
+    const auto& st = split.state();
+    const auto& tt = split.tags();
+    EXPECT_EQ(whole(comm, tt, st.x), s.x);
+    EXPECT_EQ(whole(comm, tt, st.y), s.y);
+    EXPECT_EQ(whole(comm, tt, st.z), s.z);
+    EXPECT_EQ(whole(comm, tt, st.vx), s.vx);
+    EXPECT_EQ(whole(comm, tt, st.rho), s.rho);
+    EXPECT_EQ(whole(comm, tt, st.u), s.u);
+    EXPECT_EQ(whole(comm, tt, tt.mass), t.mass);
+    EXPECT_EQ(whole(comm, tt, tt.x0), t.x0);
+    EXPECT_EQ(whole(comm, tt, tt.y0), t.y0);
+    EXPECT_EQ(whole(comm, tt, tt.z0), t.z0);
+    EXPECT_EQ(whole(comm, tt, tt.body), t.body);
+    EXPECT_EQ(whole(comm, tt, tt.layer), t.layer);
+    EXPECT_EQ(whole(comm, tt, tt.fixed), t.fixed);
+    EXPECT_EQ(whole_list(comm, tt, tt.slider_bottom), t.slider_bottom);
+    EXPECT_EQ(whole_list(comm, tt, tt.substrate_top), t.substrate_top);
+    EXPECT_EQ(whole_list(comm, tt, tt.slider_top), t.slider_top);
     // The first rates to round-off (see expect_close); the interface forces bit for bit.
     const auto& r = serial.rates();
+    const auto& rs = split.rates();
     for (auto [name, field, reference] :
-         {std::tuple("ax", &rates.ax, &r.ax), std::tuple("az", &rates.az, &r.az),
-          std::tuple("drho", &rates.drho, &r.drho)})
+         {std::tuple("ax", &rs.ax, &r.ax), std::tuple("az", &rs.az, &r.az),
+          std::tuple("drho", &rs.drho, &r.drho)}) {
+        const auto values = whole(comm, tt, *field);
+        ASSERT_EQ(values.size(), n) << name;
         expect_close(
-            name, n, [&](std::size_t i) { return std::pair((*field)[i], (*reference)[i]); },
+            name, n, [&](std::size_t i) { return std::pair(values[i], (*reference)[i]); },
             [&](std::size_t i) { return (*reference)[i]; });
-    EXPECT_EQ(rates.fz_int, r.fz_int);
+    }
+    EXPECT_EQ(whole(comm, tt, rs.fz_int), r.fz_int);
 }
 
 TEST_P(DecomposedSimulation, GivesTheSerialStateToRoundOff) {
@@ -325,31 +327,33 @@ TEST_P(DecomposedSimulation, GivesTheSerialStateToRoundOff) {
     for (int n = 0; n < 30; ++n) serial.step(), split.step();
     EXPECT_GT(split.neighbour_rebuilds(), 1u);
     EXPECT_EQ(serial.neighbour_rebuilds(), split.neighbour_rebuilds());
-    const auto whole = split.gathered_state();
     const auto o_serial = serial.observe(), o_split = split.observe();
     EXPECT_NEAR(o_split.F_fri, o_serial.F_fri, 1e-12 * std::abs(o_serial.F_nor));
     EXPECT_NEAR(o_split.kinetic, o_serial.kinetic, 1e-12 * o_serial.kinetic);
     EXPECT_EQ(split.contacts(), serial.contacts());
-    if (!comm.is_root()) return;
     const auto& s = serial.state();
     const auto& t = serial.tags();
     const std::size_t n = s.size();
-    ASSERT_EQ(whole.size(), n);
+    const auto& tt = split.tags();
+    const auto x = whole(comm, tt, split.state().x), vz = whole(comm, tt, split.state().vz);
+    const auto rho = whole(comm, tt, split.state().rho), sxz = whole(comm, tt, split.state().sxz);
+    const auto u = whole(comm, tt, split.state().u);
+    ASSERT_EQ(x.size(), n);
     // The positions to their displacement, the density to its change.
     expect_close(
-        "x", n, [&](std::size_t i) { return std::pair(whole.x[i], s.x[i]); },
+        "x", n, [&](std::size_t i) { return std::pair(x[i], s.x[i]); },
         [&](std::size_t i) { return s.x[i] - t.x0[i]; });
     expect_close(
-        "vz", n, [&](std::size_t i) { return std::pair(whole.vz[i], s.vz[i]); },
+        "vz", n, [&](std::size_t i) { return std::pair(vz[i], s.vz[i]); },
         [&](std::size_t i) { return s.vz[i]; });
     expect_close(
-        "rho", n, [&](std::size_t i) { return std::pair(whole.rho[i], s.rho[i]); },
+        "rho", n, [&](std::size_t i) { return std::pair(rho[i], s.rho[i]); },
         [&](std::size_t i) { return s.rho[i] - start.rho[i]; });
     expect_close(
-        "sxz", n, [&](std::size_t i) { return std::pair(whole.sxz[i], s.sxz[i]); },
+        "sxz", n, [&](std::size_t i) { return std::pair(sxz[i], s.sxz[i]); },
         [&](std::size_t i) { return s.sxz[i]; });
     expect_close(
-        "u", n, [&](std::size_t i) { return std::pair(whole.u[i], s.u[i]); },
+        "u", n, [&](std::size_t i) { return std::pair(u[i], s.u[i]); },
         [&](std::size_t i) { return s.u[i] - start.u[i]; });
 }
 
