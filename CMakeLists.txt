@@ -24,6 +24,16 @@ enable_language(C)  # FindHDF5 test-compiles a C program
 # libhdf5-openmpi-dev: h5pcc), whose MPI-IO driver lets every rank write its own rows; without,
 # the serial one (libhdf5-dev: h5cc). Both can be installed side by side.
 set(HDF5_PREFER_PARALLEL ${TRIBOSPH_ENABLE_MPI})
+# A build directory configured before the writers became parallel cached the serial library:
+# forget that choice so that FindHDF5 looks again (preferring the parallel one).
+if(TRIBOSPH_ENABLE_MPI AND HDF5_C_COMPILER_EXECUTABLE AND NOT HDF5_C_COMPILER_EXECUTABLE MATCHES "h5pcc")
+  get_cmake_property(cached_variables CACHE_VARIABLES)
+  foreach(variable IN LISTS cached_variables)
+    if(variable MATCHES "^HDF5_")
+      unset(${variable} CACHE)
+    endif()
+  endforeach()
+endif()
 find_package(HDF5 REQUIRED COMPONENTS C)
 if(TRIBOSPH_ENABLE_MPI AND NOT HDF5_IS_PARALLEL)
   message(FATAL_ERROR "TRIBOSPH_ENABLE_MPI needs the parallel HDF5 library (Debian "
