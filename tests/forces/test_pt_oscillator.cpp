@@ -22,10 +22,7 @@
 #include "forces/force_model.hpp"
 #include "integrate/leapfrog.hpp"
 #include "particles/particle_state.hpp"
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
+#include "single_thread.hpp"
 namespace tribosph::forces {
 namespace {
 
@@ -54,30 +51,12 @@ std::string sci(double v) {
 
 constexpr double kX0 = 3e-6, kY0 = 1e-6, kZ0 = 2e-6;  // anchor at t = 0 [m]
 
-/// Runs the one-particle loops on one OpenMP thread for its lifetime: tens of thousands of
-/// parallel regions over a single particle would otherwise be dominated by thread barriers
-/// (seconds per test on a loaded machine). Restores the previous setting.
-class SingleThread {
-  public:
-#ifdef _OPENMP
-    SingleThread() : saved_(omp_get_max_threads()) {
-        omp_set_num_threads(1);
-    }
-    ~SingleThread() {
-        omp_set_num_threads(saved_);
-    }
+/// The one-particle loops run on one OpenMP thread: tens of thousands of parallel regions over
+/// a single particle would otherwise be dominated by thread barriers.
+using testing_support::SingleThread;
 
-  private:
-    int saved_;
-#endif
-};
-
-/// Integrates `steps` KDK steps of size dt and returns max_t |ξ_num − ξ_exact| / |ξ0|, sampled
-/// at every step. Also checks that y and z stay at their anchors.
-double max_relative_error(const Oscillator& o, double dt, long steps) {
-    const SingleThread single_thread;
-    particles::ParticleState s, half;
-    s.resize(1);
+/// One slider particle of mass `o.mass` anchored at (kX0, kY0, kZ0), owned.
+particles::ParticleTags one_particle_tags(const Oscillator& o) {
     particles::ParticleTags tags;
     tags.mass = {o.mass};
     tags.x0 = {kX0};
@@ -88,6 +67,17 @@ double max_relative_error(const Oscillator& o, double dt, long steps) {
     tags.fixed = {0};
     tags.slider_bottom = {0};
     tags.slider_top = {0};
+    tags.own_all();
+    return tags;
+}
+
+/// Integrates `steps` KDK steps of size dt and returns max_t |ξ_num − ξ_exact| / |ξ0|, sampled
+/// at every step. Also checks that y and z stay at their anchors.
+double max_relative_error(const Oscillator& o, double dt, long steps) {
+    const SingleThread single_thread;
+    particles::ParticleState s, half;
+    s.resize(1);
+    particles::ParticleTags tags = one_particle_tags(o);
     particles::Rates r;
     r.resize(1);
     s.rho = {7860.0};
@@ -104,7 +94,6 @@ double max_relative_error(const Oscillator& o, double dt, long steps) {
     m.range = InterfaceRange::pair_h;
     m.load = 0.0;
     m.load_on_top_layer = false;
-    tags.own_all();
     distribute_load(m, tags);
 
     auto evaluate = [&] {
@@ -224,17 +213,7 @@ RampRun run_ramp(const Oscillator& o, double ramp, double dt, long steps) {
     const SingleThread single_thread;
     particles::ParticleState s, half;
     s.resize(1);
-    particles::ParticleTags tags;
-    tags.mass = {o.mass};
-    tags.x0 = {kX0};
-    tags.y0 = {kY0};
-    tags.z0 = {kZ0};
-    tags.body = {particles::Body::slider};
-    tags.layer = {0};
-    tags.fixed = {0};
-    tags.slider_bottom = {0};
-    tags.slider_top = {0};
-    tags.own_all();
+    particles::ParticleTags tags = one_particle_tags(o);
     particles::Rates r;
     r.resize(1);
     s.rho = {7860.0};
