@@ -34,6 +34,19 @@ void EnergyLedger::advance(const Observables& o, double dt) {
     work_interface_ += half * (previous_.power_interface + o.power_interface);
     heat_viscosity_ += half * (previous_.power_viscosity + o.power_viscosity);
     previous_ = o;
+    scale_max_ = std::max(scale_max_, balance().scale);
+}
+
+void EnergyLedger::mark_reference() {
+    if (has_reference_) return;
+    reference_residual_ = balance().residual;
+    has_reference_ = true;
+}
+
+EnergyBalance EnergyLedger::drift_since_reference() const {
+    const EnergyBalance now = balance();
+    const double scale = std::isfinite(now.scale) ? std::max(scale_max_, now.scale) : now.scale;
+    return {now.residual - (has_reference_ ? reference_residual_ : 0.0), scale};
 }
 
 EnergyBalance EnergyLedger::balance() const {

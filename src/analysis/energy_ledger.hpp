@@ -19,6 +19,11 @@ EnergyBalance energy_balance(double d_kinetic, double d_internal, double d_sprin
 /// Cumulative work of each external force since t = 0, integrated from the powers of successive
 /// observations with the trapezoidal rule (so the budget closes to O(dt²)), and the stored
 /// energies at t = 0, so that the balance can be checked as the run goes. Read-only observer.
+///
+/// For a guard against a scheme that creates energy it also keeps the largest budget term seen
+/// so far and, once marked, the residual at a reference step: the balance's drift since then
+/// leaves out what the first steps' quadrature left behind (a power that rises from zero) and is
+/// measured against a scale that does not pass through zero when energy swings back and forth.
 class EnergyLedger {
   public:
     void start(const Observables& o) {
@@ -38,6 +43,14 @@ class EnergyLedger {
     /// E_int(last observation) − E_int(t = 0).
     double internal_change() const { return previous_.internal - internal_start_; }
 
+    /// Takes the present residual as the reference of drift_since_reference (once; later calls
+    /// keep the first).
+    void mark_reference();
+    bool has_reference() const { return has_reference_; }
+    /// The residual's change since the reference step, with the largest |term| of the balance
+    /// over every observation so far as its scale (the residual alone before a reference).
+    EnergyBalance drift_since_reference() const;
+
     /// The running sums, the stored energies at t = 0 and the previous observation: all a
     /// checkpoint needs to continue the ledger exactly.
     struct Saved {
@@ -45,10 +58,13 @@ class EnergyLedger {
         double work_drive = 0, work_dissipation = 0, work_load = 0, work_interface = 0;
         double heat_viscosity = 0;
         double kinetic_start = 0, internal_start = 0, spring_start = 0;
+        double scale_max = 0, reference_residual = 0;
+        bool has_reference = false;
     };
     Saved save() const {
-        return {previous_,       work_drive_,    work_dissipation_, work_load_,   work_interface_,
-                heat_viscosity_, kinetic_start_, internal_start_,   spring_start_};
+        return {previous_,       work_drive_,     work_dissipation_,   work_load_,
+                work_interface_, heat_viscosity_, kinetic_start_,      internal_start_,
+                spring_start_,   scale_max_,      reference_residual_, has_reference_};
     }
     void restore(const Saved& s) {
         previous_ = s.previous;
@@ -60,6 +76,9 @@ class EnergyLedger {
         kinetic_start_ = s.kinetic_start;
         internal_start_ = s.internal_start;
         spring_start_ = s.spring_start;
+        scale_max_ = s.scale_max;
+        reference_residual_ = s.reference_residual;
+        has_reference_ = s.has_reference;
     }
 
   private:
@@ -67,6 +86,8 @@ class EnergyLedger {
     double work_drive_ = 0, work_dissipation_ = 0, work_load_ = 0, work_interface_ = 0;
     double heat_viscosity_ = 0;
     double kinetic_start_ = 0, internal_start_ = 0, spring_start_ = 0;
+    double scale_max_ = 0, reference_residual_ = 0;
+    bool has_reference_ = false;
 };
 
 }  // namespace tribosph::analysis

@@ -13,29 +13,37 @@ namespace {
 
 /// Empty while the energy budget closes; otherwise what went wrong: a scheme that amplifies its
 /// waves slowly (no bound on speed, displacement or density fires for thousands of steps) shows
-/// first as energy from nowhere, or as internal energy drawn below its start. Checked from step
-/// sqrt(10 / bound) on (100 steps at the default 1e-3): over the first n steps of a power that
-/// rises from zero (a start, a ramp) the trapezoidal works themselves are off by up to ~1/n² of
-/// the budget (measured: 0.5, 0.04, 0.01, 8e-5 after 1, 5, 10, 50 steps).
-std::optional<std::string> energy_problem(const analysis::EnergyLedger& ledger,
+/// first as energy from nowhere, or as internal energy drawn below its start.
+///
+/// The first check is at step n0 = sqrt(10 / bound) (100 steps at the default 1e-3), and what is
+/// checked is the residual's drift since n0 over the largest budget term seen so far: over the
+/// first n steps of a power that rises from zero (a start, a ramp) the trapezoidal works are off
+/// by up to ~1/n² of the budget (measured: 0.5, 0.04, 0.01, 8e-5 after 1, 5, 10, 50 steps), an
+/// offset that stays; and where energy swings between the slider's motion and stiff interface
+/// springs the budget's largest term passes through zero while the residual does not. Measured
+/// against the whole balance at each step, both stopped sound runs (the stick-slip map's stiff
+/// interfaces: 1.2e-3 to 3e-3 at steps 100-185, their final errors 1e-7 to 1e-4).
+std::optional<std::string> energy_problem(analysis::EnergyLedger& ledger,
                                           const integrate::RunParams& run, long step) {
     const double bound = run.max_energy_error;
-    if (static_cast<double>(step) < std::sqrt(10.0 / bound)) return std::nullopt;
+    const auto first_check = static_cast<long>(std::ceil(std::sqrt(10.0 / bound)));
+    if (step < first_check) return std::nullopt;
+    ledger.mark_reference();  // at the first check (kept from a checkpoint after it)
     const std::string remedy = run.integrator == "kdk"
                                    ? "use a smaller run.courant, or run.integrator = \"staggered\""
                                    : "use a smaller run.courant";
-    const analysis::EnergyBalance balance = ledger.balance();
-    const double error = balance.error();
-    if (error > bound)
+    const analysis::EnergyBalance drift = ledger.drift_since_reference();
+    const double error = drift.error();
+    if (!(error <= bound))  // NaN too
         return fmt::format(
-            "the energy balance error is {:.3g} (bound run.max_energy_error = {:.3g}): the scheme "
-            "creates energy; {}",
-            error, bound, remedy);
-    if (ledger.internal_change() < -bound * balance.scale)
+            "the energy balance error since step {} is {:.3g} (bound run.max_energy_error = "
+            "{:.3g}): the scheme creates energy; {}",
+            first_check, error, bound, remedy);
+    if (ledger.internal_change() < -bound * drift.scale)
         return fmt::format(
             "the internal energy fell by {:.3g} J, {:.3g} of the energy budget's largest term "
             "(bound run.max_energy_error = {:.3g}); {}",
-            -ledger.internal_change(), -ledger.internal_change() / balance.scale, bound, remedy);
+            -ledger.internal_change(), -ledger.internal_change() / drift.scale, bound, remedy);
     return std::nullopt;
 }
 

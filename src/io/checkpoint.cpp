@@ -19,9 +19,10 @@ namespace {
 
 constexpr const char* kFormat = "tribosph checkpoint";
 /// 2: the ledger holds the energies at t = 0; 3: the checksum of each dataset a RowChecksum
-/// (independent of the rank count; was FNV-1a of the whole array). Older versions are refused
-/// by name (read_fields): their checksum cannot be verified the new way.
-constexpr std::int64_t kFormatVersion = 3;
+/// (independent of the rank count; was FNV-1a of the whole array); 4: the ledger holds the energy
+/// guard's reference (largest budget term so far, residual at the first check). Older versions
+/// are refused by name (read_fields): they lack what a bit-identical continuation needs.
+constexpr std::int64_t kFormatVersion = 4;
 
 using State = particles::ParticleState;
 using Rates = particles::Rates;
@@ -100,6 +101,9 @@ void visit_fields(C& c, F& f) {
     f.scalar("/ledger", "kinetic_start_J", l.kinetic_start);
     f.scalar("/ledger", "internal_start_J", l.internal_start);
     f.scalar("/ledger", "spring_start_J", l.spring_start);
+    f.scalar("/ledger", "scale_max_J", l.scale_max);
+    f.scalar("/ledger", "reference_residual_J", l.reference_residual);
+    f.scalar("/ledger", "has_reference", l.has_reference);
     for (const auto& [name, field] : kObservedFields)
         f.scalar("/ledger", (std::string("previous_") + name).c_str(), l.previous.*field);
 }

@@ -42,13 +42,14 @@ struct CheckpointView {
 /// attributes' names and values and of each dataset's name and RowChecksum, in the file's order.
 /// Throws io::OutputError (on every rank) if it cannot be written.
 ///
-/// Layout (format version 3): root attributes `format` ("tribosph checkpoint"),
+/// Layout (format version 4): root attributes `format` ("tribosph checkpoint"),
 /// `format_version`, `config_toml`, `n_particles`, `step`, `dt_s`, `time_s`, `contacts`,
 /// `neighbour_builds`, `list_kappa_h_max_m`; groups `state` (x y z vx vy vz rho u sxx syy szz sxy
 /// sxz syz), `rates` (drho du du_visc ax ay az dsxx dsyy dszz dsxy dsxz dsyz fx_int fy_int
 /// fz_int), `tags` (mass x0 y0 z0 body layer fixed), `neighbors` (x_build y_build z_build), each
 /// a dataset of n_particles values in SI units by global id, and `ledger` (attributes: the works
-/// and the previous observation's fields).
+/// and the previous observation's fields, the energy guard's scale_max_J, reference_residual_J and
+/// has_reference).
 void write_checkpoint(const std::filesystem::path& file, const CheckpointView& checkpoint,
                       const parallel::Communicator& comm = parallel::Communicator::serial());
 
