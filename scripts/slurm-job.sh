@@ -6,6 +6,12 @@
 # and snapshot is one HDF5 file that every rank writes its own rows of through MPI-IO, and a
 # restart on any number of ranks reads each rank's rows of it. (On Lustre, striping the
 # directory over several targets, `lfs setstripe -c 8 RUN_DIR`, spreads those writes.)
+# Sizing: `tribosph model CONFIG --ranks P` (P = nodes x ranks per node) prints the largest
+# rank's estimated peak memory; ranks per node x that must fit a node's memory (the run refuses
+# to start otherwise, exit 2, naming how many ranks would fit). N_l = 250 fits on one 256 GB
+# node, N_l = 100 needs at least 32 ranks on 2 such nodes (bench/comm_model.py projects memory,
+# halo and step time for 64-4096 ranks). Fewer ranks per node with more threads each cut the
+# node into bigger blocks, with fewer ghosts in all; the halo goes through the node's link.
 #SBATCH --job-name=tribosph
 #SBATCH --nodes=2
 #SBATCH --ntasks-per-node=8        # MPI ranks per node

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "parallel/grid_choice.hpp"
+
 namespace tribosph::app {
 namespace {
 
@@ -20,22 +22,23 @@ constexpr double kSerialFixed = 18.5 * MiB;
 constexpr double kSerialPerParticle = 807.0;
 
 // Several ranks (bench/rank_memory.sh P ... --set run.threads=1: each rank's VmHWM at its end,
-// the end-of-run checkpoint included; the largest rank; the estimate's particles are owned +
-// the ghosts of x slabs, more than those of the x-y grid the runs chose):
+// the end-of-run checkpoint included; the largest rank; the estimate's particles are the largest
+// block of each body with its halo in the grid the run chose, largest_rank_particles):
 //   N, P        estimate's particles   measured    estimate
-//   16k, 2      9 200                  33.1 MiB    35.8 MiB   +8.2 %
-//   16k, 3      7 734                  34.6 MiB    34.6 MiB   +0.1 %
-//   432k, 2     226 800                202.9 MiB   216.4 MiB  +6.6 %
-//   432k, 3     165 600                161.3 MiB   165.6 MiB  +2.7 %
-//   432k, 8     75 600                 90.3 MiB    90.9 MiB   +0.7 %
-//   3 456k, 4   950 400                763.6 MiB   816.7 MiB  +7.0 %
-//   3 456k, 8   518 400                435.5 MiB   458.3 MiB  +5.2 %
-// with fixed 28.2 MiB (MPI and MPI-IO) + 870 B per owned or ghost particle. No rank holds the
+//   16k, 2      9 200                  33.1 MiB    37.8 MiB   +14.2 %
+//   16k, 3      7 800                  34.6 MiB    36.6 MiB   +5.8 %
+//   432k, 2     226 800                202.9 MiB   222.5 MiB  +9.7 %
+//   432k, 3     165 600                161.3 MiB   170.6 MiB  +5.7 %
+//   432k, 8     71 280                 90.3 MiB    90.5 MiB   +0.2 %
+//   3 456k, 4   929 340                763.6 MiB   818.8 MiB  +7.2 %
+//   3 456k, 8   498 960                435.5 MiB   453.5 MiB  +4.1 %
+// with fixed 30.0 MiB (MPI and MPI-IO) + 890 B per owned or ghost particle, the smallest per
+// particle that keeps every estimate at or above its measurement. No rank holds the
 // whole model: checkpoints (in these peaks) and snapshots are written by every rank from its
 // own arrays through buffers of 2^16 rows; a snapshot every step added 3.0 MiB (432k, one rank:
 // 352.3 MiB) and 3.9 MiB (3 ranks: 165.2 MiB), taken as 4 MiB.
-constexpr double kParallelFixed = 28.2 * MiB;
-constexpr double kParallelPerParticle = 870.0;
+constexpr double kParallelFixed = 30.0 * MiB;
+constexpr double kParallelPerParticle = 890.0;
 constexpr double kSnapshotBuffers = 4.0 * MiB;
 
 // A restart holds the checkpoint rows it read (each rank its own) and, until they are in place,
@@ -45,18 +48,16 @@ constexpr double kSnapshotBuffers = 4.0 * MiB;
 constexpr double kSerialRestartPerParticle = 340.0;
 constexpr double kParallelRestartPerOwned = 670.0;
 
-/// Ghost particles of a rank with `sides` slab boundaries: per body, the lattice planes within
-/// the neighbour-list radius on each side (README: Running with MPI), at most the body's
-/// particles of other ranks.
-long ghosts(const model::CgModel& cg, const config::Config& config, int ranks, int sides) {
+/// The most particles, owned and ghosts, of one rank: its block of each body in the grid that
+/// the run chooses (parallel::choose_grid, as Simulation does), the two largest blocks added.
+long largest_rank_particles(const model::CgModel& cg, const config::Config& config, int ranks) {
     const double radius = (config.sph.cutoff_h + config.neighbors.skin_h) * cg.h0_m;
-    const long planes = static_cast<long>(std::floor(radius / cg.a_cg_m));
-    long total = 0;
-    for (const auto* body : {&cg.slider, &cg.substrate}) {
-        const long plane = body->cells[1] * body->cells[2];
-        total += std::min(sides * planes * plane, body->count() - body->count() / ranks);
-    }
-    return total;
+    const long halo = static_cast<long>(std::floor(radius / cg.a_cg_m));
+    const auto shapes = parallel::choose_grid(cg, ranks, radius, config.parallel.decomposition,
+                                              config.model.periodic_y);
+    return parallel::largest_block_with_halo(cg.substrate, shapes[0], halo,
+                                             config.model.periodic_y) +
+           parallel::largest_block_with_halo(cg.slider, shapes[1], halo, config.model.periodic_y);
 }
 
 }  // namespace
@@ -75,9 +76,7 @@ MemoryEstimate estimate_memory(const model::CgModel& cg, const config::Config& c
         return e;
     }
     const long owned = (cg.n_cg + e.ranks - 1) / e.ranks;
-    const long first = owned + ghosts(cg, config, e.ranks, 1);  // rank 0: one neighbour
-    const long inner = owned + ghosts(cg, config, e.ranks, e.ranks > 2 ? 2 : 1);
-    e.particles_per_rank = std::max(first, inner);
+    e.particles_per_rank = largest_rank_particles(cg, config, e.ranks);
     e.bytes_per_rank = kParallelFixed +
                        kParallelPerParticle * static_cast<double>(e.particles_per_rank) + snapshot +
                        (restart ? kParallelRestartPerOwned * static_cast<double>(owned) : 0.0);

@@ -20,7 +20,26 @@ long planes_with_halo(long n, int parts, long halo, bool periodic) {
     return sum;
 }
 
+/// The most planes, its own and its halo's, of any of the slabs of `n` planes cut `parts` ways.
+long widest_with_halo(long n, int parts, long halo, bool periodic) {
+    long widest = 0;
+    for (int p = 0; p < parts; ++p) {
+        const long lo = n * p / parts, hi = n * (p + 1) / parts;
+        const long below = periodic && parts > 1 ? halo : std::min(halo, lo);
+        const long above = periodic && parts > 1 ? halo : std::min(halo, n - hi);
+        widest = std::max(widest, std::min(n, hi - lo + below + above));
+    }
+    return widest;
+}
+
 }  // namespace
+
+long largest_block_with_halo(const model::BodyLattice& lattice, GridShape shape, long halo_planes,
+                             bool periodic_y) {
+    const auto& n = lattice.cells;
+    return widest_with_halo(n[0], shape.px, halo_planes, false) *
+           widest_with_halo(n[1], shape.py, halo_planes, periodic_y) * n[2];
+}
 
 long estimated_ghosts(const model::BodyLattice& lattice, GridShape shape, long halo_planes,
                       bool periodic_y) {

@@ -14,6 +14,11 @@ namespace tribosph::parallel {
 long estimated_ghosts(const model::BodyLattice& lattice, GridShape shape, long halo_planes,
                       bool periodic_y);
 
+/// The most particles, owned and ghosts, that one block of the body cut into `shape` holds: the
+/// widest block along x with its halo times the widest along y with its halo, whole columns.
+long largest_block_with_halo(const model::BodyLattice& lattice, GridShape shape, long halo_planes,
+                             bool periodic_y);
+
 /// The grid of each body for `ranks` ranks (parallel.decomposition = `mode`): among the shapes
 /// px × py = ranks that `mode` allows ("slabs_x": py = 1; "grid_xy": py ≥ 2; "auto": any), the
 /// one with the fewest estimated ghosts for the halo radius `halo_radius_m` (the neighbour-list

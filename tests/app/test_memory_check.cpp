@@ -64,7 +64,7 @@ TEST(MemoryCheck, ModelPrintsTheEstimatePerRank) {
                          "largest)\nmemory available       "));
     r = run_tribosph("model " + quote(kReference16k) + " --ranks 3 --json", tmp.io, "three");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_TRUE(Contains(r.out, "\"particles_per_rank\": 7734"));
+    EXPECT_TRUE(Contains(r.out, "\"particles_per_rank\": 7800"));  // test_memory_estimate
     EXPECT_TRUE(Contains(r.out, "\"ranks\": 3"));
     EXPECT_TRUE(Contains(r.out, "\"memory_available_limit\": "));
     EXPECT_EQ(run_tribosph("model " + quote(kReference16k) + " --ranks 0", tmp.io, "zero").status,

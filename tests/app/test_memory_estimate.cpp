@@ -1,7 +1,7 @@
 // The memory estimate (app/memory_estimate.cpp) against the peaks it was calibrated on: the
 // measured peak RSS of `tribosph run` (README: Memory) on 1, 2, 3, 4 and 8 ranks; the estimate
-// must be at or above each measurement and at most 7 % above it on one rank, 9 % on several
-// (it counts the ghosts of x slabs, the runs cut an x-y grid with fewer).
+// must be at or above each measurement and at most 7 % above it on one rank, 15 % on several
+// (14 % for the smallest model on 2 ranks; it adds the largest block of each body with its halo).
 #include <gtest/gtest.h>
 
 #include "app/memory_estimate.hpp"
@@ -35,7 +35,7 @@ TEST(MemoryEstimate, IsAtOrJustAboveTheMeasuredPeaks) {
           Measured{1000, 3, 161.3}, Measured{1000, 8, 90.3}, Measured{500, 4, 763.6},
           Measured{500, 8, 435.5}}) {
         const double e = estimate(m.n_l, m.ranks).bytes_per_rank / MiB;
-        const double above = m.ranks == 1 ? 1.07 : 1.09;
+        const double above = m.ranks == 1 ? 1.07 : 1.15;
         EXPECT_GE(e, m.peak_mib) << "n_l " << m.n_l << ", " << m.ranks << " ranks";
         EXPECT_LE(e, above * m.peak_mib) << "n_l " << m.n_l << ", " << m.ranks << " ranks";
     }
@@ -53,13 +53,20 @@ TEST(MemoryEstimate, IsAtOrJustAboveTheMeasuredPeaks) {
     EXPECT_LE(snapshots, 1.07 * 352.3);
 }
 
-TEST(MemoryEstimate, CountsTheGhostsOfTheSlabs) {
-    // 16k on 3 ranks: 3 lattice planes of 20 x 10 per body on each side of a middle slab
-    // (README: 4 800 ghost copies over the 3 ranks).
+TEST(MemoryEstimate, CountsTheLargestBlockOfEachBodyWithItsHalo) {
+    // 16k on 3 ranks, cut in x slabs (the fewest ghosts): the middle slab of the 60 x 20 x 10
+    // substrate (20 planes) and of the 20 x 20 x 10 slider (7 planes) with the 3 lattice planes
+    // within the list radius on each side.
     const MemoryEstimate e = estimate(3000, 3);
     EXPECT_EQ(e.particles, 16000);
-    EXPECT_EQ(e.particles_per_rank, 5334 + 2 * 3 * 200 * 2);
+    EXPECT_EQ(e.particles_per_rank, (20 + 2 * 3) * 20 * 10 + (7 + 2 * 3) * 20 * 10);
     EXPECT_EQ(estimate(3000, 1).particles_per_rank, 16000);
+    // N_l = 100 (432 M particles) on 4 096 ranks: the x-y grid leaves about one ghost per owned
+    // particle (BENCHMARKS: projection), where slabs 1 plane wide would hold 7 planes each.
+    const MemoryEstimate big = estimate(100, 4096);
+    const double owned = static_cast<double>(big.particles) / 4096.0;
+    EXPECT_GT(static_cast<double>(big.particles_per_rank), 1.5 * owned);
+    EXPECT_LT(static_cast<double>(big.particles_per_rank), 2.5 * owned);
 }
 
 TEST(MemoryEstimate, NoRankKeepsTheWholeModel) {
