@@ -5,17 +5,19 @@
 #                        stick-slip map, about 3 h with the staggered integrator, only when
 #                        named: SWEEPS=stick-slip-map)
 #   RESULTS=dir          where the sweeps go (default results/reproduce)
+#   SWEEP_JOBS=N         cases run at once by each sweep (default 1; they share the cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/tribosph}
 RESULTS=${RESULTS:-results/reproduce}
+SWEEP_JOBS=${SWEEP_JOBS:-1}
 SWEEPS=${SWEEPS:-"fig2 fig3 fig4-16k fig5-16k dt-convergence choices fig4-432k fig5-432k"}
 mkdir -p "$RESULTS"
 start=$(date +%s)
 for s in $SWEEPS; do
   echo "== sweep $s" >&2
   status=0
-  "$BIN" sweep "configs/paper/sweeps/$s.toml" --out "$RESULTS/$s" || status=$?
+  "$BIN" sweep "configs/paper/sweeps/$s.toml" --out "$RESULTS/$s" --jobs "$SWEEP_JOBS" || status=$?
   # 3: some case went unstable (expected for large dt); anything else is an error
   if [ "$status" -ne 0 ] && [ "$status" -ne 3 ]; then
     echo "reproduce: sweep $s failed with status $status" >&2

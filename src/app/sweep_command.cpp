@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstdlib>
+#include <string>
+#include <thread>
 
 #include "app/commands.hpp"
 #include "app/sweep_runner.hpp"
@@ -18,6 +21,19 @@ std::size_t count(const SweepRun& run, CaseState state) {
     return static_cast<std::size_t>(
         std::count_if(run.cases.begin(), run.cases.end(),
                       [&](const CaseOutcome& o) { return o.state == state; }));
+}
+
+/// Cases run at once share the machine's cores: unless OMP_NUM_THREADS says otherwise, each case
+/// that leaves run.threads at 0 gets cores / jobs threads (at least 1), not all of them. The
+/// thread count does not change a case's results (bit-identical for any count).
+void share_the_cores(std::size_t jobs, bool quiet) {
+    if (jobs < 2 || std::getenv("OMP_NUM_THREADS") != nullptr) return;
+    const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+    const unsigned each = std::max(1U, cores / static_cast<unsigned>(jobs));
+    setenv("OMP_NUM_THREADS", std::to_string(each).c_str(), 1);
+    if (!quiet)
+        fmt::print(stderr, "sweep: {} cases at a time on {} cores: OMP_NUM_THREADS={} for each\n",
+                   jobs, cores, each);
 }
 
 }  // namespace
@@ -50,6 +66,7 @@ int sweep_command(const SweepOptions& options) {
         }
     };
     if (!write_table()) return exit_output_failed;
+    share_the_cores(static_cast<std::size_t>(options.jobs), options.quiet);
     const SweepRunOptions pool{options.out, static_cast<std::size_t>(options.jobs), options.quiet,
                                [&](std::size_t) { return write_table(); }};
     const SweepRun run = run_sweep_cases(spec, configs, pool);

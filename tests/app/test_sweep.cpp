@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -17,6 +18,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/sweep_spec.hpp"
@@ -373,6 +375,29 @@ fs::path write_two_load_sweep(const TempDir& dir, int steps) {
     return write_sweep(dir, "[set]\n\"run.steps\" = " + std::to_string(steps) +
                                 "\n\"run.threads\" = 1\n\"drive.velocity_m_s\" = 2500.0\n"
                                 "[grid]\n\"load.normal_load_uN\" = [0.05, 0.2]\n");
+}
+
+TEST(SweepCli, CasesRunAtOnceShareTheCores) {
+    // run.threads left at 0 and no OMP_NUM_THREADS: with --jobs 2 each case gets half the cores.
+    TempDir dir;
+    const fs::path sweep =
+        write_sweep(dir,
+                    "[set]\n\"run.steps\" = 10\n\"drive.velocity_m_s\" = 2500.0\n"
+                    "[grid]\n\"load.normal_load_uN\" = [0.05, 0.2]\n");
+    const fs::path out = dir.work / "out";
+    const Result r = run_tribosph("sweep " + quote(sweep) + " --out " + quote(out) + " --jobs 2",
+                                  dir.io, "shared", "env -u OMP_NUM_THREADS");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const long each = std::max(1L, static_cast<long>(std::thread::hardware_concurrency()) / 2);
+    EXPECT_TRUE(Contains(r.err, "OMP_NUM_THREADS=" + std::to_string(each) + " for each"));
+    for (const char* c : {"case-001_normal_load_uN=0.05", "case-002_normal_load_uN=0.2"})
+        EXPECT_EQ(nlohmann::json::parse(read_text(out / c / "summary.json")).at("threads"), each)
+            << c;
+    // One case at a time keeps all the cores.
+    const Result one = run_tribosph("sweep " + quote(sweep) + " --out " + quote(dir.work / "one"),
+                                    dir.io, "one", "env -u OMP_NUM_THREADS");
+    ASSERT_EQ(one.status, 0) << one.err;
+    EXPECT_FALSE(Contains(one.err, "OMP_NUM_THREADS="));
 }
 
 TEST(SweepCli, RunsTwoCasesResumesAndRerunsAnUnfinishedOne) {
