@@ -21,8 +21,9 @@ namespace {
 /// by up to ~1/n² of the budget (measured: 0.5, 0.04, 0.01, 8e-5 after 1, 5, 10, 50 steps), an
 /// offset that stays; and where energy swings between the slider's motion and stiff interface
 /// springs the budget's largest term passes through zero while the residual does not. Measured
-/// against the whole balance at each step, both stopped sound runs (the stick-slip map's stiff
-/// interfaces: 1.2e-3 to 3e-3 at steps 100-185, their final errors 1e-7 to 1e-4).
+/// as the whole residual over the present largest term, both stopped sound runs (the stick-slip
+/// map's stiff interfaces: 1.05e-3 to 3.0e-3 at steps 100-185); their drift stays below 5.4e-4
+/// (scripts/energy_guard_margin.py), while a growing scheme's drift passes any bound.
 std::optional<std::string> energy_problem(analysis::EnergyLedger& ledger,
                                           const integrate::RunParams& run, long step) {
     const double bound = run.max_energy_error;
