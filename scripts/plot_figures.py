@@ -25,7 +25,8 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import stick_slip_estimates  # noqa: E402
 
-SYSTEMS = {3000: "16 000 particles (N_l = 3000)", 1000: "432 000 particles (N_l = 1000)"}
+SYSTEMS = {3000: "16 000 particles (N_l = 3000)", 1000: "432 000 particles (N_l = 1000)",
+           500: "3 456 000 particles (N_l = 500)"}
 
 
 def read_sweep(results, name):
