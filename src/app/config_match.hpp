@@ -21,6 +21,7 @@ inline const char* const kRestartMayChange[] = {"run.steps",
                                                 "run.max_speed_m_s",
                                                 "run.max_displacement_a_cg",
                                                 "run.max_density_ratio",
+                                                "run.max_energy_error",
                                                 "parallel.decomposition",
                                                 "run.skip_memory_check"};
 

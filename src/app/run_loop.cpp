@@ -38,8 +38,8 @@ std::optional<std::string> energy_problem(analysis::EnergyLedger& ledger,
     if (!(error <= bound))  // NaN too
         return fmt::format(
             "the energy balance error since step {} is {:.3g} (bound run.max_energy_error = "
-            "{:.3g}): the scheme creates energy; {}",
-            first_check, error, bound, remedy);
+            "{:.3g}): the scheme {} energy; {}",
+            first_check, error, bound, drift.residual < 0 ? "loses" : "creates", remedy);
     if (ledger.internal_change() < -bound * drift.scale)
         return fmt::format(
             "the internal energy fell by {:.3g} J, {:.3g} of the energy budget's largest term "

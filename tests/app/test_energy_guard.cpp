@@ -64,6 +64,13 @@ TEST(EnergyGuard, TheGuardStopsTheRunAsUnstableWithItsStateSaved) {
     // What the summary analyses stops at the last good step, long before the unguarded run's
     // error near 1 (4.2e-3 there: the whole balance, whose largest term swings).
     EXPECT_LT(s.at("energy_balance_error").get<double>(), 1e-2);
+    EXPECT_TRUE(Contains(r.err, "the scheme creates energy"));  // its residual grows positive
+
+    // The bound is not part of the trajectory: a restart may relax it and go on to the end.
+    const Result on = run_tribosph(
+        "run --restart " + quote(out) + " --quiet --set run.max_energy_error=1e300", dir.io, "on");
+    ASSERT_EQ(on.status, 0) << on.err;
+    EXPECT_EQ(read_json(out / "summary.json").at("state").get<std::string>(), "completed");
 }
 
 TEST(EnergyGuard, TheStaggeredSchemeAtTheSameStepCompletes) {
