@@ -46,7 +46,6 @@ class EnergyLedger {
     /// Takes the present residual as the reference of drift_since_reference (once; later calls
     /// keep the first).
     void mark_reference();
-    bool has_reference() const { return has_reference_; }
     /// The residual's change since the reference step, with the largest |term| of the balance
     /// over every observation so far as its scale (the residual alone before a reference).
     EnergyBalance drift_since_reference() const;
