@@ -90,8 +90,8 @@ void swap_kicked_fields(particles::ParticleState& a, particles::ParticleState& b
 }
 
 void copy_state(const particles::ParticleState& from, particles::ParticleState& to) {
-    std::vector<const std::vector<double>*> source;
-    std::vector<std::vector<double>*> target;
+    std::vector<const particles::Field*> source;
+    std::vector<particles::Field*> target;
     particles::for_each_field(from, [&](const auto& v) { source.push_back(&v); });
     particles::for_each_field(to, [&](auto& v) { target.push_back(&v); });
     to.time = from.time;

@@ -49,7 +49,10 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
     last_good_ = state_;
     if (integrator_ == Integrator::kdk)
         particles::for_each_kicked_field(half_, [local](auto& v) { v.assign(local, 0.0); });
-    list_origin_ = {state_.x, state_.y, state_.z, 0.0};
+    list_origin_ = {{state_.x.begin(), state_.x.end()},
+                    {state_.y.begin(), state_.y.end()},
+                    {state_.z.begin(), state_.z.end()},
+                    0.0};
     rates_.resize(local);
     adopt_local_particles();
     evaluate_rates();
@@ -205,8 +208,8 @@ void Simulation::restore(const particles::ParticleState& whole, long steps_done)
     if (whole.size() != static_cast<std::size_t>(cg_.n_cg))
         throw std::invalid_argument(
             fmt::format("restore: {} particles given, the model has {}", whole.size(), cg_.n_cg));
-    std::vector<const std::vector<double>*> from;
-    std::vector<std::vector<double>*> to;
+    std::vector<const particles::Field*> from;
+    std::vector<particles::Field*> to;
     particles::for_each_field(whole, [&](const auto& v) { from.push_back(&v); });
     particles::for_each_field(state_, [&](auto& v) { to.push_back(&v); });
     for (std::size_t k = 0; k < to.size(); ++k)

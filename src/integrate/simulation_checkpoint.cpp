@@ -58,9 +58,9 @@ void SimulationCheckpoint::restore(Simulation& sim) const {
     sim.adopt_local_particles();
 
     particles::ParticleState at_build;  // VerletList::build reads the positions only
-    at_build.x = sim.list_origin_.x;
-    at_build.y = sim.list_origin_.y;
-    at_build.z = sim.list_origin_.z;
+    at_build.x.assign(sim.list_origin_.x.begin(), sim.list_origin_.x.end());
+    at_build.y.assign(sim.list_origin_.y.begin(), sim.list_origin_.y.end());
+    at_build.z.assign(sim.list_origin_.z.begin(), sim.list_origin_.z.end());
     sim.list_.build(at_build, sim.tags_, list_kappa_h_max, sim.skin_, sim.sph_.cross_body,
                     sim.sph_.periodic);
     sim.builds_restored_ = neighbour_builds;

@@ -26,8 +26,8 @@ constexpr std::int64_t kFormatVersion = 4;
 
 using State = particles::ParticleState;
 using Rates = particles::Rates;
-using Field = std::vector<double> State::*;
-using RateField = std::vector<double> Rates::*;
+using Field = particles::Field State::*;
+using RateField = particles::Field Rates::*;
 
 constexpr std::pair<const char*, Field> kStateFields[] = {
     {"x", &State::x},     {"y", &State::y},     {"z", &State::z},     {"vx", &State::vx},
@@ -148,8 +148,8 @@ class Writer {
         file_.write_attribute(object, name, value);
         hash_named(hash_, std::string(object) + "@" + name, value.data(), value.size());
     }
-    template <class T>
-    void array(const std::string& path, const std::vector<T>& values) {
+    template <class T, class A>
+    void array(const std::string& path, const std::vector<T, A>& values) {
         using S = StoredElement<T>;
         file_.write_rows<S>(path, rows_, 1,
                             [&](std::size_t i, S* row) { *row = static_cast<S>(values[i]); });
@@ -187,8 +187,8 @@ class Reader {
         value = file_.read_attribute<std::string>(object, name);
         if (hash_) hash_named(*hash_, std::string(object) + "@" + name, value.data(), value.size());
     }
-    template <class T>
-    void array(const std::string& path, std::vector<T>& values) {
+    template <class T, class A>
+    void array(const std::string& path, std::vector<T, A>& values) {
         using S = StoredElement<T>;
         const auto shape = file_.dataset_shape(path);
         if (shape.size() != 1 || shape[0] != n_)

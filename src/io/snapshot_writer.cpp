@@ -34,8 +34,8 @@ void write_snapshot_file(const fs::path& file, const integrate::Simulation& sim)
     h5.write_attribute("/", "step", static_cast<std::int64_t>(sim.steps_done()));
     h5.write_attribute("/", "time_s", s.time);
     h5.write_attribute("/", "n_particles", static_cast<std::uint64_t>(rows.total()));
-    const auto vector = [&](const char* name, const std::vector<double>& x,
-                            const std::vector<double>& y, const std::vector<double>& z) {
+    const auto vector = [&](const char* name, const particles::Field& x, const particles::Field& y,
+                            const particles::Field& z) {
         h5.write_rows<double>(name, rows, 3, [&](std::size_t i, double* row) {
             row[0] = x[i], row[1] = y[i], row[2] = z[i];
         });
@@ -43,7 +43,7 @@ void write_snapshot_file(const fs::path& file, const integrate::Simulation& sim)
     const auto scalar = [&](const char* name, const Hdf5File::RowFill<double>& value) {
         h5.write_rows<double>(name, rows, 1, value);
     };
-    const auto field = [&](const char* name, const std::vector<double>& v) {
+    const auto field = [&](const char* name, const particles::Field& v) {
         scalar(name, [&](std::size_t i, double* row) { *row = v[i]; });
     };
     const auto integer = [&](const char* name, const auto& v) {

@@ -4,18 +4,18 @@
 
 namespace tribosph::neighbors {
 
-void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
-                     const std::vector<double>& z, const std::vector<std::uint32_t>& ids,
+void CellGrid::build(std::span<const double> x, std::span<const double> y,
+                     std::span<const double> z, const std::vector<std::uint32_t>& ids,
                      double cell_size, particles::PeriodicY periodic, const GridFrame* frame) {
     periodic_ = periodic;
-    const std::vector<double>* coords[3] = {&x, &y, &z};
+    const std::span<const double> coords[3] = {x, y, z};
     GridFrame box;
     box.lo.fill(std::numeric_limits<double>::max());
     box.hi.fill(std::numeric_limits<double>::lowest());
     for (const std::uint32_t i : ids)
         for (int k = 0; k < 3; ++k) {
-            box.lo[k] = std::min(box.lo[k], (*coords[k])[i]);
-            box.hi[k] = std::max(box.hi[k], (*coords[k])[i]);
+            box.lo[k] = std::min(box.lo[k], coords[k][i]);
+            box.hi[k] = std::max(box.hi[k], coords[k][i]);
         }
     if (ids.empty()) box.lo.fill(0.0), box.hi.fill(0.0);
     const GridFrame& f = frame ? *frame : box;

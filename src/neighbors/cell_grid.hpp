@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "particles/periodic_y.hpp"
@@ -26,10 +27,9 @@ class CellGrid {
     /// of every point in the frame, of which only the ones around the points binned are held,
     /// so a part of a point set is binned and visited exactly as in the whole set's grid (the
     /// same cells, the same order; InterfaceSprings relies on it).
-    void build(const std::vector<double>& x, const std::vector<double>& y,
-               const std::vector<double>& z, const std::vector<std::uint32_t>& ids,
-               double cell_size, particles::PeriodicY periodic = {},
-               const GridFrame* frame = nullptr);
+    void build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+               const std::vector<std::uint32_t>& ids, double cell_size,
+               particles::PeriodicY periodic = {}, const GridFrame* frame = nullptr);
 
     /// Calls f(cell) for each of the (up to 27, distinct) cells around (px, py, pz), in a fixed
     /// order.

@@ -180,7 +180,8 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
                 const std::size_t first = clusters_[c].first;
                 if (pass == 0) {
                     classify(
-                        c, near, [&](std::uint32_t l, std::uint32_t) { ++offsets_[2 * (first + l) + 1]; },
+                        c, near,
+                        [&](std::uint32_t l, std::uint32_t) { ++offsets_[2 * (first + l) + 1]; },
                         [&](std::uint32_t l, std::uint32_t) { ++offsets_[2 * (first + l) + 2]; });
                     continue;
                 }
@@ -200,9 +201,9 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
     }
     pair_entries_ = 0;
     for (std::size_t i = 0; i < n; ++i) pair_entries_ += offsets_[2 * i + 1] - offsets_[2 * i];
-    x_build_ = s.x;
-    y_build_ = s.y;
-    z_build_ = s.z;
+    x_build_.assign(s.x.begin(), s.x.end());
+    y_build_.assign(s.y.begin(), s.y.end());
+    z_build_.assign(s.z.begin(), s.z.end());
     kappa_h_max_build_ = kappa_h_max;
     skin_ = skin;
     cross_body_ = cross_body;

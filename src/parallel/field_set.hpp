@@ -14,16 +14,19 @@ namespace tribosph::parallel {
 /// migrate between ranks, how ghosts are filled and how a restart puts its rows in place.
 class FieldSet {
   public:
-    template <class T>
-    void add(std::vector<T>& v) {
-        fields_.push_back(Field{&v, &get<T>, &set<T>, &resize<T>, &select<T>, &size_of<T>});
+    /// An array of any element type and allocator (std::vector<T, A>).
+    template <class T, class A>
+    void add(std::vector<T, A>& v) {
+        using V = std::vector<T, A>;
+        fields_.push_back(Field{&v, &get<V>, &set<V>, &resize<V>, &select<V>, &size_of<V>});
     }
     /// An array that is only read (the source of a restore): never written.
-    template <class T>
-    void add_read_only(const std::vector<T>& v) {
+    template <class T, class A>
+    void add_read_only(const std::vector<T, A>& v) {
+        using V = std::vector<T, A>;
         read_only_ = true;
-        fields_.push_back(Field{const_cast<std::vector<T>*>(&v), &get<T>, &set<T>, &resize<T>,
-                                &select<T>, &size_of<T>});
+        fields_.push_back(
+            Field{const_cast<V*>(&v), &get<V>, &set<V>, &resize<V>, &select<V>, &size_of<V>});
     }
 
     /// Doubles per particle.
@@ -60,36 +63,38 @@ class FieldSet {
     void check_writable() const {
         if (read_only_) throw std::logic_error("FieldSet: writing to read-only arrays");
     }
-    template <class T>
+    template <class V>
     static double get(const void* v, std::size_t i) {
-        const T x = (*static_cast<const std::vector<T>*>(v))[i];
+        using T = typename V::value_type;
+        const T x = (*static_cast<const V*>(v))[i];
         if constexpr (std::is_enum_v<T>)
             return static_cast<double>(static_cast<std::underlying_type_t<T>>(x));
         else
             return static_cast<double>(x);
     }
-    template <class T>
+    template <class V>
     static void set(void* v, std::size_t i, double x) {
-        auto& vec = *static_cast<std::vector<T>*>(v);
+        using T = typename V::value_type;
+        auto& vec = *static_cast<V*>(v);
         if constexpr (std::is_enum_v<T>)
             vec[i] = static_cast<T>(static_cast<std::underlying_type_t<T>>(x));
         else
             vec[i] = static_cast<T>(x);
     }
-    template <class T>
+    template <class V>
     static void resize(void* v, std::size_t n) {
-        static_cast<std::vector<T>*>(v)->resize(n);
+        static_cast<V*>(v)->resize(n);
     }
-    template <class T>
+    template <class V>
     static void select(void* v, const std::vector<std::size_t>& keep) {
-        auto& vec = *static_cast<std::vector<T>*>(v);
-        std::vector<T> kept(keep.size());
+        auto& vec = *static_cast<V*>(v);
+        V kept(keep.size());
         for (std::size_t k = 0; k < keep.size(); ++k) kept[k] = vec[keep[k]];
         vec.swap(kept);
     }
-    template <class T>
+    template <class V>
     static std::size_t size_of(const void* v) {
-        return static_cast<const std::vector<T>*>(v)->size();
+        return static_cast<const V*>(v)->size();
     }
 
     struct Field {

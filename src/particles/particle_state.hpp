@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "particles/field_allocator.hpp"
+
 namespace tribosph::particles {
 
 /// Which solid a particle belongs to (SPEC §2: SPH sums stay within one body).
@@ -12,13 +14,13 @@ enum class Body : std::uint8_t { substrate = 0, slider = 1 };
 /// The evolved fields, stored per field (structure of arrays). These are what the neighbour
 /// loops read and what a halo exchange or checkpoint must carry. Owner: integrate::Simulation.
 struct ParticleState {
-    std::vector<double> x, y, z;        ///< position [m]
-    std::vector<double> vx, vy, vz;     ///< velocity [m/s]
-    std::vector<double> rho;            ///< density [kg/m³], eq. (1)
-    std::vector<double> u;              ///< specific internal energy [J/kg], eq. (3)
-    std::vector<double> sxx, syy, szz;  ///< deviatoric stress S [Pa], eq. (7), symmetric
-    std::vector<double> sxy, sxz, syz;  ///< and traceless
-    double time = 0;                    ///< simulated time [s]
+    Field x, y, z;        ///< position [m]
+    Field vx, vy, vz;     ///< velocity [m/s]
+    Field rho;            ///< density [kg/m³], eq. (1)
+    Field u;              ///< specific internal energy [J/kg], eq. (3)
+    Field sxx, syy, szz;  ///< deviatoric stress S [Pa], eq. (7), symmetric
+    Field sxy, sxz, syz;  ///< and traceless
+    double time = 0;      ///< simulated time [s]
 
     std::size_t size() const { return x.size(); }
     void resize(std::size_t n);
@@ -29,8 +31,8 @@ struct ParticleState {
 struct ParticleTags {
     std::vector<std::uint32_t> gid;   ///< global id: the particle's index in the whole model
     std::vector<std::uint8_t> owned;  ///< 1: this rank integrates it; 0: a ghost (a copy)
-    std::vector<double> mass;         ///< [kg]
-    std::vector<double> x0, y0, z0;   ///< initial position = spring anchor of eq. (11) at t = 0
+    Field mass;                       ///< [kg]
+    Field x0, y0, z0;                 ///< initial position = spring anchor of eq. (11) at t = 0
     std::vector<Body> body;
     std::vector<std::int32_t> layer;  ///< lattice layer index k within its body
     std::vector<std::uint8_t> fixed;  ///< 1: position and velocity held (substrate bottom)
@@ -46,25 +48,25 @@ struct ParticleTags {
 
 /// Quantities derived from the state at each rate evaluation (never integrated).
 struct DerivedFields {
-    std::vector<double> h;    ///< smoothing length η (m/ρ)^{1/3}
-    std::vector<double> p;    ///< pressure (EOS)
-    std::vector<double> c;    ///< sound speed (EOS)
-    std::vector<double> vol;  ///< particle volume m/ρ (eqs. 8–9)
+    Field h;    ///< smoothing length η (m/ρ)^{1/3}
+    Field p;    ///< pressure (EOS)
+    Field c;    ///< sound speed (EOS)
+    Field vol;  ///< particle volume m/ρ (eqs. 8–9)
     /// σ/ρ² = (−p δ + S)/ρ², the per-particle factor of eqs. (2)–(3)
-    std::vector<double> txx, tyy, tzz, txy, txz, tyz;
+    Field txx, tyy, tzz, txy, txz, tyz;
     /// ½(σ/ρ² at the step's start + now): the energy bracket of the staggered scheme (eq. 3)
-    std::vector<double> mxx, myy, mzz, mxy, mxz, myz;
+    Field mxx, myy, mzz, mxy, mxz, myz;
 
     void resize(std::size_t n);
 };
 
 /// Time derivatives of the evolved fields and the per-particle external forces.
 struct Rates {
-    std::vector<double> drho, du;
-    std::vector<double> du_visc;     ///< artificial-viscosity part of du (energy budget)
-    std::vector<double> ax, ay, az;  ///< total acceleration (SPH + external / m)
-    std::vector<double> dsxx, dsyy, dszz, dsxy, dsxz, dsyz;
-    std::vector<double> fx_int, fy_int, fz_int;  ///< interface force of eq. (12) per particle
+    Field drho, du;
+    Field du_visc;     ///< artificial-viscosity part of du (energy budget)
+    Field ax, ay, az;  ///< total acceleration (SPH + external / m)
+    Field dsxx, dsyy, dszz, dsxy, dsxz, dsyz;
+    Field fx_int, fy_int, fz_int;  ///< interface force of eq. (12) per particle
 
     void resize(std::size_t n);
 };

@@ -243,7 +243,7 @@ TEST(InterfaceSprings, NewtonThirdLawAndContacts) {
     const double r02 = std::sqrt(0.01 + 0.0025 + 0.81) * kA;
     expect_close(f02[2], 0.00204 * (1.15 * kA - r02) * 0.9 * kA / r02, 1e-12);
 
-    const std::vector<double>* f[3] = {&t.rates.fx_int, &t.rates.fy_int, &t.rates.fz_int};
+    const particles::Field* f[3] = {&t.rates.fx_int, &t.rates.fy_int, &t.rates.fz_int};
     for (int a = 0; a < 3; ++a) {
         const double scale = std::abs(f02[a]) + std::abs(f13[a]);
         EXPECT_NEAR((*f[a])[0], f02[a], 1e-14 * scale) << "component " << a;

@@ -15,9 +15,9 @@ namespace tribosph::parallel {
 
 /// The owned particles' values of `local` (a per-particle array of `tags`' rank) of every rank,
 /// indexed by global id.
-template <class T>
-std::vector<T> whole(const Communicator& comm, const particles::ParticleTags& tags,
-                     const std::vector<T>& local) {
+template <class T, class A>
+std::vector<T, A> whole(const Communicator& comm, const particles::ParticleTags& tags,
+                        const std::vector<T, A>& local) {
     std::vector<double> mine;  // global id, value
     for (std::size_t i = 0; i < local.size(); ++i) {
         if (!tags.owned[i]) continue;
@@ -28,7 +28,7 @@ std::vector<T> whole(const Communicator& comm, const particles::ParticleTags& ta
             mine.push_back(static_cast<double>(local[i]));
     }
     const std::vector<double> all = comm.all_gather(mine);
-    std::vector<T> out(all.size() / 2);
+    std::vector<T, A> out(all.size() / 2);
     for (std::size_t k = 0; k < all.size(); k += 2) {
         const auto g = static_cast<std::size_t>(all[k]);
         if constexpr (std::is_enum_v<T>)

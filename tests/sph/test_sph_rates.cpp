@@ -14,6 +14,7 @@
 #include <numbers>
 #include <numeric>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "neighbors/verlet_list.hpp"
@@ -213,19 +214,19 @@ static BruteRates brute_force_rates(const System& sys) {
 // ---------------------------------------------------------------------------------------------
 // Helpers for comparisons.
 
-static double max_abs(const std::vector<double>& v) {
+static double max_abs(std::span<const double> v) {
     double m = 0;
     for (const double x : v) m = std::max(m, std::abs(x));
     return m;
 }
 
-static double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) {
+static double max_abs_diff(std::span<const double> a, std::span<const double> b) {
     double m = 0;
     for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
     return m;
 }
 
-static std::array<const std::vector<double>*, 6> dS_fields(const particles::Rates& r) {
+static std::array<const particles::Field*, 6> dS_fields(const particles::Rates& r) {
     return {&r.dsxx, &r.dsyy, &r.dszz, &r.dsxy, &r.dsxz, &r.dsyz};
 }
 
@@ -233,7 +234,7 @@ static std::array<const std::vector<double>*, 6> dS_fields(const particles::Rate
 static double compare_with_brute_force(const System& sys, const BruteRates& b) {
     const auto& r = sys.r;
     double worst = 0;
-    auto rel = [&](const std::vector<double>& got, const std::vector<double>& want, double scale) {
+    auto rel = [&](std::span<const double> got, std::span<const double> want, double scale) {
         const double e = max_abs_diff(got, want) / scale;
         worst = std::max(worst, e);
         return e;
@@ -462,7 +463,7 @@ TEST(SphRates, InvariantUnderReorderingAndThreadCount) {
     shuffled.m = sys.m;
     shuffled.s = sys.s;
     shuffled.t = sys.t;
-    auto apply = [&](std::vector<double>& dst, const std::vector<double>& src) {
+    auto apply = [&](particles::Field& dst, const particles::Field& src) {
         for (std::size_t k = 0; k < perm.size(); ++k) dst[k] = src[perm[k]];
     };
     for (auto [dst, src] : {std::pair{&shuffled.s.x, &sys.s.x},
