@@ -65,6 +65,23 @@ void VerletList::sort_into_slabs(const particles::ParticleState& s, double radiu
         if (clusters_[c].owned) slab_order_[next[slab_of_[c]]++] = static_cast<std::uint32_t>(c);
 }
 
+void VerletList::order_slabs_by_entries() {
+    std::vector<std::size_t> entries(slab_count(), 0);
+    for (std::size_t slab = 0; slab < slab_count(); ++slab)
+        for (const std::uint32_t* c = slab_begin(slab); c != slab_end(slab); ++c) {
+            const Cluster cl = clusters_[*c];
+            entries[slab] += offsets_[2 * (cl.first + cl.count)] - offsets_[2 * cl.first];
+        }
+    for (std::size_t parity = 0; parity < 2; ++parity) {
+        std::vector<std::uint32_t>& order = slabs_by_work_[parity];
+        order.clear();
+        for (std::size_t slab = parity; slab < slab_count(); slab += 2)
+            order.push_back(static_cast<std::uint32_t>(slab));
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return entries[a] > entries[b]; });
+    }
+}
+
 void VerletList::build(const particles::ParticleState& s, const particles::ParticleTags& tags,
                        double kappa_h_max, double skin, bool cross_body,
                        particles::PeriodicY periodic) {
@@ -201,6 +218,7 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
     }
     pair_entries_ = 0;
     for (std::size_t i = 0; i < n; ++i) pair_entries_ += offsets_[2 * i + 1] - offsets_[2 * i];
+    order_slabs_by_entries();
     x_build_.assign(s.x.begin(), s.x.end());
     y_build_.assign(s.y.begin(), s.y.end());
     z_build_.assign(s.z.begin(), s.z.end());

@@ -79,6 +79,12 @@ class VerletList {
     const std::uint32_t* slab_end(std::size_t s) const {
         return slab_order_.data() + slab_start_[s + 1];
     }
+    /// The slabs of one parity (0: even, 1: odd), the most list entries first: the order in
+    /// which threads take them, so that the last one taken is a small one (slabs of one parity
+    /// never add to the same sums, so the order does not change a result).
+    const std::vector<std::uint32_t>& slabs_by_work(std::size_t parity) const {
+        return slabs_by_work_[parity];
+    }
     /// The slab of owned cluster c.
     std::uint32_t slab_of(std::size_t c) const { return slab_of_[c]; }
 
@@ -104,12 +110,14 @@ class VerletList {
   private:
     void group_into_clusters(const particles::ParticleTags& tags);
     void sort_into_slabs(const particles::ParticleState& state, double radius);
+    void order_slabs_by_entries();
 
     std::vector<Cluster> clusters_;
     std::vector<std::uint32_t> cluster_of_;
     std::vector<std::uint32_t> slab_of_;
     std::vector<std::uint32_t> slab_order_;
     std::vector<std::size_t> slab_start_{0};
+    std::vector<std::uint32_t> slabs_by_work_[2];
     std::vector<std::size_t> offsets_{0};
     std::vector<std::uint32_t> entries_;
     std::size_t pair_entries_ = 0;

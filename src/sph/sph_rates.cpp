@@ -79,7 +79,9 @@ struct LaneSums {
 using UnalignedLanes = double __attribute__((vector_size(lane_count * sizeof(double)), aligned(8)));
 
 /// The 8 lanes at `p`, 64-byte aligned (a block of the workspace).
-[[gnu::always_inline]] inline Lanes& block(double* p) { return *reinterpret_cast<Lanes*>(p); }
+[[gnu::always_inline]] inline Lanes& block(double* p) {
+    return *reinterpret_cast<Lanes*>(p);
+}
 
 /// A listed cluster of 8: each field read as one vector.
 struct FullCluster {
@@ -185,8 +187,8 @@ template <RatePass Pass, bool PeriodicY, bool Pairs, class J>
         const Lanes pi_ij = K.pi;
         // bracket of (2)-(3): σ_i/ρ_i² + σ_j/ρ_j² − Π δ, applied to r_ij
         const TimesR t = times_r(I.t[0] + j(in.txx) - pi_ij, I.t[1] + j(in.tyy) - pi_ij,
-                                 I.t[2] + j(in.tzz) - pi_ij, I.t[3] + j(in.txy),
-                                 I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx, dy, dz);
+                                 I.t[2] + j(in.tzz) - pi_ij, I.t[3] + j(in.txy), I.t[4] + j(in.txz),
+                                 I.t[5] + j(in.tyz), dx, dy, dz);
         // (2) momentum: a_i^α += m_j T^αβ ∇_i^β W, a_j^α −= m_i T^αβ ∇_i^β W
         S.ax += mFj * t.x, S.ay += mFj * t.y, S.az += mFj * t.z;
         // (3) energy: du_i += ½ m_j T^αβ (v_j − v_i)^α ∇_i^β W (the same for j with m_i), and
@@ -239,8 +241,8 @@ template <RatePass Pass, bool PeriodicY, bool Pairs, class J>
 template <RatePass Pass, bool MeanKernel, bool PeriodicY, bool Pairs, bool Masked, class J,
           class Mask>
 [[gnu::always_inline]] inline void add_pairs(const PairConstants& k, const PairInputs& in,
-                                             const Particle& I, const J& j, Mask valid,
-                                             LaneSums& S, double* sums) {
+                                             const Particle& I, const J& j, Mask valid, LaneSums& S,
+                                             double* sums) {
     const PairKernel K = pair_kernel<Pass, MeanKernel, PeriodicY, Masked>(k, in, I, j, valid);
     pair_terms<Pass, PeriodicY, Pairs>(k, in, I, j, K, S, sums);
 }
@@ -261,8 +263,8 @@ template <RatePass Pass, bool MeanKernel, bool PeriodicY, bool Pairs, bool Maske
 template <RatePass Pass, bool MeanKernel, bool PeriodicY>
 [[gnu::always_inline]] inline void cluster_rates(const PairConstants& constants,
                                                  const PairInputs& inputs,
-                                                 const neighbors::VerletList& list,
-                                                 std::uint32_t c, double* sums) {
+                                                 const neighbors::VerletList& list, std::uint32_t c,
+                                                 double* sums) {
     using L = SumLayout<Pass>;
     // Local copies, which no store of a sum can change: kept in registers.
     const PairConstants k = constants;
@@ -328,8 +330,8 @@ template <RatePass Pass, bool MeanKernel, bool PeriodicY>
 }
 
 /// One owned cluster's rates, compiled for each instruction set, per pass and model option.
-using ClusterRates = void (*)(const PairConstants&, const PairInputs&,
-                              const neighbors::VerletList&, std::uint32_t, double*);
+using ClusterRates = void (*)(const PairConstants&, const PairInputs&, const neighbors::VerletList&,
+                              std::uint32_t, double*);
 
 template <RatePass Pass, bool MeanKernel, bool PeriodicY>
 TRIBOSPH_TARGET_CLONES void cluster_rates_of(const PairConstants& k, const PairInputs& in,
@@ -348,16 +350,18 @@ ClusterRates select_for_pass(const SphModel& m) {
 }
 
 /// The pass over the pairs: the sums zeroed, the slabs of owned clusters computed (even ones,
-/// then odd ones: a slab adds to itself and the next one only), and the rates written from the
-/// sums (zero for ghosts).
+/// then odd ones: a slab adds to itself and the next one only; within a parity the largest
+/// first), and the rates written from the sums (zero for ghosts).
 template <RatePass Pass>
 void rate_pass(const SphModel& m, const particles::ParticleState& s,
                const particles::ParticleTags& tags, const PairInputs& in,
                const neighbors::VerletList& list, particles::Rates& r, double* sums) {
     using L = SumLayout<Pass>;
-    const std::size_t n = s.size(), clusters = list.cluster_count(), slabs = list.slab_count();
+    const std::size_t n = s.size(), clusters = list.cluster_count();
     const double ly = m.periodic.length;
-    const PairConstants k{m.kappa * m.kappa, ly, m.periodic.enabled() ? 1.0 / ly : 0.0,
+    const PairConstants k{m.kappa * m.kappa,
+                          ly,
+                          m.periodic.enabled() ? 1.0 / ly : 0.0,
                           {m.viscosity_sign * m.av_A, m.viscosity_sign * m.av_B, m.av_eps}};
     const ClusterRates rates_of = select_for_pass<Pass>(m);
 #pragma omp parallel if (n >= particles::parallel_threshold)
@@ -365,10 +369,12 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
 #pragma omp for schedule(static)
         for (std::size_t c = 0; c < clusters; ++c)
             for (std::size_t f = 0; f < L::count * lane_count; ++f) L::at(sums, c, 0)[f] = 0.0;
-        for (std::size_t phase = 0; phase < 2; ++phase) {
+        for (std::size_t parity = 0; parity < 2; ++parity) {
+            const std::vector<std::uint32_t>& order = list.slabs_by_work(parity);
 #pragma omp for schedule(dynamic, 1)
-            for (std::size_t slab = phase; slab < slabs; slab += 2)
-                for (const std::uint32_t* c = list.slab_begin(slab); c != list.slab_end(slab); ++c)
+            for (std::size_t q = 0; q < order.size(); ++q)
+                for (const std::uint32_t* c = list.slab_begin(order[q]);
+                     c != list.slab_end(order[q]); ++c)
                     rates_of(k, in, list, *c, sums);
         }
 #pragma omp for schedule(static)

@@ -116,6 +116,44 @@ TEST(VerletList, SlabsHoldEveryOwnedClusterOnceInAscendingOrderAlongX) {
         EXPECT_EQ(seen[c], list.cluster(c).owned ? 1 : 0) << "cluster " << c;
 }
 
+TEST(VerletList, ThreadsTakeTheSlabsOfEachParityMostEntriesFirst) {
+    // Two bodies of different lengths, the short one over the middle of the long one: the
+    // slabs under it hold more entries than those before and after it.
+    std::mt19937_64 rng(29);
+    Particles p;
+    add_block(p, 48, 4, 2, 0.0, particles::Body::substrate, rng);
+    const std::size_t substrate = p.state.x.size();
+    add_block(p, 16, 4, 2, 2.5 * a, particles::Body::slider, rng);
+    for (std::size_t i = substrate; i < p.state.x.size(); ++i) p.state.x[i] += 16 * a;
+    p.tags.owned.assign(p.tags.gid.size(), 1);
+    neighbors::VerletList list;
+    list.build(p.state, p.tags, 1.5 * a, 0.2 * a, true);
+    const auto entries = [&](std::uint32_t slab) {
+        std::size_t e = 0;
+        for (auto c = list.slab_begin(slab); c != list.slab_end(slab); ++c) {
+            const neighbors::Cluster cl = list.cluster(*c);
+            for (std::uint32_t i = cl.first; i < cl.first + cl.count; ++i)
+                e += list.others_end(i) - list.pairs_begin(i);
+        }
+        return e;
+    };
+    ASSERT_GT(list.slab_count(), 4u);
+    std::vector<int> seen(list.slab_count(), 0);
+    bool uneven = false;
+    for (std::size_t parity = 0; parity < 2; ++parity) {
+        const auto& order = list.slabs_by_work(parity);
+        for (std::size_t q = 0; q < order.size(); ++q) {
+            EXPECT_EQ(order[q] % 2, parity);
+            ++seen[order[q]];
+            if (q == 0) continue;
+            EXPECT_GE(entries(order[q - 1]), entries(order[q])) << "parity " << parity;
+            uneven |= entries(order[q - 1]) > entries(order[q]);
+        }
+    }
+    EXPECT_TRUE(uneven);  // the order is not the slabs' own
+    for (std::size_t slab = 0; slab < list.slab_count(); ++slab) EXPECT_EQ(seen[slab], 1) << slab;
+}
+
 TEST(VerletList, HalfListsEqualBruteForceAndHoldEachPairOnceWithGhostsForOneAndTwoBodies) {
     const Particles p = two_bodies_with_ghosts();
     const double kappa_h = 2.0 * a, skin = 0.2 * a;
@@ -129,8 +167,8 @@ TEST(VerletList, HalfListsEqualBruteForceAndHoldEachPairOnceWithGhostsForOneAndT
                 EXPECT_TRUE(got.pairs.empty() && got.others.empty()) << "ghost " << i;
                 continue;
             }
-            const test::ExpectedEntries want = test::brute_force_entries(
-                p.state, p.tags, list, i, kappa_h + skin, cross_body);
+            const test::ExpectedEntries want =
+                test::brute_force_entries(p.state, p.tags, list, i, kappa_h + skin, cross_body);
             ASSERT_EQ(got.pairs, want.pairs) << "particle " << i << ", cross_body " << cross_body;
             ASSERT_EQ(got.others, want.others) << "particle " << i << ", cross_body " << cross_body;
             entries += got.pairs.size() + got.others.size();
