@@ -15,8 +15,11 @@ struct ArtificialViscosity {
     /// T = double or Lanes.
     template <class T>
     [[gnu::always_inline]] T operator()(T vr, T r2, T h, T c_i, T c_j, T rho_i, T rho_j) const {
-        const T mu = h * vr / (r2 + eps * h * h);
-        const T pi = (-A * 0.5 * (c_i + c_j) * mu + B * mu * mu) / (0.5 * (rho_i + rho_j));
+        // With D = r² + ε h² and μ = h vr / D: Π = h vr (B h vr − A c̄ D) / (D² ρ̄), one
+        // division instead of two.
+        const T d = r2 + eps * h * h;
+        const T hv = h * vr;
+        const T pi = hv * (B * hv - A * 0.5 * (c_i + c_j) * d) / (d * d * (0.5 * (rho_i + rho_j)));
         return where(vr < 0.0, pi, splat<T>(0.0));
     }
 };
