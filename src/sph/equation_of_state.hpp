@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sph/fast_cbrt.hpp"
 #include "sph/sph_model.hpp"
 
 namespace tribosph::sph {
@@ -21,9 +22,9 @@ inline PressureAndSoundSpeed equation_of_state(const SphModel& m, double rho, do
     return {p, std::sqrt(std::max(m.h_cr * p / rho, 0.0))};
 }
 
-/// Smoothing length h_i = η (m_i/ρ_i)^{1/3} (paper, below eq. 4).
+/// Smoothing length h_i = η (m_i/ρ_i)^{1/3} (paper, below eq. 4); the cube root vectorises.
 inline double smoothing_length(const SphModel& m, double mass, double rho) {
-    return m.eta * std::cbrt(mass / rho);
+    return m.eta * fast_cbrt_positive(mass / rho);
 }
 
 }  // namespace tribosph::sph

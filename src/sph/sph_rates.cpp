@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "particles/parallel_threshold.hpp"
 #include "sph/artificial_viscosity.hpp"
 #include "sph/deviatoric_stress.hpp"
 #include "sph/equation_of_state.hpp"
+#include "sph/fast_cbrt.hpp"
 #include "sph/kernel.hpp"
 #include "sph/lanes.hpp"
 #include "sph/simd_dispatch.hpp"
@@ -401,34 +407,68 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
     }
 }
 
+/// h = η (m/ρ)^{1/3} of `count` particles, compiled for each instruction set. Every particle goes
+/// through the same lane code (the last block padded), so that its h does not depend on where a
+/// thread's share begins.
+TRIBOSPH_TARGET_CLONES void smoothing_lengths(const SphModel& m, const double* mass,
+                                              const double* rho, double* h, std::size_t count) {
+    for (std::size_t i = 0; i < count; i += lane_count) {
+        const std::size_t k = std::min(lane_count, count - i);
+        Lanes volume;
+        for (std::size_t l = 0; l < lane_count; ++l)
+            volume[l] = l < k ? mass[i + l] / rho[i + l] : 1.0;
+        const Lanes hl = m.eta * fast_cbrt_positive(volume);  // smoothing_length, in lanes
+        for (std::size_t l = 0; l < k; ++l) h[i + l] = hl[l];
+    }
+}
+
+/// The calling thread's contiguous share [first, last) of n items (the whole outside a
+/// parallel region).
+std::pair<std::size_t, std::size_t> thread_share(std::size_t n) {
+#ifdef _OPENMP
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    return {n * t / threads, n * (t + 1) / threads};
+#else
+    return {0, n};
+#endif
+}
+
 }  // namespace
 
 void update_derived_fields(const SphModel& m, const particles::ParticleState& s,
                            const particles::ParticleTags& tags, particles::DerivedFields& d,
                            bool step_mean) {
     const std::size_t n = s.size();
-#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (step_mean) {  // the bracket the fields held so far is the step's start
-            d.mxx[i] = d.txx[i], d.myy[i] = d.tyy[i], d.mzz[i] = d.tzz[i];
-            d.mxy[i] = d.txy[i], d.mxz[i] = d.txz[i], d.myz[i] = d.tyz[i];
+#pragma omp parallel if (n >= particles::parallel_threshold)
+    {
+        {  // this thread's share of h, in the vector width of the CPU
+            const auto [first, last] = thread_share(n);
+            smoothing_lengths(m, tags.mass.data() + first, s.rho.data() + first, d.h.data() + first,
+                              last - first);
         }
-        d.h[i] = smoothing_length(m, tags.mass[i], s.rho[i]);
-        const auto [p, c] = equation_of_state(m, s.rho[i], s.u[i]);
-        d.p[i] = p;
-        d.c[i] = c;
-        d.vol[i] = tags.mass[i] / s.rho[i];
-        const double inv_rho2 = 1.0 / (s.rho[i] * s.rho[i]);
-        d.txx[i] = (s.sxx[i] - p) * inv_rho2;
-        d.tyy[i] = (s.syy[i] - p) * inv_rho2;
-        d.tzz[i] = (s.szz[i] - p) * inv_rho2;
-        d.txy[i] = s.sxy[i] * inv_rho2;
-        d.txz[i] = s.sxz[i] * inv_rho2;
-        d.tyz[i] = s.syz[i] * inv_rho2;
-        if (!step_mean) continue;
-        d.mxx[i] = 0.5 * (d.mxx[i] + d.txx[i]), d.myy[i] = 0.5 * (d.myy[i] + d.tyy[i]);
-        d.mzz[i] = 0.5 * (d.mzz[i] + d.tzz[i]), d.mxy[i] = 0.5 * (d.mxy[i] + d.txy[i]);
-        d.mxz[i] = 0.5 * (d.mxz[i] + d.txz[i]), d.myz[i] = 0.5 * (d.myz[i] + d.tyz[i]);
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            if (step_mean) {  // the bracket the fields held so far is the step's start
+                d.mxx[i] = d.txx[i], d.myy[i] = d.tyy[i], d.mzz[i] = d.tzz[i];
+                d.mxy[i] = d.txy[i], d.mxz[i] = d.txz[i], d.myz[i] = d.tyz[i];
+            }
+            const auto [p, c] = equation_of_state(m, s.rho[i], s.u[i]);
+            d.p[i] = p;
+            d.c[i] = c;
+            d.vol[i] = tags.mass[i] / s.rho[i];
+            const double inv_rho2 = 1.0 / (s.rho[i] * s.rho[i]);
+            d.txx[i] = (s.sxx[i] - p) * inv_rho2;
+            d.tyy[i] = (s.syy[i] - p) * inv_rho2;
+            d.tzz[i] = (s.szz[i] - p) * inv_rho2;
+            d.txy[i] = s.sxy[i] * inv_rho2;
+            d.txz[i] = s.sxz[i] * inv_rho2;
+            d.tyz[i] = s.syz[i] * inv_rho2;
+            if (!step_mean) continue;
+            d.mxx[i] = 0.5 * (d.mxx[i] + d.txx[i]), d.myy[i] = 0.5 * (d.myy[i] + d.tyy[i]);
+            d.mzz[i] = 0.5 * (d.mzz[i] + d.tzz[i]), d.mxy[i] = 0.5 * (d.mxy[i] + d.txy[i]);
+            d.mxz[i] = 0.5 * (d.mxz[i] + d.txz[i]), d.myz[i] = 0.5 * (d.myz[i] + d.tyz[i]);
+        }
     }
 }
 
