@@ -12,8 +12,12 @@ namespace tribosph::testing_support {
 struct SingleThread {
 #ifdef _OPENMP
     int saved = omp_get_max_threads();
-    SingleThread() { omp_set_num_threads(1); }
-    ~SingleThread() { omp_set_num_threads(saved); }
+    SingleThread() {
+        omp_set_num_threads(1);
+    }
+    ~SingleThread() {
+        omp_set_num_threads(saved);
+    }
 #endif
 };
 

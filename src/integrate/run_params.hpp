@@ -36,11 +36,12 @@ struct RunParams {
         v.auto_or_number(
             "dt_ps", dt_ps, "ps",
             "time step: \"auto\" (courant * min h / c_max) or a fixed value, e.g. 285.0");
-        v.number("courant", courant, Range::positive, "1",
-                 "Courant number c_L dt / h0 used by dt_ps = \"auto\", on the longitudinal wave "
-                 "[choice]; 0.7 is 1.7x below the staggered scheme's measured limit (1.2) and keeps "
-                 "the reference case's CoF within 0.3 % of C = 0.025; kdk needs <= 0.115 (its "
-                 "former default, 0.1 on the shear wave)");
+        v.number(
+            "courant", courant, Range::positive, "1",
+            "Courant number c_L dt / h0 used by dt_ps = \"auto\", on the longitudinal wave "
+            "[choice]; 0.7 is 1.7x below the staggered scheme's measured limit (1.2) and keeps "
+            "the reference case's CoF within 0.3 % of C = 0.025; kdk needs <= 0.115 (its "
+            "former default, 0.1 on the shear wave)");
         v.number("courant_warn", courant_warn, Range::positive, "1",
                  "warn at start when a numeric dt exceeds this Courant number");
         v.number("sliding_um", sliding_um, Range::positive, "um",

@@ -468,10 +468,10 @@ TEST(CliCourant, PaperDtRunsAndALargerStepWarns) {
     EXPECT_NEAR(s.at("dt_s").get<double>(), 285e-12, 1e-9 * 285e-12);
 
     // 400 ps (C = 1.156) is beyond run.courant_warn: it warns, naming C and the auto value.
-    const Result w = run_tribosph("run " + quote(kPaperDt16k) + " --out " +
-                                      quote(dir.work / "large") +
-                                      " --set run.steps=5 --set run.dt_ps=400.0",
-                                  dir.io, "large");
+    const Result w =
+        run_tribosph("run " + quote(kPaperDt16k) + " --out " + quote(dir.work / "large") +
+                         " --set run.steps=5 --set run.dt_ps=400.0",
+                     dir.io, "large");
     EXPECT_TRUE(w.status == 0 || w.status == 3) << w.status << "\n" << w.err;
     EXPECT_TRUE(Contains(w.err, "warning"));
     EXPECT_TRUE(Contains(w.err, "Courant"));

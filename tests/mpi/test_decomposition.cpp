@@ -226,9 +226,10 @@ config::Config small_model(const Cut& cut) {
 }
 
 /// Expects each value of `field` within 1e-10 of the largest magnitude of `scale_of` to its
-/// reference (exactly when that is 0) (a pair across a rank boundary is computed on both ranks, each adding its own
-/// side, a pair within a rank once, by Newton's third law: the sums near a boundary run in
-/// another order than on one rank, so the fields agree to round-off, not bit for bit).
+/// reference (exactly when that is 0) (a pair across a rank boundary is computed on both ranks,
+/// each adding its own side, a pair within a rank once, by Newton's third law: the sums near a
+/// boundary run in another order than on one rank, so the fields agree to round-off, not bit for
+/// bit).
 template <class Field, class Scale>
 void expect_close(const char* name, std::size_t n, Field field, Scale scale_of) {
     double scale = 0, worst = 0;

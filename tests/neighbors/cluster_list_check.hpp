@@ -44,8 +44,8 @@ inline ExpectedEntries brute_force_entries(const particles::ParticleState& s,
         for (std::uint32_t j = D.first; j < D.first + D.count; ++j)
             near = near || within(s, t, i, j, radius, cross_body, periodic);
         if (!near) continue;
-        const bool after = list.slab_of(c) < list.slab_of(d) ||
-                           (list.slab_of(c) == list.slab_of(d) && c < d);
+        const bool after =
+            list.slab_of(c) < list.slab_of(d) || (list.slab_of(c) == list.slab_of(d) && c < d);
         if (!D.owned)
             out.others.push_back(d);
         else if (after)
@@ -64,8 +64,8 @@ inline ExpectedEntries listed_entries(const neighbors::VerletList& list, std::si
 /// i's cluster on j's list — never both. Pair entries lie in i's slab or the next one.
 inline void expect_each_pair_once(const particles::ParticleState& s,
                                   const particles::ParticleTags& t,
-                                  const neighbors::VerletList& list, double radius,
-                                  bool cross_body, particles::PeriodicY periodic = {}) {
+                                  const neighbors::VerletList& list, double radius, bool cross_body,
+                                  particles::PeriodicY periodic = {}) {
     auto lists = [&](std::size_t i, std::uint32_t d) {
         int found = 0;
         for (auto e = list.pairs_begin(i); e != list.pairs_end(i); ++e) found += *e == d;

@@ -10,6 +10,7 @@
 //   1e-9: room for another instruction set's fused multiply-adds and a pair loop that sums in
 //   another order, far below any change of the physics.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,8 +18,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-
-#include <unistd.h>
 
 #include "io/csv_table.hpp"
 

@@ -1,6 +1,6 @@
-// sph::fast_cbrt_positive against the cube root in long double: units in the last place over the normal doubles and
-// densely around the particle volumes of the CG levels, exact cubes of powers of two, and the
-// SIMD-lane version lane by lane equal to the scalar one.
+// sph::fast_cbrt_positive against the cube root in long double: units in the last place over the
+// normal doubles and densely around the particle volumes of the CG levels, exact cubes of powers of
+// two, and the SIMD-lane version lane by lane equal to the scalar one.
 #include <gtest/gtest.h>
 
 #include <cmath>
