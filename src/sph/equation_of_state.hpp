@@ -22,8 +22,10 @@ inline PressureAndSoundSpeed equation_of_state(const SphModel& m, double rho, do
     return {p, std::sqrt(std::max(m.h_cr * p / rho, 0.0))};
 }
 
-/// Smoothing length h_i = η (m_i/ρ_i)^{1/3} (paper, below eq. 4); the cube root vectorises.
-inline double smoothing_length(const SphModel& m, double mass, double rho) {
+/// Smoothing length h_i = η (m_i/ρ_i)^{1/3} (paper, below eq. 4); T = double or Lanes (the
+/// cube root vectorises).
+template <class T>
+[[gnu::always_inline]] inline T smoothing_length(const SphModel& m, T mass, T rho) {
     return m.eta * fast_cbrt_positive(mass / rho);
 }
 

@@ -13,7 +13,6 @@
 #include "sph/artificial_viscosity.hpp"
 #include "sph/deviatoric_stress.hpp"
 #include "sph/equation_of_state.hpp"
-#include "sph/fast_cbrt.hpp"
 #include "sph/kernel.hpp"
 #include "sph/lanes.hpp"
 #include "sph/simd_dispatch.hpp"
@@ -414,10 +413,10 @@ TRIBOSPH_TARGET_CLONES void smoothing_lengths(const SphModel& m, const double* m
                                               const double* rho, double* h, std::size_t count) {
     for (std::size_t i = 0; i < count; i += lane_count) {
         const std::size_t k = std::min(lane_count, count - i);
-        Lanes volume;
+        Lanes ml, rl;
         for (std::size_t l = 0; l < lane_count; ++l)
-            volume[l] = l < k ? mass[i + l] / rho[i + l] : 1.0;
-        const Lanes hl = m.eta * fast_cbrt_positive(volume);  // smoothing_length, in lanes
+            ml[l] = l < k ? mass[i + l] : 1.0, rl[l] = l < k ? rho[i + l] : 1.0;
+        const Lanes hl = smoothing_length(m, ml, rl);
         for (std::size_t l = 0; l < k; ++l) h[i + l] = hl[l];
     }
 }
