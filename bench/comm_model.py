@@ -20,7 +20,7 @@ the latencies. It is a projection from these stated assumptions, not a measureme
 column is the estimator's (README: Memory; measured up to 3.46 M particles and 8 ranks); "fits"
 says whether the node's ranks (ranks per node, or P if fewer) fit in the node's memory.
 
-  bench/comm_model.py --n-l 250 --n-l 100 --ranks 64 --ranks 4096 --step-s-432k 0.22
+  bench/comm_model.py --n-l 250 --n-l 100 --ranks 64 --ranks 4096 --step-s-432k 0.12
 """
 import argparse
 import json
@@ -35,7 +35,7 @@ p.add_argument("--ranks", type=int, action="append",
                help="rank counts (default 1, 2, 4, ... 4096)")
 p.add_argument("--ranks-per-node", type=int, default=16)
 p.add_argument("--node-GB", type=float, default=256.0, help="memory per node [GB]")
-p.add_argument("--step-s-432k", type=float, default=0.22,
+p.add_argument("--step-s-432k", type=float, default=0.12,
                help="seconds per step of 432 000 particles on one rank's cores")
 p.add_argument("--link-GB-s", type=float, default=12.5, help="network per node (100 Gb/s)")
 p.add_argument("--copy-GB-s", type=float, default=5.0, help="pack/unpack per rank")
