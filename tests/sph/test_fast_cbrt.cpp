@@ -8,6 +8,7 @@
 #include <random>
 
 #include "sph/fast_cbrt.hpp"
+#include "sph/lanes_check.hpp"
 
 namespace {
 
@@ -43,16 +44,9 @@ TEST(FastCbrt, CubesOfPowersOfTwoAreExact) {
 }
 
 TEST(FastCbrt, LanesGiveTheScalarResultInEveryLane) {
-    using tribosph::sph::lane_count;
-    using tribosph::sph::Lanes;
-    for (int block = 0; block < 1000; ++block) {
-        Lanes x;
-        for (std::size_t l = 0; l < lane_count; ++l)
-            x[l] = 1e-19 * (1.0 + 0.013 * static_cast<double>(block * lane_count + l));
-        const Lanes r = fast_cbrt_positive(x);
-        for (std::size_t l = 0; l < lane_count; ++l)
-            ASSERT_EQ(r[l], fast_cbrt_positive(static_cast<double>(x[l]))) << "x = " << x[l];
-    }
+    tribosph::sph::test::expect_lanes_give_the_scalar_result(
+        [](auto x) { return fast_cbrt_positive(x); },
+        [](std::size_t k) { return 1e-19 * (1.0 + 0.013 * static_cast<double>(k)); }, 1000);
 }
 
 }  // namespace

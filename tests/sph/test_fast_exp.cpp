@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "sph/fast_exp.hpp"
+#include "sph/lanes_check.hpp"
 
 namespace {
 
@@ -39,16 +40,9 @@ TEST(FastExp, ClampsBelowMinus700) {
 }
 
 TEST(FastExp, LanesGiveTheScalarResultInEveryLane) {
-    using tribosph::sph::lane_count;
-    using tribosph::sph::Lanes;
-    for (int block = 0; block < 1000; ++block) {
-        Lanes x;
-        for (std::size_t l = 0; l < lane_count; ++l)
-            x[l] = -0.0137 * static_cast<double>(block * lane_count + l);
-        const Lanes e = fast_exp_nonpositive(x);
-        for (std::size_t l = 0; l < lane_count; ++l)
-            ASSERT_EQ(e[l], fast_exp_nonpositive(static_cast<double>(x[l]))) << "x = " << x[l];
-    }
+    tribosph::sph::test::expect_lanes_give_the_scalar_result(
+        [](auto x) { return fast_exp_nonpositive(x); },
+        [](std::size_t k) { return -0.0137 * static_cast<double>(k); }, 1000);
 }
 
 }  // namespace
