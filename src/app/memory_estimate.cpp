@@ -53,11 +53,14 @@ constexpr double kParallelRestartPerOwned = 670.0;
 long largest_rank_particles(const model::CgModel& cg, const config::Config& config, int ranks) {
     const double radius = (config.sph.cutoff_h + config.neighbors.skin_h) * cg.h0_m;
     const long halo = static_cast<long>(std::floor(radius / cg.a_cg_m));
-    const auto shapes = parallel::choose_grid(cg, ranks, radius, config.parallel.decomposition,
-                                              config.model.periodic_y);
+    const parallel::PeriodicAxes box{config.model.periodic_x, config.model.periodic_y};
+    const auto shapes =
+        parallel::choose_grid(cg, ranks, radius, config.parallel.decomposition, box);
+    using particles::Body;
     return parallel::largest_block_with_halo(cg.substrate, shapes[0], halo,
-                                             config.model.periodic_y) +
-           parallel::largest_block_with_halo(cg.slider, shapes[1], halo, config.model.periodic_y);
+                                             parallel::body_periodicity(cg, Body::substrate, box)) +
+           parallel::largest_block_with_halo(cg.slider, shapes[1], halo,
+                                             parallel::body_periodicity(cg, Body::slider, box));
 }
 
 }  // namespace

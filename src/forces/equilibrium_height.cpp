@@ -29,7 +29,7 @@ std::vector<Pair> candidate_pairs(const ForceModel& m, const particles::Particle
     std::vector<Pair> pairs;
     for (const std::uint32_t i : tags.slider_bottom)
         for (const std::uint32_t j : t_tags.substrate_top) {
-            const double dx = s.x[i] - t.x[j], dy = m.periodic.separation(s.y[i] - t.y[j]);
+            const double dx = m.periodic.dx(s.x[i] - t.x[j]), dy = m.periodic.dy(s.y[i] - t.y[j]);
             if (std::abs(dy) < range && dx > -range - m.a_cg && dx < range)
                 pairs.push_back({dx, dy, s.z[i] - t.z[j]});
         }

@@ -5,7 +5,7 @@
 
 #include "forces/force_laws.hpp"
 #include "forces/force_params.hpp"
-#include "particles/periodic_y.hpp"
+#include "particles/periodic_box.hpp"
 
 namespace tribosph::forces {
 
@@ -28,7 +28,7 @@ struct ForceModel {
     bool load_on_top_layer;
     std::int32_t slider_top_layer = -1;  ///< set by distribute_load
     std::size_t loaded_count = 0;        ///< particles that carry the load (distribute_load)
-    particles::PeriodicY periodic;       ///< set from the geometry when model.periodic_y
+    particles::PeriodicBox periodic;     ///< set from the geometry: model.periodic_x, _y
 
     static ForceModel from(const DriveParams& d, const InterfaceParams& i, const LoadParams& l,
                            double a_cg_m);

@@ -135,8 +135,9 @@ std::size_t InterfaceSprings::apply(const ForceModel& m, const particles::Partic
             grid_.for_each_candidate(bottom.x[i], bottom.y[i], bottom.z[i], [&](std::uint32_t j) {
                 const double range =
                     m.range == InterfaceRange::pair_h ? 0.5 * (bottom.h[i] + top.h[j]) : m.a_cg;
-                const double dx = bottom.x[i] - top.x[j], dz = bottom.z[i] - top.z[j];
-                const double dy = m.periodic.separation(bottom.y[i] - top.y[j]);
+                const double dx = m.periodic.dx(bottom.x[i] - top.x[j]);
+                const double dy = m.periodic.dy(bottom.y[i] - top.y[j]);
+                const double dz = bottom.z[i] - top.z[j];
                 if (dx * dx + dy * dy + dz * dz >= range * range) return;
                 contacts += bottom.owned[i];
                 const Vec3 f = interface_spring_force(m.k_interface, range, dx, dy, dz);

@@ -28,12 +28,13 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
       forces_(forces::ForceModel::from(config.drive, config.interface, config.load, cg_.a_cg_m)),
       integrator_(config.run.integrator == "kdk" ? Integrator::kdk : Integrator::staggered) {
     skin_ = config.neighbors.skin_h * cg_.h0_m;
-    if (config.model.periodic_y) configure_periodic_y();
+    configure_periodic_box();
     decomposition_ = parallel::Decomposition(
         comm,
         parallel::GridCuts(
             cg_, parallel::choose_grid(cg_, comm.size(), sph_.kappa * cg_.h0_m + skin_,
-                                       config.parallel.decomposition, config.model.periodic_y)),
+                                       config.parallel.decomposition,
+                                       {config.model.periodic_x, config.model.periodic_y})),
         sph_.cross_body, sph_.periodic);
     // Each rank builds only the particles it owns (their ghosts come from their owners).
     model::build_lattice(cg_, config.model, decomposition_.cuts().home(comm.rank()), state_, tags_);
@@ -74,8 +75,9 @@ void Simulation::lift_slider_to_equilibrium(bool moving) {
             static_cast<long>(std::floor(config_.model.slider_x_offset_um * 1e-6 / cg_.a_cg_m));
         const auto& n = cg_.substrate.cells;
         auto& b = around.block[0];
-        b.i_lo = std::max(0L, mine.i_lo + offset - reach);
-        b.i_hi = std::min(n[0], mine.i_hi + offset + reach);
+        // On a periodic track the slider's cells may lie past the track's end: take all of x.
+        b.i_lo = config_.model.periodic_x ? 0 : std::max(0L, mine.i_lo + offset - reach);
+        b.i_hi = config_.model.periodic_x ? n[0] : std::min(n[0], mine.i_hi + offset + reach);
         b.j_lo = config_.model.periodic_y ? 0 : std::max(0L, mine.j_lo - reach);
         b.j_hi = config_.model.periodic_y ? n[1] : std::min(n[1], mine.j_hi + reach);
     }
@@ -115,17 +117,34 @@ void Simulation::adopt_local_particles() {
     derived_.resize(state_.size());
 }
 
-void Simulation::configure_periodic_y() {
-    const double width = static_cast<double>(cg_.substrate.cells[1]) * cg_.a_cg_m;
+void Simulation::configure_periodic_box() {
     // The minimum image is unique only while the list radius stays below half the period.
     const double list_radius = sph_.kappa * cg_.h0_m + skin_;
-    if (width < 2.0 * list_radius * 1.05)
+    const bool periodic[2] = {config_.model.periodic_x, config_.model.periodic_y};
+    const char* key[2] = {"model.periodic_x", "model.periodic_y"};
+    const char* what[2] = {"track length L_x", "width"};
+    for (int axis = 0; axis < 2; ++axis) {
+        if (!periodic[axis]) continue;
+        const double length = static_cast<double>(cg_.substrate.cells[axis]) * cg_.a_cg_m;
+        if (length < 2.0 * list_radius * 1.05)
+            throw config::ConfigError(fmt::format(
+                "{} = true: the {} {:.6g} um is less than twice the neighbour radius {:.6g} um "
+                "(+5% margin); enlarge the substrate or set {} = false",
+                key[axis], what[axis], length * 1e6, list_radius * 1e6, key[axis]));
+        sph_.periodic.length[axis] = length;
+        forces_.periodic.length[axis] = length;
+    }
+    // A finite slider on the track must not reach its own back edge across the wrap.
+    const double gap =
+        static_cast<double>(cg_.substrate.cells[0] - cg_.slider.cells[0]) * cg_.a_cg_m;
+    if (cg_.layout == model::TrackLayout::finite_slider && gap < list_radius * 1.05)
         throw config::ConfigError(fmt::format(
-            "model.periodic_y = true: the width {:.6g} um is less than twice the neighbour radius "
-            "{:.6g} um (+5% margin); widen the bodies or leave periodic_y false",
-            width * 1e6, list_radius * 1e6));
-    sph_.periodic.length = width;
-    forces_.periodic.length = width;
+            "model.slider_um: periodic_x = true with a slider {:.6g} um shorter than the track: "
+            "its front edge would meet its own back edge across the wrap (the gap must be at "
+            "least the neighbour radius {:.6g} um +5%); allowed: a slider as long as the "
+            "substrate (periodic) or shorter by at least {} cells",
+            gap * 1e6, list_radius * 1e6,
+            static_cast<long>(std::ceil(list_radius * 1.05 / cg_.a_cg_m))));
 }
 
 double Simulation::max_signal_speed() const {

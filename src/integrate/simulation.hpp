@@ -113,8 +113,9 @@ class Simulation {
     void adopt_local_particles();
     /// Every per-particle array this Simulation holds, for the decomposition.
     parallel::LocalParticles local_particles();
-    /// Sets the y period (model.periodic_y) in the SPH and force models; checks it is wide enough.
-    void configure_periodic_y();
+    /// Sets the periods (model.periodic_x: the track length L_x; model.periodic_y: the width) in
+    /// the SPH and force models; checks each is long enough for a unique minimum image.
+    void configure_periodic_box();
     /// drive.slider_start_height = "equilibrium": shifts the slider (the whole model, before the
     /// decomposition; its anchors stay) to forces::equilibrium_lift, balanced as it starts.
     void lift_slider_to_equilibrium(bool moving);

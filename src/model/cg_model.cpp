@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <string_view>
 
 #include "config/config_error.hpp"
 
@@ -64,6 +65,27 @@ long nearest_valid_n_l(const MaterialParams& mat, const ModelParams& m) {
     return best;
 }
 
+/// What model.periodic_x = true rules out: a slider longer than the track, or a start that is
+/// not a place on it.
+std::optional<GeometryError> periodic_track_error(const ModelParams& m) {
+    const double track = m.substrate_um[0], slider = m.slider_um[0];
+    if (slider > track * (1.0 + whole_tolerance))
+        return GeometryError{
+            "model.slider_um",
+            fmt::format("periodic_x = true: the slider is {} um long in x, longer than the "
+                        "substrate's {} um track; allowed: a slider at most as long as the "
+                        "substrate (shorter: a finite slider with two edges; as long: a periodic "
+                        "slider, an infinite interface)",
+                        slider, track)};
+    if (m.slider_x_offset_um >= track)
+        return GeometryError{
+            "model.slider_x_offset_um",
+            fmt::format("periodic_x = true: slider_x_offset_um = {} is not a place on the track "
+                        "of length {} um; allowed: 0 <= slider_x_offset_um < {}",
+                        m.slider_x_offset_um, track, track)};
+    return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<GeometryError> geometry_error(const MaterialParams& mat, const ModelParams& m) {
@@ -87,15 +109,41 @@ std::optional<GeometryError> geometry_error(const MaterialParams& mat, const Mod
     for (const auto& d : dimensions(m)) {
         if (whole_cells(d.length_m, a) < 0) {
             const long best = nearest_valid_n_l(mat, m);
+            const bool track = m.periodic_x && d.body == std::string_view("substrate") &&
+                               d.axis == std::string_view("x");
             return GeometryError{
                 "model.n_l",
                 fmt::format("n_l = {} does not fit: the {} {} size {} um is {:.6g} CG cells of "
-                            "a_CG = {:.6g} um, not a whole number; nearest valid n_l = {}",
+                            "a_CG = {:.6g} um, not a whole number{}; nearest valid n_l = {}",
                             m.n_l, d.body, d.axis, d.length_m * 1e6, d.length_m / a, a * 1e6,
-                            best)};
+                            track ? " (the periodic track's length L_x must be one)" : "", best)};
         }
     }
+    if (m.periodic_x) return periodic_track_error(m);
     return std::nullopt;
+}
+
+const char* layout_name(TrackLayout layout) {
+    switch (layout) {
+        case TrackLayout::finite_slider:
+            return "periodic_track_finite_slider";
+        case TrackLayout::periodic_slider:
+            return "periodic_track_periodic_slider";
+        default:
+            return "finite";
+    }
+}
+
+const char* layout_description(TrackLayout layout) {
+    switch (layout) {
+        case TrackLayout::finite_slider:
+            return "periodic track in x, finite slider with two edges (slides without end)";
+        case TrackLayout::periodic_slider:
+            return "periodic track in x, periodic slider as long as it (infinite interface, no "
+                   "edges)";
+        default:
+            return "finite in x (the paper's layout: the run ends where the substrate does)";
+    }
 }
 
 CgModel build_cg_model(const MaterialParams& mat, const ModelParams& m, const sph::SphParams& sph) {
@@ -125,6 +173,9 @@ CgModel build_cg_model(const MaterialParams& mat, const ModelParams& m, const sp
     cg.n_fixed = cg.substrate.cells[0] * cg.substrate.cells[1] * layers;
     cg.rho0 = mat.density_g_cm3 * 1e3;
     cg.h0_m = sph.eta * std::cbrt(cg.m_cg_kg / cg.rho0);
+    if (m.periodic_x)
+        cg.layout = cg.slider.cells[0] == cg.substrate.cells[0] ? TrackLayout::periodic_slider
+                                                                : TrackLayout::finite_slider;
     const double reach = sph.cutoff_h * cg.h0_m / cg.a_cg_m;
     const long n = static_cast<long>(std::ceil(reach));
     for (long i = -n; i <= n; ++i)

@@ -15,6 +15,18 @@ struct BodyLattice {
     long count() const { return cells[0] * cells[1] * cells[2]; }
 };
 
+/// How the bodies meet along x, the sliding direction (model.periodic_x and the x lengths).
+enum class TrackLayout {
+    finite,          ///< the paper's layout: the slider stops where the substrate ends
+    finite_slider,   ///< a ring track of length L_x with a shorter slider: two edges, no end
+    periodic_slider  ///< a ring track with a slider as long as it: an infinite interface
+};
+
+/// The layout's name in outputs ("finite", "periodic_track_finite_slider",
+/// "periodic_track_periodic_slider") and its description for `tribosph model`.
+const char* layout_name(TrackLayout layout);
+const char* layout_description(TrackLayout layout);
+
 /// The numbers of the two-step coarse-graining bcc -> sc -> CG (SPEC §1; paper, "The CG model").
 struct CgModel {
     long n_l = 0;
@@ -31,6 +43,7 @@ struct CgModel {
     double rho0 = 0;                ///< initial density [kg/m³]
     double h0_m = 0;                ///< initial smoothing length η (M_CG/ρ0)^{1/3}
     long neighbours_in_cutoff = 0;  ///< lattice neighbours of an interior particle within κ h0
+    TrackLayout layout = TrackLayout::finite;
 };
 
 /// Builds the CG numbers; throws config::ConfigError when a body dimension is not a whole

@@ -36,6 +36,7 @@ struct ModelParams {
     double gap_a_cg = 1.0;  ///< slider bottom layer height above substrate top layer, in a_CG
     long fixed_substrate_layers = 2;
     bool fixed_layers_evolve_state = true;
+    bool periodic_x = false;
     bool periodic_y = false;
 
     template <class Visitor>
@@ -52,6 +53,11 @@ struct ModelParams {
                   "lowest substrate layers whose position and velocity are held");
         v.boolean("fixed_layers_evolve_state", fixed_layers_evolve_state,
                   "fixed particles still evolve density, energy and stress [choice]");
+        v.boolean("periodic_x", periodic_x,
+                  "periodic track along x, the sliding direction, over the substrate's length "
+                  "L_x (a whole number of a_CG): a shorter slider slides on without end, with its "
+                  "two edges; one as long as the substrate is periodic too, an infinite interface; "
+                  "false: the paper's finite layout [choice]");
         v.boolean("periodic_y", periodic_y,
                   "periodic boundary across the width y (needs equal slider and substrate widths); "
                   "false: no periodic boundaries [choice]");

@@ -6,7 +6,7 @@ namespace tribosph::neighbors {
 
 void CellGrid::build(std::span<const double> x, std::span<const double> y,
                      std::span<const double> z, const std::vector<std::uint32_t>& ids,
-                     double cell_size, particles::PeriodicY periodic, const GridFrame* frame) {
+                     double cell_size, particles::PeriodicBox periodic, const GridFrame* frame) {
     periodic_ = periodic;
     const std::span<const double> coords[3] = {x, y, z};
     GridFrame box;
@@ -26,16 +26,17 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y,
         dims_[k] =
             std::max(1L, static_cast<long>(std::floor((f.hi[k] - f.lo[k]) * inv_cell_[k])) + 1);
     }
-    if (periodic.enabled()) {  // cells of edge ≥ cell_size tiling [0, L_y) exactly
-        origin_[1] = 0.0;
-        dims_[1] = std::max(1L, static_cast<long>(std::floor(periodic.length / cell_size)));
-        inv_cell_[1] = static_cast<double>(dims_[1]) / periodic.length;
+    for (int k = 0; k < 2; ++k) {  // along a periodic axis: cells of edge ≥ cell_size tiling
+        if (!periodic.enabled(k)) continue;  // [0, L) exactly
+        origin_[k] = 0.0;
+        dims_[k] = std::max(1L, static_cast<long>(std::floor(periodic.length[k] / cell_size)));
+        inv_cell_[k] = static_cast<double>(dims_[k]) / periodic.length[k];
     }
     if (frame && !ids.empty()) {  // hold only the frame's cells from the points' first to last
         const std::array<long, 3> lo = cell_of(box.lo[0], box.lo[1], box.lo[2]);
         const std::array<long, 3> hi = cell_of(box.hi[0], box.hi[1], box.hi[2]);
         for (int k = 0; k < 3; ++k) {
-            if (k == 1 && periodic.enabled()) continue;  // every y cell: the stencil wraps
+            if (periodic.enabled(k)) continue;  // every cell along it: the stencil wraps
             first_[k] = lo[k];
             dims_[k] = hi[k] - lo[k] + 1;
         }

@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "particles/periodic_y.hpp"
+#include "particles/periodic_box.hpp"
 
 namespace tribosph::neighbors {
 
@@ -18,8 +18,8 @@ struct GridFrame {
 
 /// Uniform cell grid over a set of points (a counting sort into cells of edge ≥ the search
 /// radius). Every point within `cell_size` of a query lies in the 27 cells around the query's
-/// (clamped) cell, also for queries outside the grid's bounding box. With a periodic y the
-/// cells tile [0, L_y) and the stencil wraps around in y.
+/// (clamped) cell, also for queries outside the grid's bounding box. Along a periodic axis (x
+/// and/or y, particles::PeriodicBox) the cells tile [0, L) and the stencil wraps around.
 class CellGrid {
   public:
     /// Bins the points `ids` (indices into x, y, z) into cells of edge `cell_size`, laid out
@@ -29,19 +29,19 @@ class CellGrid {
     /// same cells, the same order; InterfaceSprings relies on it).
     void build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
                const std::vector<std::uint32_t>& ids, double cell_size,
-               particles::PeriodicY periodic = {}, const GridFrame* frame = nullptr);
+               particles::PeriodicBox periodic = {}, const GridFrame* frame = nullptr);
 
     /// Calls f(cell) for each of the (up to 27, distinct) cells around (px, py, pz), in a fixed
     /// order.
     template <class F>
     void for_each_stencil_cell(double px, double py, double pz, F&& f) const {
         const std::array<long, 3> c = cell_of(px, py, pz);
-        long ys[3];
-        const int ny = y_stencil(c[1], ys);
-        for (long cz = std::max(c[2] - 1, 0L); cz <= std::min(c[2] + 1, dims_[2] - 1); ++cz)
+        long xs[3], ys[3], zs[3];
+        const int nx = stencil(0, c[0], xs), ny = stencil(1, c[1], ys), nz = stencil(2, c[2], zs);
+        for (int iz = 0; iz < nz; ++iz)
             for (int iy = 0; iy < ny; ++iy)
-                for (long cx = std::max(c[0] - 1, 0L); cx <= std::min(c[0] + 1, dims_[0] - 1); ++cx)
-                    f(static_cast<std::size_t>((cz * dims_[1] + ys[iy]) * dims_[0] + cx));
+                for (int ix = 0; ix < nx; ++ix)
+                    f(static_cast<std::size_t>((zs[iz] * dims_[1] + ys[iy]) * dims_[0] + xs[ix]));
     }
 
     /// The points binned in `cell`: [cell_begin(cell), cell_end(cell)).
@@ -62,8 +62,7 @@ class CellGrid {
 
   private:
     std::array<long, 3> cell_of(double px, double py, double pz) const {
-        if (periodic_.enabled()) py -= periodic_.length * std::floor(py / periodic_.length);
-        const double p[3] = {px, py, pz};
+        const double p[3] = {periodic_.in_box(0, px), periodic_.in_box(1, py), pz};
         std::array<long, 3> c{};
         for (int k = 0; k < 3; ++k) {
             const long ck = static_cast<long>(std::floor((p[k] - origin_[k]) * inv_cell_[k]));
@@ -72,14 +71,16 @@ class CellGrid {
         return c;
     }
 
-    /// The distinct y cells of the stencil around cy (wrapped when periodic); returns how many.
-    int y_stencil(long cy, long (&ys)[3]) const {
+    /// The distinct cells along `axis` of the stencil around cell c (wrapped when that axis is
+    /// periodic, clipped to the grid otherwise), in ascending offset; returns how many.
+    int stencil(int axis, long c, long (&cells)[3]) const {
+        const long dim = dims_[axis];
         int n = 0;
         for (long d = -1; d <= 1; ++d) {
-            long y = cy + d;
-            if (periodic_.enabled()) y = (y + dims_[1]) % dims_[1];
-            if (y < 0 || y >= dims_[1] || std::find(ys, ys + n, y) != ys + n) continue;
-            ys[n++] = y;
+            long k = c + d;
+            if (periodic_.enabled(axis)) k = (k + dim) % dim;
+            if (k < 0 || k >= dim || std::find(cells, cells + n, k) != cells + n) continue;
+            cells[n++] = k;
         }
         return n;
     }
@@ -88,7 +89,7 @@ class CellGrid {
     std::array<long, 3> first_{};        ///< index of the first cell held in the frame's grid
     std::array<long, 3> dims_{1, 1, 1};  ///< cells held
     std::array<double, 3> inv_cell_{1.0, 1.0, 1.0};
-    particles::PeriodicY periodic_;
+    particles::PeriodicBox periodic_;
     std::vector<std::size_t> cell_start_;
     std::vector<std::uint32_t> sorted_;
 };

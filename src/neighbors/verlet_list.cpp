@@ -32,10 +32,13 @@ void VerletList::group_into_clusters(const particles::ParticleTags& tags) {
     }
 }
 
-void VerletList::sort_into_slabs(const particles::ParticleState& s, double radius) {
-    // A cluster's place along x is its members' smallest x. Two clusters with members closer
-    // than r_list are closer than r_list + the larger extent, so that with slabs this wide (and
-    // a margin for the rounding of the division) they lie in the same or adjacent slabs.
+void VerletList::sort_into_slabs(const particles::ParticleState& s, double radius,
+                                 particles::PeriodicBox periodic) {
+    // A cluster's place along x is its members' smallest x (in the box when x is periodic; its
+    // members, unwrapped, lie together). Two clusters with members closer than r_list are closer
+    // than r_list + the larger extent, so that with slabs this wide (and a margin for the
+    // rounding of the division) they lie in the same or adjacent slabs — along a periodic x the
+    // last slab and the first are adjacent too.
     const std::size_t clusters = clusters_.size();
     std::vector<double> at(clusters, 0.0);
     double lo = 0, hi = 0, extent = 0;
@@ -46,14 +49,28 @@ void VerletList::sort_into_slabs(const particles::ParticleState& s, double radiu
         double x0 = s.x[cl.first], x1 = x0;
         for (std::uint32_t i = cl.first + 1; i < cl.first + cl.count; ++i)
             x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]);
-        at[c] = x0;
+        at[c] = periodic.in_box(0, x0);
         extent = std::max(extent, x1 - x0);
-        lo = any ? std::min(lo, x0) : x0, hi = any ? std::max(hi, x0) : x0;
+        lo = any ? std::min(lo, at[c]) : at[c], hi = any ? std::max(hi, at[c]) : at[c];
         any = true;
     }
-    const double width = (radius + extent) * (1.0 + 1e-9);
-    const auto slab = [&](double x) { return static_cast<std::uint32_t>((x - lo) / width); };
-    const std::size_t slabs = any ? slab(hi) + std::size_t{1} : 0;
+    double width = (radius + extent) * (1.0 + 1e-9);
+    std::size_t slabs = any ? static_cast<std::size_t>((hi - lo) / width) + 1 : 0;
+    wrapped_slabs_ = false;
+    if (periodic.enabled(0) && any) {
+        // Slabs tiling [0, L_x): an even number of them from 4 on, so that the last (odd) and the
+        // first (even) slab, adjacent across the boundary, are never computed at once; with
+        // fewer, the pairs across the boundary lie between slabs 0 and 1, or within slab 0.
+        lo = 0.0;
+        slabs = static_cast<std::size_t>(periodic.length[0] / width);
+        slabs = slabs >= 4 ? slabs - slabs % 2 : std::clamp<std::size_t>(slabs, 1, 2);
+        width = periodic.length[0] / static_cast<double>(slabs);
+        wrapped_slabs_ = slabs >= 4;
+    }
+    const auto slab = [&](double x) {
+        return std::min(static_cast<std::uint32_t>((x - lo) / width),
+                        static_cast<std::uint32_t>(slabs - 1));
+    };
     slab_of_.assign(clusters, 0);
     slab_start_.assign(slabs + 1, 0);
     for (std::size_t c = 0; c < clusters; ++c)
@@ -84,7 +101,7 @@ void VerletList::order_slabs_by_entries() {
 
 void VerletList::build(const particles::ParticleState& s, const particles::ParticleTags& tags,
                        double kappa_h_max, double skin, bool cross_body,
-                       particles::PeriodicY periodic) {
+                       particles::PeriodicBox periodic) {
     const std::size_t n = s.size();
     const double radius = kappa_h_max + skin;
     const double r2_list = radius * radius;
@@ -92,11 +109,17 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
     std::iota(all.begin(), all.end(), 0u);
     grid_.build(s.x, s.y, s.z, all, radius, periodic);
     group_into_clusters(tags);
-    sort_into_slabs(s, radius);
+    sort_into_slabs(s, radius, periodic);
     const std::size_t clusters = clusters_.size();
-    // (slab, index): the order in which a pair of owned clusters is on the earlier one's list.
+    // (slab, index): the order in which a pair of owned clusters is on the earlier one's list;
+    // with wrapped slabs, a pair of the last slab and the first is on the last one's list (the
+    // first slab follows the last).
     const auto before = [&](std::size_t c, std::size_t d) {
-        return slab_of_[c] < slab_of_[d] || (slab_of_[c] == slab_of_[d] && c < d);
+        const std::uint32_t sc = slab_of_[c], sd = slab_of_[d];
+        if (sc == sd) return c < d;
+        if (sd == next_slab(sc)) return true;
+        if (sc == next_slab(sd)) return false;
+        return sc < sd;
     };
 
     // The clusters with a member within r_list of a member of owned cluster c, ascending, each
@@ -120,12 +143,13 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
         }
         std::sort(cells.begin(), cells.end());
         cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-        // The members' bounding box grown by r_list: a cheap first test (y as a minimum image
-        // about the box centre, the members being within r_list of each other).
+        // The members' bounding box grown by r_list: a cheap first test (x and y as minimum
+        // images about the box centre, the members being within r_list of each other).
         double lo[3] = {mx[0], my[0], mz[0]}, hi[3] = {mx[0], my[0], mz[0]};
         for (std::uint32_t l = 1; l < cl.count; ++l) {
-            const double y = my[0] + periodic.separation(my[l] - my[0]);
-            lo[0] = std::min(lo[0], mx[l]), hi[0] = std::max(hi[0], mx[l]);
+            const double x = mx[0] + periodic.dx(mx[l] - mx[0]);
+            const double y = my[0] + periodic.dy(my[l] - my[0]);
+            lo[0] = std::min(lo[0], x), hi[0] = std::max(hi[0], x);
             lo[1] = std::min(lo[1], y), hi[1] = std::max(hi[1], y);
             lo[2] = std::min(lo[2], mz[l]), hi[2] = std::max(hi[2], mz[l]);
         }
@@ -138,13 +162,14 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
                 const std::uint32_t j = *p;
                 if (!cross_body && tags.body[j] != body) continue;
                 const double xj = s.x[j], yj = s.y[j], zj = s.z[j];
-                if (std::abs(xj - centre[0]) > reach[0] || std::abs(zj - centre[2]) > reach[2] ||
-                    std::abs(periodic.separation(yj - centre[1])) > reach[1])
+                if (std::abs(periodic.dx(xj - centre[0])) > reach[0] ||
+                    std::abs(zj - centre[2]) > reach[2] ||
+                    std::abs(periodic.dy(yj - centre[1])) > reach[1])
                     continue;
                 std::uint32_t members = 0;
                 for (std::uint32_t l = 0; l < cl.count; ++l) {
-                    const double dx = mx[l] - xj, dz = mz[l] - zj;
-                    const double dy = periodic.separation(my[l] - yj);
+                    const double dx = periodic.dx(mx[l] - xj), dz = mz[l] - zj;
+                    const double dy = periodic.dy(my[l] - yj);
                     members |= static_cast<std::uint32_t>(dx * dx + dy * dy + dz * dz < r2_list)
                                << l;
                 }
@@ -172,7 +197,8 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
                 if (!d.owned) {
                     other(l, e.cluster);
                 } else if (before(c, e.cluster)) {
-                    if (slab_of_[e.cluster] > slab_of_[c] + 1)
+                    if (slab_of_[e.cluster] != slab_of_[c] &&
+                        slab_of_[e.cluster] != next_slab(slab_of_[c]))
                         throw std::logic_error("VerletList: a listed cluster beyond the next slab");
                     if (d.full())
                         pair(l, e.cluster);

@@ -41,8 +41,9 @@ struct Cluster {
 /// The owned clusters are sorted into slabs along x of width r_list + the largest x extent of
 /// a cluster, so that the clusters on the list of a cluster of slab s lie in slabs s and s + 1:
 /// the even slabs can be computed in parallel (each adds only to its own and the next slab),
-/// then the odd ones. A slab is computed in its order by one thread, so every sum is the same
-/// bits whatever the number of threads.
+/// then the odd ones. Along a periodic x the slabs tile [0, L_x), an even number of them, and
+/// the first slab is the next one of the last. A slab is computed in its order by one thread, so
+/// every sum is the same bits whatever the number of threads.
 ///
 /// Because the particles of one body barely rearrange, the list is rebuilt only when
 ///   2 d_max + κ (h_max − h_max at build) ≥ skin,
@@ -52,11 +53,11 @@ class VerletList {
   public:
     /// Groups the particles into clusters, the owned clusters into slabs, and lists for each
     /// owned particle the clusters of its body (or of any body if `cross_body`) with a member
-    /// closer than `kappa_h_max + skin` (minimum image in y when `periodic`). Reads the
+    /// closer than `kappa_h_max + skin` (minimum images along the axes `periodic` wraps). Reads the
     /// positions, body, gid and owned only.
     void build(const particles::ParticleState& state, const particles::ParticleTags& tags,
                double kappa_h_max, double skin, bool cross_body,
-               particles::PeriodicY periodic = {});
+               particles::PeriodicBox periodic = {});
 
     /// True when some pair now within κ h_max might be missing from the list of any rank
     /// (collective: the same answer on every rank; `kappa_h_max` must be the global one).
@@ -87,6 +88,11 @@ class VerletList {
     }
     /// The slab of owned cluster c.
     std::uint32_t slab_of(std::size_t c) const { return slab_of_[c]; }
+    /// The slab after slab s, the one it adds to besides itself: s + 1, or 0 after the last when
+    /// the slabs tile a periodic x (an even number of at least 4 of them).
+    std::uint32_t next_slab(std::uint32_t s) const {
+        return wrapped_slabs_ && s + 1 == slab_count() ? 0u : s + 1;
+    }
 
     /// Particle i's pair entries: cluster indices (full owned clusters).
     const std::uint32_t* pairs_begin(std::size_t i) const {
@@ -109,7 +115,8 @@ class VerletList {
 
   private:
     void group_into_clusters(const particles::ParticleTags& tags);
-    void sort_into_slabs(const particles::ParticleState& state, double radius);
+    void sort_into_slabs(const particles::ParticleState& state, double radius,
+                         particles::PeriodicBox periodic);
     void order_slabs_by_entries();
 
     std::vector<Cluster> clusters_;
@@ -118,6 +125,7 @@ class VerletList {
     std::vector<std::uint32_t> slab_order_;
     std::vector<std::size_t> slab_start_{0};
     std::vector<std::uint32_t> slabs_by_work_[2];
+    bool wrapped_slabs_ = false;  ///< slabs tile a periodic x: the first follows the last
     std::vector<std::size_t> offsets_{0};
     std::vector<std::uint32_t> entries_;
     std::size_t pair_entries_ = 0;

@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "particles/periodic_y.hpp"
+#include "particles/periodic_box.hpp"
 
 namespace tribosph::parallel {
 
@@ -25,16 +25,16 @@ struct BoundingBox {
     static BoundingBox point(double x, double y, double z) { return {{x, y, z}, {x, y, z}}; }
 
     /// The squared distance between the nearest points of two boxes (0 when they overlap;
-    /// infinite when one is empty), along y of the minimum images when y is periodic (a lower
-    /// bound of the distance between any point of one and any point of the other).
-    double distance2(const BoundingBox& o, particles::PeriodicY periodic) const {
+    /// infinite when one is empty), along a periodic axis of the minimum images (a lower bound of
+    /// the distance between any point of one and any point of the other's images).
+    double distance2(const BoundingBox& o, particles::PeriodicBox periodic) const {
         if (empty() || o.empty()) return inf;
         double d2 = 0;
         for (int k = 0; k < 3; ++k) {
             double gap = std::max({o.lo[k] - hi[k], 0.0, lo[k] - o.hi[k]});
-            if (k == 1 && periodic.enabled()) {
+            if (periodic.enabled(k)) {
                 const double centres =
-                    periodic.separation(0.5 * (lo[k] + hi[k] - o.lo[k] - o.hi[k]));
+                    periodic.separation(k, 0.5 * (lo[k] + hi[k] - o.lo[k] - o.hi[k]));
                 gap = std::max(0.0, std::abs(centres) - 0.5 * (hi[k] - lo[k] + o.hi[k] - o.lo[k]));
             }
             d2 += gap * gap;

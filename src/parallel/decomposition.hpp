@@ -7,7 +7,7 @@
 #include "parallel/communicator.hpp"
 #include "parallel/field_set.hpp"
 #include "parallel/grid_cuts.hpp"
-#include "particles/periodic_y.hpp"
+#include "particles/periodic_box.hpp"
 
 namespace tribosph::parallel {
 
@@ -38,7 +38,8 @@ struct LocalParticles {
 class Decomposition {
   public:
     Decomposition() = default;
-    Decomposition(Communicator comm, GridCuts cuts, bool cross_body, particles::PeriodicY periodic)
+    Decomposition(Communicator comm, GridCuts cuts, bool cross_body,
+                  particles::PeriodicBox periodic)
         : comm_(comm),
           cuts_(std::move(cuts)),
           cross_body_(cross_body),
@@ -75,7 +76,7 @@ class Decomposition {
     Communicator comm_ = Communicator::serial();
     GridCuts cuts_;
     bool cross_body_ = false;
-    particles::PeriodicY periodic_;
+    particles::PeriodicBox periodic_;
     std::vector<std::vector<std::size_t>> send_;   ///< per rank: local indices of its ghosts here
     std::vector<std::vector<std::size_t>> ghost_;  ///< per rank: local indices of ghosts it owns
     std::size_t owned_count_ = 0, ghost_count_ = 0, arrivals_ = 0;

@@ -35,24 +35,30 @@ long widest_with_halo(long n, int parts, long halo, bool periodic) {
 }  // namespace
 
 long largest_block_with_halo(const model::BodyLattice& lattice, GridShape shape, long halo_planes,
-                             bool periodic_y) {
+                             PeriodicAxes periodic) {
     const auto& n = lattice.cells;
-    return widest_with_halo(n[0], shape.px, halo_planes, false) *
-           widest_with_halo(n[1], shape.py, halo_planes, periodic_y) * n[2];
+    return widest_with_halo(n[0], shape.px, halo_planes, periodic.x) *
+           widest_with_halo(n[1], shape.py, halo_planes, periodic.y) * n[2];
+}
+
+PeriodicAxes body_periodicity(const model::CgModel& cg, particles::Body body, PeriodicAxes box) {
+    const bool spans =
+        body == particles::Body::substrate || cg.slider.cells[0] == cg.substrate.cells[0];
+    return {box.x && spans, box.y};
 }
 
 long estimated_ghosts(const model::BodyLattice& lattice, GridShape shape, long halo_planes,
-                      bool periodic_y) {
+                      PeriodicAxes periodic) {
     const auto& n = lattice.cells;
     // Block (ix, iy) holds (w_x + halo_x)(w_y + halo_y) columns with its halo: the sums over
     // ix and over iy multiply.
-    const long x = planes_with_halo(n[0], shape.px, halo_planes, false);
-    const long y = planes_with_halo(n[1], shape.py, halo_planes, periodic_y);
+    const long x = planes_with_halo(n[0], shape.px, halo_planes, periodic.x);
+    const long y = planes_with_halo(n[1], shape.py, halo_planes, periodic.y);
     return (x * y - n[0] * n[1]) * n[2];
 }
 
 std::array<GridShape, 2> choose_grid(const model::CgModel& cg, int ranks, double halo_radius_m,
-                                     const std::string& mode, bool periodic_y) {
+                                     const std::string& mode, PeriodicAxes periodic) {
     const long halo = static_cast<long>(std::floor(halo_radius_m / cg.a_cg_m));
     std::array<GridShape, 2> best;
     const model::BodyLattice* lattices[2] = {&cg.substrate, &cg.slider};
@@ -64,7 +70,10 @@ std::array<GridShape, 2> choose_grid(const model::CgModel& cg, int ranks, double
                 (mode == "grid_xy" && py == 1 && ranks > 1))
                 continue;
             const GridShape shape{ranks / py, py};
-            const long ghosts = estimated_ghosts(*lattices[b], shape, halo, periodic_y);
+            const long ghosts = estimated_ghosts(
+                *lattices[b], shape, halo,
+                body_periodicity(cg, b == 0 ? particles::Body::substrate : particles::Body::slider,
+                                 periodic));
             if (ghosts < fewest) fewest = ghosts, best[b] = shape;
         }
     }

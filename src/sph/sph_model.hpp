@@ -1,6 +1,6 @@
 #pragma once
 
-#include "particles/periodic_y.hpp"
+#include "particles/periodic_box.hpp"
 #include "sph/sph_params.hpp"
 
 namespace tribosph::sph {
@@ -22,7 +22,7 @@ struct SphModel {
     double continuity_sign;  ///< +1 standard (v_i − v_j)·∇W, −1 as printed
     double viscosity_sign;  ///< +1: −Π in the bracket of (2)–(3) (standard), −1: +Π as printed
     bool cross_body;
-    particles::PeriodicY periodic;  ///< set from the geometry when model.periodic_y
+    particles::PeriodicBox periodic;  ///< set from the geometry: model.periodic_x, _y
 
     static SphModel from(const SphParams& p, double shear_modulus_GPa, double density_g_cm3);
 };

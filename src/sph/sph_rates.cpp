@@ -48,7 +48,7 @@ struct SumLayout {
 /// The constants of the pair terms.
 struct PairConstants {
     double kappa2;                  ///< κ²
-    double ly, inv_ly;              ///< the period in y and its inverse (model.periodic_y)
+    double lx, inv_lx, ly, inv_ly;  ///< periods in x, y and their inverses (0: not periodic)
     ArtificialViscosity viscosity;  ///< (5), its A and B times viscosity_sign
 };
 
@@ -117,15 +117,19 @@ struct TimesR {
             txz * dx + tyz * dy + tzz * dz};
 }
 
-/// r_ij and its minimum image in y.
+/// r_ij, its minimum image along the periodic axes (an axis that is not periodic has L = 1/L = 0:
+/// its separation stays as it is, to the bit).
 struct Separation {
     Lanes dx, dy, dz;
 };
-template <bool PeriodicY, class J>
+template <bool Periodic, class J>
 [[gnu::always_inline]] inline Separation separation(const PairConstants& k, const PairInputs& in,
                                                     const Particle& I, const J& j) {
     Separation d{I.x - j(in.x), I.y - j(in.y), I.z - j(in.z)};
-    if constexpr (PeriodicY) d.dy -= k.ly * nearest_integer(d.dy * k.inv_ly);  // minimum image
+    if constexpr (Periodic) {
+        d.dx -= k.lx * nearest_integer(d.dx * k.inv_lx);
+        d.dy -= k.ly * nearest_integer(d.dy * k.inv_ly);
+    }
     return d;
 }
 
@@ -138,11 +142,11 @@ struct PairKernel {
 
 /// The kernel of particle i with the members j of one listed cluster, one per lane; zero
 /// beyond the cutoff (and, with `Masked`, outside `valid`).
-template <RatePass Pass, bool MeanKernel, bool PeriodicY, bool Masked, class J, class Mask>
+template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, class Mask>
 [[gnu::always_inline]] inline PairKernel pair_kernel(const PairConstants& k, const PairInputs& in,
                                                      const Particle& I, const J& j, Mask valid) {
     const Lanes zero{};
-    const auto [dx, dy, dz] = separation<PeriodicY>(k, in, I, j);
+    const auto [dx, dy, dz] = separation<Periodic>(k, in, I, j);
     const Lanes r2 = dx * dx + dy * dy + dz * dz;
     const Lanes hj = j(in.h);
     const Lanes hij = 0.5 * (I.h + hj);
@@ -175,12 +179,12 @@ template <RatePass Pass, bool MeanKernel, bool PeriodicY, bool Masked, class J, 
 /// - state: (1) and the velocity gradient — no stress, no viscosity;
 /// - accelerations: (2) with (5) at the present σ/ρ², and (3) with the step-mean bracket m
 ///   (σ/ρ² averaged over the step's start and now) and the same Π.
-template <RatePass Pass, bool PeriodicY, bool Pairs, class J>
+template <RatePass Pass, bool Periodic, bool Pairs, class J>
 [[gnu::always_inline]] inline void pair_terms(const PairConstants& k, const PairInputs& in,
                                               const Particle& I, const J& j, PairKernel K,
                                               LaneSums& S, double* sums) {
     using L = SumLayout<Pass>;
-    const auto [dx, dy, dz] = separation<PeriodicY>(k, in, I, j);
+    const auto [dx, dy, dz] = separation<Periodic>(k, in, I, j);
     const Lanes F = K.F;
     const Lanes dvx = I.vx - j(in.vx), dvy = I.vy - j(in.vy), dvz = I.vz - j(in.vz);
     // What does not need the kernel is formed from r_ij: v_ij·∇W = F (v_ij·r_ij),
@@ -243,13 +247,13 @@ template <RatePass Pass, bool PeriodicY, bool Pairs, class J>
 }
 
 /// Both stages for one listed cluster.
-template <RatePass Pass, bool MeanKernel, bool PeriodicY, bool Pairs, bool Masked, class J,
+template <RatePass Pass, bool MeanKernel, bool Periodic, bool Pairs, bool Masked, class J,
           class Mask>
 [[gnu::always_inline]] inline void add_pairs(const PairConstants& k, const PairInputs& in,
                                              const Particle& I, const J& j, Mask valid, LaneSums& S,
                                              double* sums) {
-    const PairKernel K = pair_kernel<Pass, MeanKernel, PeriodicY, Masked>(k, in, I, j, valid);
-    pair_terms<Pass, PeriodicY, Pairs>(k, in, I, j, K, S, sums);
+    const PairKernel K = pair_kernel<Pass, MeanKernel, Periodic, Masked>(k, in, I, j, valid);
+    pair_terms<Pass, Periodic, Pairs>(k, in, I, j, K, S, sums);
 }
 
 /// The eight lanes' partial sums added up, in a fixed order.
@@ -265,7 +269,7 @@ template <RatePass Pass, bool MeanKernel, bool PeriodicY, bool Pairs, bool Maske
 /// The members of owned cluster c against their lists: each member against its own cluster
 /// (its side only), its pair entries (full clusters, both sides) and its other entries (partial
 /// owned clusters, both sides; ghost clusters, its side only), then its sums.
-template <RatePass Pass, bool MeanKernel, bool PeriodicY>
+template <RatePass Pass, bool MeanKernel, bool Periodic>
 [[gnu::always_inline]] inline void cluster_rates(const PairConstants& constants,
                                                  const PairInputs& inputs,
                                                  const neighbors::VerletList& list, std::uint32_t c,
@@ -283,10 +287,10 @@ template <RatePass Pass, bool MeanKernel, bool PeriodicY>
         const auto none = lane < 0.0;  // unmasked
         // its own cluster, its side only (the pair with a member is added from both sides)
         if (C.full())
-            add_pairs<Pass, MeanKernel, PeriodicY, false, false>(k, in, I, FullCluster{C.first},
-                                                                 none, S, nullptr);
+            add_pairs<Pass, MeanKernel, Periodic, false, false>(k, in, I, FullCluster{C.first},
+                                                                none, S, nullptr);
         else
-            add_pairs<Pass, MeanKernel, PeriodicY, false, true>(
+            add_pairs<Pass, MeanKernel, Periodic, false, true>(
                 k, in, I, PartialCluster{C.first, C.count}, lane < static_cast<double>(C.count), S,
                 nullptr);
         const std::uint32_t* const pairs_end = list.pairs_end(i);
@@ -299,17 +303,17 @@ template <RatePass Pass, bool MeanKernel, bool PeriodicY>
             for (const std::uint32_t* e = list.pairs_begin(i); e != pairs_end;) {
                 const std::size_t b = std::min<std::size_t>(block_size, pairs_end - e);
                 for (std::size_t q = 0; q < b; ++q)
-                    K[q] = pair_kernel<Pass, MeanKernel, PeriodicY, false>(
+                    K[q] = pair_kernel<Pass, MeanKernel, Periodic, false>(
                         k, in, I, FullCluster{list.cluster(e[q]).first}, none);
                 for (std::size_t q = 0; q < b; ++q)
-                    pair_terms<Pass, PeriodicY, true>(k, in, I,
-                                                      FullCluster{list.cluster(e[q]).first}, K[q],
-                                                      S, L::at(sums, e[q], 0));
+                    pair_terms<Pass, Periodic, true>(k, in, I,
+                                                     FullCluster{list.cluster(e[q]).first}, K[q], S,
+                                                     L::at(sums, e[q], 0));
                 e += b;
             }
         } else {
             for (const std::uint32_t* e = list.pairs_begin(i); e != pairs_end; ++e)
-                add_pairs<Pass, MeanKernel, PeriodicY, true, false>(
+                add_pairs<Pass, MeanKernel, Periodic, true, false>(
                     k, in, I, FullCluster{list.cluster(*e).first}, none, S, L::at(sums, *e, 0));
         }
         for (const std::uint32_t* e = list.others_begin(i); e != list.others_end(i); ++e) {
@@ -318,9 +322,9 @@ template <RatePass Pass, bool MeanKernel, bool PeriodicY>
             const auto valid = lane < static_cast<double>(D.count);
             const PartialCluster J{D.first, D.count};
             if (D.owned)
-                add_pairs<Pass, MeanKernel, PeriodicY, true, true>(k, in, I, J, valid, S, to);
+                add_pairs<Pass, MeanKernel, Periodic, true, true>(k, in, I, J, valid, S, to);
             else
-                add_pairs<Pass, MeanKernel, PeriodicY, false, true>(k, in, I, J, valid, S, to);
+                add_pairs<Pass, MeanKernel, Periodic, false, true>(k, in, I, J, valid, S, to);
         }
         auto add = [&](std::size_t field, Lanes v) { L::at(sums, c, field)[l] += lane_sum(v); };
         if constexpr (L::stresses) {
@@ -338,17 +342,17 @@ template <RatePass Pass, bool MeanKernel, bool PeriodicY>
 using ClusterRates = void (*)(const PairConstants&, const PairInputs&, const neighbors::VerletList&,
                               std::uint32_t, double*);
 
-template <RatePass Pass, bool MeanKernel, bool PeriodicY>
+template <RatePass Pass, bool MeanKernel, bool Periodic>
 TRIBOSPH_TARGET_CLONES void cluster_rates_of(const PairConstants& k, const PairInputs& in,
                                              const neighbors::VerletList& list, std::uint32_t c,
                                              double* sums) {
-    cluster_rates<Pass, MeanKernel, PeriodicY>(k, in, list, c, sums);
+    cluster_rates<Pass, MeanKernel, Periodic>(k, in, list, c, sums);
 }
 
 template <RatePass Pass>
 ClusterRates select_for_pass(const SphModel& m) {
     const bool mean_kernel = m.smoothing == PairSmoothing::mean_kernel;
-    if (m.periodic.enabled())
+    if (m.periodic.any())
         return mean_kernel ? cluster_rates_of<Pass, true, true>
                            : cluster_rates_of<Pass, false, true>;
     return mean_kernel ? cluster_rates_of<Pass, true, false> : cluster_rates_of<Pass, false, false>;
@@ -363,11 +367,14 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
                const neighbors::VerletList& list, particles::Rates& r, double* sums) {
     using L = SumLayout<Pass>;
     const std::size_t n = s.size(), clusters = list.cluster_count();
-    const double ly = m.periodic.length;
-    const PairConstants k{m.kappa * m.kappa,
-                          ly,
-                          m.periodic.enabled() ? 1.0 / ly : 0.0,
-                          {m.viscosity_sign * m.av_A, m.viscosity_sign * m.av_B, m.av_eps}};
+    const auto period = [&](int axis) { return m.periodic.length[axis]; };
+    const auto inverse = [&](int axis) {
+        return m.periodic.enabled(axis) ? 1.0 / m.periodic.length[axis] : 0.0;
+    };
+    const PairConstants k{
+        m.kappa * m.kappa, period(0),
+        inverse(0),        period(1),
+        inverse(1),        {m.viscosity_sign * m.av_A, m.viscosity_sign * m.av_B, m.av_eps}};
     const ClusterRates rates_of = select_for_pass<Pass>(m);
 #pragma omp parallel if (n >= particles::parallel_threshold)
     {

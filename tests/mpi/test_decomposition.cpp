@@ -1,7 +1,8 @@
 // Domain decomposition on 1 to 4 ranks (run under mpirun by ctest), as x slabs and as x-y grids:
 // every particle owned exactly once, the halo complete and up to date, migration conserving
 // particles, the model built rank by rank equal to the one-rank model, and a decomposed
-// Simulation giving the serial run's state to round-off (also with a periodic y cut in y).
+// Simulation giving the serial run's state to round-off (also with a periodic y cut in y, and on a
+// periodic track in x).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -90,7 +91,7 @@ struct Split {
 
     Split(const std::string& mode, long slider_nx = 6)
         : cg(blocks_model(slider_nx)),
-          cuts(cg, choose_grid(cg, comm.size(), 1.5, mode, false)),
+          cuts(cg, choose_grid(cg, comm.size(), 1.5, mode, {})),
           whole(cg),
           b(cg, &cuts, comm.rank()),
           d(comm, cuts, false, {}),
@@ -205,14 +206,16 @@ TEST_P(Decomposition, RanksWithoutParticlesOfABodyStillTakePart) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, Decomposition, ::testing::Values("slabs_x", "grid_xy", "auto"));
 
-/// A decomposition and whether y is periodic.
+/// A decomposition and which axes are periodic.
 struct Cut {
     const char* mode;
     bool periodic_y;
+    bool periodic_x = false;
 };
 
 std::ostream& operator<<(std::ostream& out, const Cut& c) {
-    return out << c.mode << (c.periodic_y ? ", periodic y" : "");
+    return out << c.mode << (c.periodic_y ? ", periodic y" : "")
+               << (c.periodic_x ? ", periodic x" : "");
 }
 
 /// 2 000 particles (N_l = 6000; both bodies 10 columns wide), one thread, cut as `cut`.
@@ -220,6 +223,7 @@ config::Config small_model(const Cut& cut) {
     config::Config c;
     c.model.n_l = 6000;
     c.model.periodic_y = cut.periodic_y;
+    c.model.periodic_x = cut.periodic_x;
     c.run.threads = 1;
     c.parallel.decomposition = cut.mode;
     return c;
@@ -265,10 +269,12 @@ TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
     const GridCuts& cuts = split.decomposition().cuts();
     const auto halo = static_cast<long>(std::floor(3.05 * cg.h0_m / cg.a_cg_m));
     EXPECT_EQ(halo, 3);
-    const bool periodic = GetParam().periodic_y;
-    const auto estimate = static_cast<std::uint64_t>(
-        estimated_ghosts(cg.substrate, cuts.shape(Body::substrate), halo, periodic) +
-        estimated_ghosts(cg.slider, cuts.shape(Body::slider), halo, periodic));
+    const PeriodicAxes box{GetParam().periodic_x, GetParam().periodic_y};
+    const auto estimate =
+        static_cast<std::uint64_t>(estimated_ghosts(cg.substrate, cuts.shape(Body::substrate), halo,
+                                                    body_periodicity(cg, Body::substrate, box)) +
+                                   estimated_ghosts(cg.slider, cuts.shape(Body::slider), halo,
+                                                    body_periodicity(cg, Body::slider, box)));
     const std::uint64_t ghosts = comm.sum(static_cast<std::uint64_t>(d.ghost_count()));
     if (std::string(GetParam().mode) == "slabs_x") EXPECT_EQ(ghosts, estimate);
     EXPECT_LE(ghosts, estimate);
@@ -360,7 +366,9 @@ TEST_P(DecomposedSimulation, GivesTheSerialStateToRoundOff) {
 
 INSTANTIATE_TEST_SUITE_P(Cuts, DecomposedSimulation,
                          ::testing::Values(Cut{"slabs_x", false}, Cut{"grid_xy", false},
-                                           Cut{"slabs_x", true}, Cut{"grid_xy", true}));
+                                           Cut{"slabs_x", true}, Cut{"grid_xy", true},
+                                           Cut{"slabs_x", false, true},
+                                           Cut{"grid_xy", true, true}));
 
 }  // namespace
 }  // namespace tribosph::parallel

@@ -7,7 +7,7 @@
 
 #include "neighbors/verlet_list.hpp"
 #include "particles/particle_state.hpp"
-#include "particles/periodic_y.hpp"
+#include "particles/periodic_box.hpp"
 
 namespace tribosph::test {
 
@@ -20,10 +20,10 @@ struct ExpectedEntries {
 /// with `cross_body`).
 inline bool within(const particles::ParticleState& s, const particles::ParticleTags& t,
                    std::size_t i, std::size_t j, double radius, bool cross_body,
-                   particles::PeriodicY periodic) {
+                   particles::PeriodicBox periodic) {
     if (!cross_body && t.body[j] != t.body[i]) return false;
-    const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
-    const double dy = periodic.separation(s.y[i] - s.y[j]);
+    const double dx = periodic.dx(s.x[i] - s.x[j]), dy = periodic.dy(s.y[i] - s.y[j]);
+    const double dz = s.z[i] - s.z[j];
     return dx * dx + dy * dy + dz * dz < radius * radius;
 }
 
@@ -34,7 +34,7 @@ inline ExpectedEntries brute_force_entries(const particles::ParticleState& s,
                                            const particles::ParticleTags& t,
                                            const neighbors::VerletList& list, std::size_t i,
                                            double radius, bool cross_body,
-                                           particles::PeriodicY periodic = {}) {
+                                           particles::PeriodicBox periodic = {}) {
     ExpectedEntries out;
     const std::uint32_t c = list.cluster_of(i);
     for (std::uint32_t d = 0; d < list.cluster_count(); ++d) {
@@ -44,8 +44,12 @@ inline ExpectedEntries brute_force_entries(const particles::ParticleState& s,
         for (std::uint32_t j = D.first; j < D.first + D.count; ++j)
             near = near || within(s, t, i, j, radius, cross_body, periodic);
         if (!near) continue;
-        const bool after =
-            list.slab_of(c) < list.slab_of(d) || (list.slab_of(c) == list.slab_of(d) && c < d);
+        // (slab, index) order; the first slab follows the last when the slabs wrap.
+        const std::uint32_t sc = list.slab_of(c), sd = list.slab_of(d);
+        const bool after = sc == sd                   ? c < d
+                           : sd == list.next_slab(sc) ? true
+                           : sc == list.next_slab(sd) ? false
+                                                      : sc < sd;
         if (!D.owned)
             out.others.push_back(d);
         else if (after)
@@ -65,7 +69,7 @@ inline ExpectedEntries listed_entries(const neighbors::VerletList& list, std::si
 inline void expect_each_pair_once(const particles::ParticleState& s,
                                   const particles::ParticleTags& t,
                                   const neighbors::VerletList& list, double radius, bool cross_body,
-                                  particles::PeriodicY periodic = {}) {
+                                  particles::PeriodicBox periodic = {}) {
     auto lists = [&](std::size_t i, std::uint32_t d) {
         int found = 0;
         for (auto e = list.pairs_begin(i); e != list.pairs_end(i); ++e) found += *e == d;
@@ -76,10 +80,10 @@ inline void expect_each_pair_once(const particles::ParticleState& s,
     for (std::size_t i = 0; i < s.size(); ++i) {
         if (!t.owned[i]) continue;
         const std::uint32_t c = list.cluster_of(i);
-        for (auto e = list.pairs_begin(i); e != list.pairs_end(i); ++e) {
-            EXPECT_GE(list.slab_of(*e), list.slab_of(c)) << i;
-            EXPECT_LE(list.slab_of(*e), list.slab_of(c) + 1) << i;
-        }
+        for (auto e = list.pairs_begin(i); e != list.pairs_end(i); ++e)
+            EXPECT_TRUE(list.slab_of(*e) == list.slab_of(c) ||
+                        list.slab_of(*e) == list.next_slab(list.slab_of(c)))
+                << i;
         for (std::size_t j = 0; j < s.size(); ++j) {
             if (j == i || !within(s, t, i, j, radius, cross_body, periodic)) continue;
             const std::uint32_t d = list.cluster_of(j);

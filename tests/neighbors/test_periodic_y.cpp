@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cluster_list_check.hpp"
+#include "lattice_block.hpp"
 #include "neighbors/verlet_list.hpp"
 #include "particles/particle_state.hpp"
 #include "sph/sph_model.hpp"
@@ -18,52 +19,34 @@ using namespace tribosph;
 constexpr double a = 1e-6;
 constexpr int nx = 8, ny = 8, nz = 8;
 
-struct Block {
-    particles::ParticleState state;
-    particles::ParticleTags tags;
-};
-
-/// One body on a simple-cubic lattice, with a shear flow v_x = 0.01 c z / a.
-Block make_block() {
-    Block b;
-    const std::size_t n = nx * ny * nz;
-    b.state.resize(n);
-    b.tags.mass.assign(n, 7860.0 * a * a * a);
-    b.tags.body.assign(n, particles::Body::substrate);
-    b.tags.fixed.assign(n, 0);
-    b.tags.own_all();
-    std::size_t idx = 0;
-    for (int k = 0; k < nz; ++k)
-        for (int j = 0; j < ny; ++j)
-            for (int i = 0; i < nx; ++i, ++idx) {
-                b.state.x[idx] = (i + 0.5) * a;
-                b.state.y[idx] = (j + 0.5) * a;
-                b.state.z[idx] = (k + 0.5) * a;
-                b.state.rho[idx] = 7860.0;
-                b.state.u[idx] = 1e4;
-                b.state.vx[idx] = 2.0 * (k + 0.5);
-            }
-    return b;
+/// One body on an 8 x 8 x 8 simple-cubic lattice with a shear flow (test::lattice_block).
+test::LatticeBlock make_block() {
+    return test::lattice_block(nx, ny, nz, a);
 }
 
 sph::SphModel model_with(double period) {
     sph::SphParams p;
     sph::SphModel m = sph::SphModel::from(p, 52.5, 7.86);
-    m.periodic.length = period;
+    m.periodic.length[1] = period;
     return m;
 }
 
 TEST(PeriodicY, MinimumImageSeparation) {
-    const particles::PeriodicY p{10.0};
-    EXPECT_DOUBLE_EQ(p.separation(9.0), -1.0);
-    EXPECT_DOUBLE_EQ(p.separation(-9.5), 0.5);
-    EXPECT_DOUBLE_EQ(p.separation(3.0), 3.0);
-    EXPECT_DOUBLE_EQ(particles::PeriodicY{}.separation(9.0), 9.0);
+    const particles::PeriodicBox p{{0.0, 10.0, 0.0}};
+    EXPECT_DOUBLE_EQ(p.dy(9.0), -1.0);
+    EXPECT_DOUBLE_EQ(p.dy(-9.5), 0.5);
+    EXPECT_DOUBLE_EQ(p.dy(3.0), 3.0);
+    EXPECT_DOUBLE_EQ(p.dx(9.0), 9.0);  // x is not periodic here
+    EXPECT_DOUBLE_EQ(particles::PeriodicBox{}.dy(9.0), 9.0);
+    EXPECT_FALSE(p.enabled(0));
+    EXPECT_TRUE(p.enabled(1));
+    EXPECT_TRUE(p.any());
+    EXPECT_FALSE(particles::PeriodicBox{}.any());
 }
 
 TEST(PeriodicY, ListMatchesBruteForceMinimumImage) {
-    Block b = make_block();
-    const particles::PeriodicY periodic{ny * a};
+    test::LatticeBlock b = make_block();
+    const particles::PeriodicBox periodic{{0.0, ny * a, 0.0}};
     const double radius = 2.5 * a;  // < L_y / 2
     neighbors::VerletList list;
     list.build(b.state, b.tags, radius - 0.1 * a, 0.1 * a, false, periodic);
@@ -79,7 +62,7 @@ TEST(PeriodicY, ListMatchesBruteForceMinimumImage) {
 }
 
 TEST(PeriodicY, RatesDoNotDependOnThePositionInY) {
-    Block b = make_block();
+    test::LatticeBlock b = make_block();
     const sph::SphModel m = model_with(ny * a);
     particles::DerivedFields d;
     particles::Rates r;
