@@ -14,6 +14,7 @@ nlohmann::json model_json(const model::CgModel& cg, const integrate::TimeStep& t
             {"a_cg_m", cg.a_cg_m},
             {"substrate_cells", cells(cg.substrate)},
             {"slider_cells", cells(cg.slider)},
+            {"layout_x", model::layout_name(cg.layout)},
             {"n_substrate", cg.substrate.count()},
             {"n_slider", cg.slider.count()},
             {"n_cg", cg.n_cg},
@@ -42,6 +43,7 @@ std::string model_table(const model::CgModel& cg, const integrate::TimeStep& ts)
     s += fmt::format("a_CG                   {:.6g} um\n", cg.a_cg_m * 1e6);
     s += fmt::format("substrate              {}\n", cells(cg.substrate));
     s += fmt::format("slider                 {}\n", cells(cg.slider));
+    s += fmt::format("layout in x            {}\n", model::layout_description(cg.layout));
     s += fmt::format("N_CG                   {}\n", cg.n_cg);
     s += fmt::format("N_f (slider bottom)    {}\n", cg.n_f);
     s += fmt::format("substrate top layer    {}\n", cg.n_substrate_top);

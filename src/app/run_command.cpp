@@ -92,6 +92,7 @@ io::RunInfo run_info(const RunSetup& setup, long threads) {
     info.dt_limited_by = setup.time_step.limited_by;
     info.c_max_m_s = setup.time_step.c_max;
     info.a_cg_m = setup.sim->cg().a_cg_m;
+    info.layout_x = model::layout_name(setup.sim->cg().layout);
     info.velocity_m_s = setup.config.drive.velocity_m_s;
     const auto& forces = setup.sim->force_model();
     info.start_travel_m = forces.drive_travel(forces.start_duration());

@@ -241,7 +241,8 @@ Config parse_config(std::string_view toml_text, const std::string& source_name,
     if (auto err = model::geometry_error(config.material, config.model)) {
         // Point at the key named by the error, else at whichever geometry key the user set.
         const toml::node* at = root.at_path(err->key).node();
-        for (const char* key : {"model.n_l", "model.slider_um", "model.substrate_um"})
+        for (const char* key :
+             {"model.n_l", "model.slider_um", "model.substrate_um", "model.periodic_x"})
             if (!at) at = root.at_path(key).node();
         const std::string location = at ? where(*at) : source_name;
         throw ConfigError(fmt::format("{}: {}: {}", location, err->key, err->message));

@@ -17,6 +17,7 @@ nlohmann::json RunInfo::to_json() const {
             {"dt_limited_by", dt_limited_by},
             {"c_max_m_s", c_max_m_s},
             {"a_cg_m", a_cg_m},
+            {"layout_x", layout_x},
             {"velocity_m_s", velocity_m_s},
             {"start_travel_m", start_travel_m},
             {"wall_s", wall_s},
@@ -41,6 +42,7 @@ RunInfo RunInfo::from_json(const nlohmann::json& j) {
     r.dt_limited_by = j.value("dt_limited_by", std::string());
     r.c_max_m_s = j.value("c_max_m_s", 0.0);
     r.a_cg_m = j.value("a_cg_m", 0.0);
+    r.layout_x = j.value("layout_x", std::string("finite"));
     r.velocity_m_s = j.value("velocity_m_s", 0.0);
     r.start_travel_m = j.value("start_travel_m", 0.0);
     r.wall_s = j.value("wall_s", 0.0);

@@ -16,6 +16,7 @@ struct RunInfo {
     std::string dt_limited_by;  ///< what the Courant number is measured against
     double c_max_m_s = 0;       ///< the fastest (longitudinal) wave speed
     double a_cg_m = 0;
+    std::string layout_x = "finite";  ///< model::layout_name of the run's model
     double velocity_m_s = 0;
     double start_travel_m = 0;  ///< drive travel at the end of the start (the ramp)
     double wall_s = 0;

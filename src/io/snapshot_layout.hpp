@@ -15,8 +15,15 @@ struct SnapshotField {
     bool integer;
 };
 
-/// The dataset of the particle positions [m], n × 3 (the XDMF geometry).
+/// The dataset of the particle positions [m], n × 3 (the XDMF geometry): in the box [0, L) along
+/// a periodic axis (model.periodic_x, _y), as they are elsewhere.
 inline constexpr const char* kSnapshotPositions = "position_m";
+
+/// On a periodic box only: the image counts (int32, n × 3: periods along x, y, z between the
+/// position in the box and the unwrapped one) and the unwrapped (continuous) positions [m], the
+/// geometry of the XDMF file's second collection, "particles_unwrapped".
+inline constexpr const char* kSnapshotImages = "image_count";
+inline constexpr const char* kSnapshotUnwrapped = "unwrapped_position_m";
 
 /// The attribute arrays of a snapshot, in file order: velocity, body (0 substrate, 1 slider),
 /// lattice layer, fixed flag, density, pressure (EOS of the stored ρ, u), specific internal
@@ -40,18 +47,22 @@ inline constexpr SnapshotField kSnapshotFields[] = {
     {"interface_force_N", 3, false},
 };
 
-/// One snapshot of a series: its step, simulated time, particle count and file name (relative
-/// to the snapshots directory).
+/// One snapshot of a series: its step, simulated time, particle count, file name (relative
+/// to the snapshots directory) and whether it holds the periodic box's image counts and
+/// unwrapped positions.
 struct SnapshotEntry {
     long step = 0;
     double time_s = 0;
     std::size_t n_particles = 0;
     std::string file;
+    bool periodic = false;
 };
 
-/// The XDMF (version 2) text of a snapshot series: a temporal collection of uniform grids, one
-/// per entry, each a Polyvertex topology over the positions with every kSnapshotFields array as
-/// a node attribute, referencing the HDF5 datasets as FILE:/DATASET.
+/// The XDMF (version 2) text of a snapshot series: a temporal collection "particles" of uniform
+/// grids, one per entry, each a Polyvertex topology over the positions with every kSnapshotFields
+/// array as a node attribute, referencing the HDF5 datasets as FILE:/DATASET; when the entries
+/// are periodic, a second collection "particles_unwrapped" of the same attributes over the
+/// unwrapped positions, and the image counts as an attribute of both.
 std::string xdmf_series(const std::vector<SnapshotEntry>& entries);
 
 }  // namespace tribosph::io

@@ -51,7 +51,19 @@ void write_snapshot_file(const fs::path& file, const integrate::Simulation& sim)
             *row = static_cast<std::int32_t>(v[i]);
         });
     };
-    vector(kSnapshotPositions, s.x, s.y, s.z);
+    const particles::PeriodicBox& box = sph.periodic;
+    h5.write_rows<double>(kSnapshotPositions, rows, 3, [&](std::size_t i, double* row) {
+        row[0] = box.in_box(0, s.x[i]), row[1] = box.in_box(1, s.y[i]), row[2] = s.z[i];
+    });
+    if (box.any()) {
+        h5.write_rows<std::int32_t>(kSnapshotImages, rows, 3,
+                                    [&](std::size_t i, std::int32_t* row) {
+                                        row[0] = static_cast<std::int32_t>(box.image(0, s.x[i]));
+                                        row[1] = static_cast<std::int32_t>(box.image(1, s.y[i]));
+                                        row[2] = 0;
+                                    });
+        vector(kSnapshotUnwrapped, s.x, s.y, s.z);
+    }
     vector("velocity_m_s", s.vx, s.vy, s.vz);
     integer("body", t.body);
     integer("layer", t.layer);
@@ -95,7 +107,8 @@ void SnapshotWriter::write(const integrate::Simulation& sim) {
     replace_file_atomically(
         dir_ / name, [&](const fs::path& tmp) { write_snapshot_file(tmp, sim); }, comm);
     std::erase_if(entries_, [&](const SnapshotEntry& e) { return e.step == step; });
-    entries_.push_back({step, sim.state().time, static_cast<std::size_t>(sim.cg().n_cg), name});
+    entries_.push_back({step, sim.state().time, static_cast<std::size_t>(sim.cg().n_cg), name,
+                        sim.sph_model().periodic.any()});
     if (comm.is_root()) write_index();
 }
 
@@ -120,7 +133,8 @@ std::vector<SnapshotEntry> SnapshotWriter::scan(const fs::path& dir, long last_s
         try {
             const Hdf5File h5 = Hdf5File::open_read_only(item.path());
             entries.push_back({step, h5.read_attribute<double>("/", "time_s"),
-                               h5.read_attribute<std::uint64_t>("/", "n_particles"), name});
+                               h5.read_attribute<std::uint64_t>("/", "n_particles"), name,
+                               h5.exists(kSnapshotImages)});
         } catch (const std::exception& e) {
             throw InputError(
                 fmt::format("{} (a snapshot of the run to restart; remove it to go on)", e.what()));

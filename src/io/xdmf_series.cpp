@@ -15,16 +15,10 @@ std::string data_item(const SnapshotEntry& e, const char* dataset, std::size_t c
         dims, integer ? "Int" : "Float", integer ? 4 : 8, e.file, dataset);
 }
 
-}  // namespace
-
-std::string xdmf_series(const std::vector<SnapshotEntry>& entries) {
-    std::string out =
-        "<?xml version=\"1.0\" ?>\n"
-        "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-        "<!-- tribosph particle snapshots: open this file in ParaView (Xdmf reader) -->\n"
-        "<Xdmf Version=\"2.0\">\n"
-        "  <Domain>\n"
-        "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+std::string temporal_collection(const std::vector<SnapshotEntry>& entries, const char* name,
+                                const char* geometry) {
+    std::string out = fmt::format(
+        "    <Grid Name=\"{}\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", name);
     for (const auto& e : entries) {
         out += fmt::format("      <Grid Name=\"step_{}\" GridType=\"Uniform\">\n", e.step);
         out += fmt::format("        <Time Value=\"{:.17g}\"/>\n", e.time_s);
@@ -33,18 +27,37 @@ std::string xdmf_series(const std::vector<SnapshotEntry>& entries) {
             "NodesPerElement=\"1\"/>\n",
             e.n_particles);
         out += "        <Geometry GeometryType=\"XYZ\">\n";
-        out += data_item(e, kSnapshotPositions, 3, false);
+        out += data_item(e, geometry, 3, false);
         out += "        </Geometry>\n";
-        for (const auto& f : kSnapshotFields) {
+        auto attribute = [&](const char* field, std::size_t components, bool integer) {
             out += fmt::format(
-                "        <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n", f.name,
-                f.components == 3 ? "Vector" : "Scalar");
-            out += data_item(e, f.name, f.components, f.integer);
+                "        <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n", field,
+                components == 3 ? "Vector" : "Scalar");
+            out += data_item(e, field, components, integer);
             out += "        </Attribute>\n";
-        }
+        };
+        for (const auto& f : kSnapshotFields) attribute(f.name, f.components, f.integer);
+        if (e.periodic) attribute(kSnapshotImages, 3, true);
         out += "      </Grid>\n";
     }
-    out += "    </Grid>\n  </Domain>\n</Xdmf>\n";
+    out += "    </Grid>\n";
+    return out;
+}
+
+}  // namespace
+
+std::string xdmf_series(const std::vector<SnapshotEntry>& entries) {
+    std::string out =
+        "<?xml version=\"1.0\" ?>\n"
+        "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+        "<!-- tribosph particle snapshots: open this file in ParaView (Xdmf reader) -->\n"
+        "<Xdmf Version=\"2.0\">\n"
+        "  <Domain>\n";
+    out += temporal_collection(entries, "particles", kSnapshotPositions);
+    // A series is periodic whole or not at all (a restart keeps the model).
+    if (!entries.empty() && entries.front().periodic)
+        out += temporal_collection(entries, "particles_unwrapped", kSnapshotUnwrapped);
+    out += "  </Domain>\n</Xdmf>\n";
     return out;
 }
 

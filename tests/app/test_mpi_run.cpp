@@ -15,6 +15,7 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -95,6 +96,40 @@ TEST(MpiRun, TwoAndThreeRanksReproduceTheOneRankSeries) {
         EXPECT_TRUE(Contains(summary, "\"neighbour_rebuilds\": 1"));
         EXPECT_TRUE(Contains(summary, "\"state\": \"completed\""));
         EXPECT_TRUE(fs::exists(dir / "checkpoint.h5"));
+    }
+}
+
+TEST(MpiRun, APeriodicTrackOnTwoAndThreeRanksGivesTheOneRankSeries) {
+    // 200 steps (4.8 um) of tests/data/periodic-track-small.toml with the slider's front at
+    // x = L_x from the start: it crosses the wrap on every rank count; as x slabs on 2 and 3
+    // ranks (the track's first and last slabs are neighbours) and as a 1 x 2 grid on 2 ranks.
+    // The slider stays below x = 2^-16 m = 15.26 um: F_fri_spring_N = sum K (x0 + D - x), a
+    // difference of positions, resolves its own scale (2e-12 N, 3e-11 m of spring) only to
+    // K ulp(x) / 2e-12 N = 5e-11 per differing ulp, and ulp(x) doubles there (measured: 1.7e-10
+    // after it, 1.4e-14 before; the finite layout's columns share this floor).
+    TempDir tmp;
+    const fs::path track = fs::path(TRIBOSPH_SOURCE_DIR) / "tests/data/periodic-track-small.toml";
+    const auto args = [&](const fs::path& dir, const std::string& mode) {
+        return "run " + quote(track) + " --out " + quote(dir) +
+               " --quiet --set run.steps=200 --set model.slider_x_offset_um=5.13"
+               " --set 'parallel.decomposition=\"" +
+               mode + "\"'";
+    };
+    const fs::path one = tmp.root / "np1";
+    ASSERT_EQ(run_tribosph(args(one, "slabs_x"), tmp.root / "io", "np1").status, 0);
+    const auto reference = nlohmann::json::parse(read_text(one / "summary.json"));
+    for (const auto& [ranks, mode] :
+         {std::pair(2, "slabs_x"), std::pair(3, "slabs_x"), std::pair(2, "grid_xy")}) {
+        const fs::path dir = tmp.root / ("np" + std::to_string(ranks) + mode);
+        const Result r = run_on_ranks(ranks, args(dir, mode), tmp.root / "io", dir.stem());
+        ASSERT_EQ(r.status, 0) << r.err;
+        expect_same_series(one / "timeseries.csv", dir / "timeseries.csv", 1e-10);
+        const auto summary = nlohmann::json::parse(read_text(dir / "summary.json"));
+        EXPECT_EQ(summary["ranks"], ranks);
+        for (const char* key : {"mean_abs_cof", "mean_F_fri_N", "period_over_a_cg"})
+            EXPECT_NEAR(summary[key].get<double>(), reference[key].get<double>(),
+                        1e-9 * std::abs(reference[key].get<double>()))
+                << key << " on " << ranks << " ranks, " << mode;
     }
 }
 

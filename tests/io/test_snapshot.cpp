@@ -210,5 +210,54 @@ TEST_F(Snapshots, ScanFindsTheSeriesUpToAStep) {
     EXPECT_TRUE(io::SnapshotWriter::scan(dir_ / "absent", 10, later).empty());
 }
 
+TEST(PeriodicSnapshots, HoldPositionsInTheBoxImageCountsAndTheUnwrappedPositions) {
+    // A 4-cell slider on an 8-cell periodic track, moved on by 1.25 track lengths: its
+    // particles lie one or two periods beyond the box, unwrapped.
+    config::Config c = small_config();
+    c.model.periodic_x = true;
+    c.model.substrate_um[0] = 6.84;
+    c.model.slider_um[0] = 3.42;
+    integrate::Simulation sim(c);
+    const double track = c.model.substrate_um[0] * 1e-6;
+    particles::ParticleState moved = sim.state();
+    for (std::size_t i = 0; i < moved.size(); ++i)
+        if (sim.tags().is_slider(i)) moved.x[i] += 1.25 * track;
+    sim.restore(moved, 0);
+    const fs::path dir =
+        fs::temp_directory_path() / ("tribosph_periodic_snap_" + std::to_string(::getpid()));
+    io::SnapshotWriter(dir).write(sim);
+    const fs::path file = dir / "snapshot_000000.h5";
+    const std::size_t n = sim.state().size();
+    const auto pos = h5_doubles(file, "/position_m");
+    const auto images = h5_doubles(file, "/image_count");  // int32, converted by HDF5
+    const auto unwrapped = h5_doubles(file, "/unwrapped_position_m");
+    ASSERT_EQ(h5_dims(file, "/image_count"), (std::vector<hsize_t>{n, 3}));
+    std::size_t beyond = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = sim.state().x[i];
+        ASSERT_EQ(unwrapped[3 * i], x);
+        ASSERT_GE(pos[3 * i], 0.0);
+        ASSERT_LE(pos[3 * i], track);
+        ASSERT_NEAR(pos[3 * i] + images[3 * i] * track, x, 1e-12 * track);
+        ASSERT_EQ(pos[3 * i + 1], sim.state().y[i]);  // y is not periodic here
+        ASSERT_EQ(images[3 * i + 1], 0.0);
+        beyond += images[3 * i] >= 1.0;
+    }
+    EXPECT_EQ(beyond, static_cast<std::size_t>(sim.cg().slider.count()));
+    // The XDMF index offers both geometries, the image counts as an attribute of each.
+    const std::string xdmf = read_text(dir / "snapshots.xdmf");
+    EXPECT_NE(xdmf.find("<Grid Name=\"particles\""), std::string::npos);
+    EXPECT_NE(xdmf.find("<Grid Name=\"particles_unwrapped\""), std::string::npos);
+    EXPECT_NE(xdmf.find("snapshot_000000.h5:/unwrapped_position_m"), std::string::npos);
+    EXPECT_NE(xdmf.find("<Attribute Name=\"image_count\""), std::string::npos);
+    // A restart reads the series back as periodic.
+    std::vector<fs::path> later;
+    const auto entries = io::SnapshotWriter::scan(dir, 0, later);
+    ASSERT_EQ(entries.size(), 1u);
+    EXPECT_TRUE(entries[0].periodic);
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+}
+
 }  // namespace
 }  // namespace tribosph
