@@ -9,6 +9,7 @@
 
 #include "analysis/energy_ledger.hpp"
 #include "analysis/signal_stats.hpp"
+#include "analysis/steady_state.hpp"
 #include "analysis/stick_slip.hpp"
 
 namespace tribosph::analysis {
@@ -115,25 +116,121 @@ void energy_per_a_cg(const EnergySeries& e, std::span<const double> sliding, std
     s.stored_per_a_cg_J = per(e.kinetic_J) + per(e.spring_J) + per(e.internal_J) - heat;
 }
 
-/// Mean of x over the window cut into blocks of `length` in sliding distance (see
-/// FrictionSummary::mean_cof_stderr): the standard error and the number of blocks.
-std::pair<double, std::size_t> block_standard_error(std::span<const double> sliding,
-                                                    std::span<const double> x, double start,
-                                                    double end, double length, double tol) {
-    if (x.size() != sliding.size() || !(length > 0.0)) return {kNaN, 0};
-    const auto blocks = static_cast<std::size_t>(std::floor((end - start) / length + 1e-9));
-    std::vector<double> means;
-    for (std::size_t k = 0; k < blocks; ++k) {
-        const double from = start + static_cast<double>(k) * length;
-        const std::size_t b = first_row_at(sliding, from, tol);
-        const std::size_t e = first_row_at(sliding, from + length, tol);
-        if (e <= b) return {kNaN, 0};
-        means.push_back(mean(x.subspan(b, e - b)));
+/// The row boundaries of consecutive units of `length` in sliding distance from `start` to
+/// `end`: units k = 0 … returned.size() − 2 hold rows [b[k], b[k + 1]); empty when no whole unit
+/// fits or a unit holds no row.
+std::vector<std::size_t> unit_rows(std::span<const double> sliding, double start, double end,
+                                   double length, double tol) {
+    if (!(length > 0.0) || !(end > start)) return {};
+    const auto units = static_cast<std::size_t>(std::floor((end - start) / length + 1e-9));
+    std::vector<std::size_t> bounds;
+    for (std::size_t k = 0; k <= units; ++k) {
+        bounds.push_back(first_row_at(sliding, start + static_cast<double>(k) * length, tol));
+        if (k > 0 && bounds[k] <= bounds[k - 1]) return {};
     }
-    if (means.size() < 2) return {kNaN, means.size()};
-    const double m = static_cast<double>(means.size());
-    const double sample_sd = standard_deviation(means) * std::sqrt(m / (m - 1.0));
-    return {sample_sd / std::sqrt(m), means.size()};
+    return units > 0 ? bounds : std::vector<std::size_t>{};
+}
+
+/// The mean of `x` over each unit of `bounds`; empty when `x` is missing.
+std::vector<double> unit_means(const std::vector<double>& x, std::size_t n_rows,
+                               const std::vector<std::size_t>& bounds) {
+    std::vector<double> means;
+    if (x.size() != n_rows) return means;
+    for (std::size_t k = 0; k + 1 < bounds.size(); ++k)
+        means.push_back(
+            mean(std::span<const double>(x).subspan(bounds[k], bounds[k + 1] - bounds[k])));
+    return means;
+}
+
+/// What stays stored in the system, E_kin + E_spring + E_int − Q_visc, per row; empty when a
+/// column is missing.
+std::vector<double> stored_energy(const EnergySeries& e, std::size_t n) {
+    std::vector<double> stored;
+    if (e.kinetic_J.size() != n || e.spring_J.size() != n || e.internal_J.size() != n ||
+        e.heat_viscosity_J.size() != n)
+        return stored;
+    for (std::size_t i = 0; i < n; ++i)
+        stored.push_back(e.kinetic_J[i] + e.spring_J[i] + e.internal_J[i] - e.heat_viscosity_J[i]);
+    return stored;
+}
+
+/// The change per a_CG of `column` over each unit of `bounds` (from a unit's first row to the
+/// next unit's first row); empty when the column is missing.
+std::vector<double> unit_rates(const std::vector<double>& column, std::span<const double> sliding,
+                               const std::vector<std::size_t>& bounds, double a_cg) {
+    std::vector<double> rates;
+    if (column.size() != sliding.size() || !(a_cg > 0.0)) return rates;
+    for (std::size_t k = 0; k + 1 < bounds.size(); ++k) {
+        const std::size_t b = bounds[k], e = std::min(bounds[k + 1], sliding.size() - 1);
+        const double travel = (sliding[e] - sliding[b]) / a_cg;
+        if (!(travel > 0.0)) return {};
+        rates.push_back((column[e] - column[b]) / travel);
+    }
+    return rates;
+}
+
+/// The start of the window by the MSER rule (see AnalysisParams): the later of the truncations
+/// of the unit means of the CoF and of the stored energy, units of `unit` from `earliest`.
+double mser_start(const FrictionSeries& series, const EnergySeries& energy, double earliest,
+                  double unit, double tol) {
+    const std::span<const double> sliding(series.sliding_m);
+    const std::size_t n = sliding.size();
+    const std::vector<std::size_t> bounds = unit_rows(sliding, earliest, sliding.back(), unit, tol);
+    if (bounds.empty()) return earliest;
+    const std::size_t d =
+        std::max(mser_truncation(unit_means(series.cof, n, bounds)),
+                 mser_truncation(unit_means(stored_energy(energy, n), n, bounds)));
+    return earliest + static_cast<double>(d) * unit;
+}
+
+/// Fills the batch-means error bars over the cut window [start, end) (see FrictionSummary).
+void error_bars(const FrictionSeries& series, const EnergySeries& energy,
+                const AnalysisParams& params, double unit, double tol, FrictionSummary& s) {
+    const std::span<const double> sliding(series.sliding_m);
+    const std::size_t n = sliding.size();
+    const std::vector<std::size_t> bounds =
+        unit_rows(sliding, s.window_start_m, s.window_end_m, unit, tol);
+    if (bounds.empty()) return;
+    const std::vector<double> cof = unit_means(series.cof, n, bounds);
+    s.mean_cof_periods = bounds.size() - 1;
+    // A constant signal (a perfect periodic modulation) has independent unit means.
+    const double tau = is_constant(cof) ? 0.5 : integrated_autocorrelation_time(cof);
+    s.correlation_length_m = tau * unit;
+    const std::size_t units = s.mean_cof_periods;
+    // Independent units (τ = ½) need blocks of one; correlated ones k (τ − ½) more.
+    const std::size_t block =
+        std::isfinite(tau)
+            ? 1 + static_cast<std::size_t>(
+                      std::ceil(params.block_correlation_times * std::max(0.0, tau - 0.5) - 1e-9))
+            : units;
+    s.block_length_m = static_cast<double>(block) * unit;
+    const auto bars = [&](const std::vector<double>& values) {
+        return batch_means(values, block, params.min_blocks);
+    };
+    const BatchMeans c = bars(cof);
+    s.blocks = c.batches;
+    s.mean_cof_stderr = c.stderr_;
+    s.mean_cof_ci95 = c.ci95;
+    s.mean_F_fri_ci95_N = bars(unit_means(series.F_fri_N, n, bounds)).ci95;
+    const auto rate_bars = [&](const std::vector<double>& column) {
+        return bars(unit_rates(column, sliding, bounds, params.a_cg_m)).ci95;
+    };
+    s.interface_loss_per_a_cg_ci95_J = rate_bars(energy.work_interface_J);
+    s.damping_loss_per_a_cg_ci95_J = rate_bars(energy.work_dissipation_J);
+    s.viscous_heat_per_a_cg_ci95_J = rate_bars(energy.heat_viscosity_J);
+    s.stored_per_a_cg_ci95_J = rate_bars(stored_energy(energy, n));
+}
+
+/// The steady-state check of the budget over the window (see FrictionSummary).
+void steady_energy_check(const AnalysisParams& params, FrictionSummary& s) {
+    const double input = s.drive_work_per_a_cg_J + s.load_work_per_a_cg_J;
+    const double losses =
+        s.interface_loss_per_a_cg_J + s.damping_loss_per_a_cg_J + s.viscous_heat_per_a_cg_J;
+    const double flow = std::max(std::abs(input), std::abs(losses));
+    s.stored_fraction = ratio(s.stored_per_a_cg_J, flow);
+    s.steady_energy_known = std::isfinite(s.stored_fraction);
+    s.steady_energy =
+        s.steady_energy_known && std::abs(s.stored_fraction) <= params.steady_energy_tolerance;
 }
 
 /// JSON number, or null for NaN and ±inf.
@@ -150,22 +247,33 @@ FrictionSummary analyze_friction(const FrictionSeries& series, const EnergySerie
 
     const std::span<const double> sliding(series.sliding_m);
     const std::size_t n = sliding.size();
-    const double start = params.steady_start_m >= 0.0 ? params.steady_start_m : params.a_cg_m;
+    const double earliest = params.steady_start_m >= 0.0 ? params.steady_start_m : params.a_cg_m;
+    double start = params.window_start == "fixed" ? params.fixed_start_m : earliest;
+    s.window_start_rule = params.window_start;
     s.window_start_m = start;
     if (n == 0 || !std::isfinite(start)) return s;
+    const double tol = 1e-9 * std::abs(sliding.back() - sliding.front());
+    const auto period_from = [&](std::size_t first) {
+        const std::span<const double> fri = rows_of(series.F_fri_N, n, {first, n});
+        if (fri.empty()) return PeakPeriod{};
+        const ValueRange r = value_range(fri);
+        return peak_period(sliding.subspan(first), fri, params.min_prominence * (r.max - r.min));
+    };
+    if (params.window_start == "mser") {
+        // Units of the period found from the earliest start on (of a_CG without one).
+        const double p = period_from(first_row_at(sliding, earliest, tol)).period;
+        start = mser_start(series, energy, earliest, p > 0.0 ? p : params.a_cg_m, tol);
+        s.window_start_m = start;
+    }
 
     // Steady window before the cut: peaks and period (SPEC §6).
-    const double tol = 1e-9 * std::abs(sliding.back() - sliding.front());
     RowRange window{first_row_at(sliding, start, tol), n};
     if (window.size() == 0) return s;
     s.window_start_m = sliding[window.begin];
     s.window_end_m = sliding.back();
 
-    const std::span<const double> fri = rows_of(series.F_fri_N, n, window);
-    if (!fri.empty()) {
-        const ValueRange r = value_range(fri);
-        const PeakPeriod peaks = peak_period(sliding.subspan(window.begin), fri,
-                                             params.min_prominence * (r.max - r.min));
+    if (!rows_of(series.F_fri_N, n, window).empty()) {
+        const PeakPeriod peaks = period_from(window.begin);
         s.n_peaks = peaks.n_peaks;
         s.stick_slip_period_m = peaks.period;
         s.stick_slip_period_spread_m = peaks.spread;
@@ -207,10 +315,9 @@ FrictionSummary analyze_friction(const FrictionSeries& series, const EnergySerie
                                [&](double v) { return v < 0.5 * drive_velocity_m_s; })) /
                            static_cast<double>(bottom_vx.size());
 
-    const double block = period > 0.0 ? period : params.a_cg_m;
-    std::tie(s.mean_cof_stderr, s.mean_cof_periods) =
-        block_standard_error(sliding, series.cof, s.window_start_m, s.window_end_m, block, tol);
+    error_bars(series, energy, params, period > 0.0 ? period : params.a_cg_m, tol, s);
     energy_per_a_cg(energy, sliding, window.begin, std::min(window.end, n - 1), params.a_cg_m, s);
+    steady_energy_check(params, s);
 
     // Autocorrelation needs uniform samples: leave out an irregular last row.
     const RowRange uniform{window.begin, std::min(window.end, uniform_rows(sliding))};
@@ -241,14 +348,27 @@ nlohmann::json to_json(const FrictionSummary& s) {
         {"bottom_vx_max_m_s", number(s.bottom_vx_max_m_s)},
         {"stick_slip", s.stick_slip},
         {"stick_fraction", number(s.stick_fraction)},
+        {"window_start_rule", s.window_start_rule},
         {"mean_cof_stderr", number(s.mean_cof_stderr)},
         {"mean_cof_periods", s.mean_cof_periods},
+        {"correlation_length_m", number(s.correlation_length_m)},
+        {"block_length_m", number(s.block_length_m)},
+        {"blocks", s.blocks},
+        {"mean_cof_ci95", number(s.mean_cof_ci95)},
+        {"mean_F_fri_ci95_N", number(s.mean_F_fri_ci95_N)},
+        {"interface_loss_per_a_cg_ci95_J", number(s.interface_loss_per_a_cg_ci95_J)},
+        {"damping_loss_per_a_cg_ci95_J", number(s.damping_loss_per_a_cg_ci95_J)},
+        {"viscous_heat_per_a_cg_ci95_J", number(s.viscous_heat_per_a_cg_ci95_J)},
+        {"stored_per_a_cg_ci95_J", number(s.stored_per_a_cg_ci95_J)},
         {"drive_work_per_a_cg_J", number(s.drive_work_per_a_cg_J)},
         {"load_work_per_a_cg_J", number(s.load_work_per_a_cg_J)},
         {"interface_loss_per_a_cg_J", number(s.interface_loss_per_a_cg_J)},
         {"damping_loss_per_a_cg_J", number(s.damping_loss_per_a_cg_J)},
         {"viscous_heat_per_a_cg_J", number(s.viscous_heat_per_a_cg_J)},
         {"stored_per_a_cg_J", number(s.stored_per_a_cg_J)},
+        {"stored_fraction", number(s.stored_fraction)},
+        {"steady_energy",
+         s.steady_energy_known ? nlohmann::json(s.steady_energy) : nlohmann::json(nullptr)},
         {"delta_kinetic_J", number(s.delta_kinetic_J)},
         {"delta_internal_J", number(s.delta_internal_J)},
         {"delta_spring_J", number(s.delta_spring_J)},

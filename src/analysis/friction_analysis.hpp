@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <limits>
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 #include <vector>
 
 namespace tribosph::analysis {
@@ -34,7 +35,14 @@ struct EnergySeries {
 
 struct AnalysisParams {
     double a_cg_m = std::numeric_limits<double>::quiet_NaN();  ///< CG lattice constant
-    double steady_start_m = -1.0;  ///< start of the steady window; < 0 means one a_CG (SPEC §6)
+    double steady_start_m = -1.0;  ///< earliest start of the window; < 0 means one a_CG (SPEC §6)
+    /// Where the window starts: "one_a_cg" at steady_start_m, "mser" where the start transient
+    /// ends (from steady_start_m on), "fixed" at fixed_start_m (analysis.window_start).
+    std::string window_start = "one_a_cg";
+    double fixed_start_m = 0.0;
+    std::size_t min_blocks = 10;           ///< fewest blocks for an error bar
+    double block_correlation_times = 8.0;  ///< blocks of 1 + ceil(this × (τ − ½)) units
+    double steady_energy_tolerance = 0.05;
     double min_prominence = 0.25;  ///< a peak must stand out by this fraction of the window's
                                    ///< peak-to-peak range of F_fri
 };
@@ -66,13 +74,23 @@ struct FrictionSummary {
     /// Fraction of the window's rows (of its time: rows are evenly spaced in time) in which the
     /// lowest layer's mean x-velocity is below V_drive / 2.
     double stick_fraction = kNaN;
-    /// Standard error of mean_cof over periods: the window is cut into mean_cof_periods blocks
-    /// of one period (stick_slip_period_m, or a_CG when none was found), and this is the sample
-    /// standard deviation of the blocks' mean CoF over sqrt(mean_cof_periods); NaN with fewer
-    /// than two blocks. It takes the blocks as independent: a slower oscillation (e.g. of the
-    /// drive springs, period 2π sqrt(M_CG/K)) makes it an underestimate over few of its periods.
-    double mean_cof_stderr = kNaN;
+    /// Error bars from batch means (README "Steady window and error bars"). The window is cut
+    /// into mean_cof_periods units of one period (stick_slip_period_m, or a_CG when none was
+    /// found); the units' means of the CoF are correlated over correlation_length_m (their
+    /// integrated autocorrelation time, Sokal's window, times the unit; NaN when longer than
+    /// a twentieth of the window); blocks of block_length_m (1 + ceil(k (τ − ½)) units, k =
+    /// block_correlation_times: one unit when the units are independent, τ = ½, and k times
+    /// the excess correlation time more when not) give `blocks` batch means, and each
+    /// *_ci95 is the half-width of the 95 % interval t_{0.975, blocks−1} s / sqrt(blocks) of
+    /// its mean (s the batch means' sample standard deviation), mean_cof_stderr s / sqrt(blocks).
+    /// All of them are NaN with fewer than min_blocks blocks.
+    std::string window_start_rule = "one_a_cg";
     std::size_t mean_cof_periods = 0;
+    double correlation_length_m = kNaN, block_length_m = kNaN;
+    std::size_t blocks = 0;
+    double mean_cof_stderr = kNaN, mean_cof_ci95 = kNaN, mean_F_fri_ci95_N = kNaN;
+    double interface_loss_per_a_cg_ci95_J = kNaN, damping_loss_per_a_cg_ci95_J = kNaN,
+           viscous_heat_per_a_cg_ci95_J = kNaN, stored_per_a_cg_ci95_J = kNaN;
     /// Where the drive's work goes, per a_CG of sliding over the window (the cumulative columns
     /// from its first row to its end, divided by the travel / a_CG): the work of the anchors of
     /// eq. (11) and of the load, what the interface springs (12) and the dissipation (10) take
@@ -82,6 +100,12 @@ struct FrictionSummary {
     double drive_work_per_a_cg_J = kNaN, load_work_per_a_cg_J = kNaN,
            interface_loss_per_a_cg_J = kNaN, damping_loss_per_a_cg_J = kNaN,
            viscous_heat_per_a_cg_J = kNaN, stored_per_a_cg_J = kNaN;
+    /// Steady-state check of the budget over the window: stored_fraction = stored_per_a_cg_J /
+    /// the energy flowing through per a_CG (the larger of drive + load and interface + damping
+    /// + viscous), and steady_energy = |stored_fraction| ≤ steady_energy_tolerance (NaN / false
+    /// with nothing flowing; steady_energy_known says whether it could be decided).
+    double stored_fraction = kNaN;
+    bool steady_energy = false, steady_energy_known = false;
     /// Energy budget over the whole series (first row to last row).
     double delta_kinetic_J = kNaN, delta_internal_J = kNaN, delta_spring_J = kNaN,
            work_drive_J = kNaN, work_dissipation_J = kNaN, work_load_J = kNaN,
@@ -93,7 +117,9 @@ struct FrictionSummary {
 
 /// Analyses a friction series as SPEC §6 prescribes (see FrictionSummary for each field).
 ///
-/// Steady window: the rows from params.steady_start_m (default one a_CG of sliding) to the end.
+/// Steady window: the rows from its start (params.window_start: params.steady_start_m, default
+/// one a_CG of sliding; where MSER finds the start transient of the period means of the CoF and
+/// of the stored energy ending, from there on; or params.fixed_start_m) to the end.
 /// Stick-slip maxima of F_fri are found in that window with prominence >= min_prominence × its
 /// peak-to-peak range of F_fri. When a period T was found, the window is cut at its end to the
 /// whole number floor(len/T) of periods from its first row (kept whole if less than one period

@@ -1,14 +1,17 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "config/config_error.hpp"
+#include "config/config_loader.hpp"
 #include "io/run_summary.hpp"
 
 namespace tribosph::app {
 
-int analyze_command(const std::filesystem::path& dir) {
+int analyze_command(const std::filesystem::path& dir, const std::vector<std::string>& overrides) {
     const auto summary_file = dir / "summary.json";
     std::ifstream in(summary_file);
     if (!in)
@@ -24,7 +27,20 @@ int analyze_command(const std::filesystem::path& dir) {
         throw config::ConfigError(
             fmt::format("{}: not valid JSON: {}", summary_file.string(), e.what()));
     }
-    const auto summary = io::write_summary(dir, io::RunInfo::from_json(old));
+    for (const auto& o : overrides)
+        if (o.rfind("analysis.", 0) != 0)
+            throw config::ConfigError(fmt::format(
+                "--set {}: analyze takes [analysis] keys only (analysis.window_start, "
+                "analysis.window_start_um, analysis.min_blocks, analysis.block_correlation_times, "
+                "analysis.steady_energy_tolerance); the run's other keys are in {}",
+                o, (dir / "config.toml").string()));
+    // The run's [analysis] options (its effective configuration), the defaults without one.
+    analysis::AnalysisOptions options;
+    if (std::filesystem::is_regular_file(dir / "config.toml"))
+        options = config::load_config(dir / "config.toml", overrides).analysis;
+    else if (!overrides.empty())
+        options = config::parse_config("", "(defaults)", overrides).analysis;
+    const auto summary = io::write_summary(dir, io::RunInfo::from_json(old), options);
     fmt::print("{}\n", summary.dump(2));
     return exit_completed;
 }

@@ -45,8 +45,9 @@ int model_command(const ModelOptions& options);
 /// `tribosph run`: runs a simulation into a directory (SPEC §9 outputs), or continues one from
 /// its checkpoint (`--restart DIR`).
 int run_command(const RunOptions& options);
-/// `tribosph analyze DIR`: recomputes DIR/summary.json from DIR/timeseries.csv.
-int analyze_command(const std::filesystem::path& dir);
+/// `tribosph analyze DIR [--set analysis.key=value]...`: recomputes DIR/summary.json from
+/// DIR/timeseries.csv with the [analysis] options of DIR/config.toml and the overrides.
+int analyze_command(const std::filesystem::path& dir, const std::vector<std::string>& overrides);
 /// `tribosph sweep`: runs the cases of a sweep file, each as a child `tribosph run`, and
 /// tabulates their summaries in DIR/sweep.csv.
 int sweep_command(const SweepOptions& options);

@@ -9,7 +9,8 @@ namespace tribosph::app {
 
 /// Keys that may differ between the configuration a checkpoint was written with and the one a
 /// restart continues with: the run length, the output cadences, the thread count, the
-/// warning and instability bounds, the memory check and how the model is cut over the ranks.
+/// warning and instability bounds, the memory check, how the model is cut over the ranks and
+/// how the series is analysed.
 /// None of them changes the computed trajectory.
 inline const char* const kRestartMayChange[] = {"run.steps",
                                                 "run.sliding_um",
@@ -23,7 +24,12 @@ inline const char* const kRestartMayChange[] = {"run.steps",
                                                 "run.max_density_ratio",
                                                 "run.max_energy_error",
                                                 "parallel.decomposition",
-                                                "run.skip_memory_check"};
+                                                "run.skip_memory_check",
+                                                "analysis.window_start",
+                                                "analysis.window_start_um",
+                                                "analysis.min_blocks",
+                                                "analysis.block_correlation_times",
+                                                "analysis.steady_energy_tolerance"};
 
 /// The keys (other than kRestartMayChange) whose values differ between `saved` and `now`, one
 /// "section.key = SAVED (checkpoint) vs NOW" per key, in file order. Empty if they match.

@@ -71,6 +71,9 @@ int main(int argc, char** argv) {
     auto* analyze_cmd =
         app.add_subcommand("analyze", "recompute DIR/summary.json from DIR/timeseries.csv");
     analyze_cmd->add_option("DIR", analyze_dir, "run directory")->required();
+    std::vector<std::string> analyze_overrides;
+    analyze_cmd->add_option("--set", analyze_overrides,
+                            "override an [analysis] key of DIR/config.toml: analysis.key=value");
 
     SweepOptions sweep;
     auto* sweep_cmd = app.add_subcommand("sweep", "run a grid or a list of cases (README: Sweeps)");
@@ -93,7 +96,7 @@ int main(int argc, char** argv) {
     try {
         if (*model_cmd) return model_command(model);
         if (*run_cmd) return run_command(run);
-        if (*analyze_cmd) return analyze_command(analyze_dir);
+        if (*analyze_cmd) return analyze_command(analyze_dir, analyze_overrides);
         if (*sweep_cmd) {
             if (tribosph::parallel::MpiSession::launched())
                 throw tribosph::config::ConfigError(

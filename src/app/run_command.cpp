@@ -135,7 +135,7 @@ int stop_after_output_failure(const RunSetup& setup, io::RunInfo info, const io:
     info.state = "output_failed";
     if (e.file().filename() != "summary.json.tmp" && e.file().filename() != "summary.json") {
         try {
-            io::write_summary(setup.dir, info);
+            io::write_summary(setup.dir, info, setup.config.analysis);
             fmt::print(stderr, "{} written (\"state\": \"output_failed\")\n",
                        (setup.dir / "summary.json").string());
         } catch (const std::exception& summary_error) {
@@ -210,7 +210,7 @@ int run_command(const RunOptions& options) {
 
     nlohmann::json summary;
     try {
-        summary = io::write_summary(setup.dir, info);
+        summary = io::write_summary(setup.dir, info, setup.config.analysis);
     } catch (const io::OutputError& e) {
         return stop_after_output_failure(setup, info, e, outputs.checkpoint_step());
     }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "analysis/analysis_options.hpp"
 #include "forces/force_params.hpp"
 #include "integrate/run_params.hpp"
 #include "model/model_params.hpp"
@@ -21,6 +22,7 @@ struct Config {
     integrate::RunParams run;
     neighbors::NeighborParams neighbors;
     parallel::ParallelParams parallel;
+    analysis::AnalysisOptions analysis;
 
     /// Calls f(section_name, params) for every section, in file order.
     template <class F>
@@ -34,6 +36,7 @@ struct Config {
         f("run", run);
         f("neighbors", neighbors);
         f("parallel", parallel);
+        f("analysis", analysis);
     }
 };
 

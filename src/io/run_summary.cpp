@@ -56,7 +56,8 @@ RunInfo RunInfo::from_json(const nlohmann::json& j) {
     return r;
 }
 
-nlohmann::json write_summary(const std::filesystem::path& dir, const RunInfo& info) {
+nlohmann::json write_summary(const std::filesystem::path& dir, const RunInfo& info,
+                             const analysis::AnalysisOptions& options) {
     const CsvTable table = read_csv_table(dir / "timeseries.csv");
     analysis::FrictionSeries f{table.column("sliding_m"), table.column("F_fri_N"),
                                table.column("F_nor_N"), table.column("CoF"),
@@ -68,6 +69,11 @@ nlohmann::json write_summary(const std::filesystem::path& dir, const RunInfo& in
     analysis::AnalysisParams params;
     params.a_cg_m = info.a_cg_m;
     if (info.start_travel_m != 0.0) params.steady_start_m = info.start_travel_m + info.a_cg_m;
+    params.window_start = options.window_start;
+    params.fixed_start_m = options.window_start_um * 1e-6;
+    params.min_blocks = static_cast<std::size_t>(options.min_blocks);
+    params.block_correlation_times = options.block_correlation_times;
+    params.steady_energy_tolerance = options.steady_energy_tolerance;
     const auto result = analysis::analyze_friction(f, e, params, info.velocity_m_s);
     nlohmann::json summary = info.to_json();
     summary.update(analysis::to_json(result));

@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "analysis/analysis_options.hpp"
+
 namespace tribosph::io {
 
 /// Facts about a run that the time series does not hold (SPEC §9 summary.json).
@@ -32,8 +34,9 @@ struct RunInfo {
     static RunInfo from_json(const nlohmann::json& j);
 };
 
-/// Analyses DIR/timeseries.csv (SPEC §6), merges the result with `info` and writes
-/// DIR/summary.json whole (temporary file + rename). Returns what it wrote.
-nlohmann::json write_summary(const std::filesystem::path& dir, const RunInfo& info);
+/// Analyses DIR/timeseries.csv (SPEC §6) as `options` say ([analysis]), merges the result with
+/// `info` and writes DIR/summary.json whole (temporary file + rename). Returns what it wrote.
+nlohmann::json write_summary(const std::filesystem::path& dir, const RunInfo& info,
+                             const analysis::AnalysisOptions& options);
 
 }  // namespace tribosph::io

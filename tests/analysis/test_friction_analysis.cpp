@@ -254,31 +254,133 @@ TEST(FrictionAnalysis, StickFractionIsTheShareOfTheWindowBelowHalfTheDriveVeloci
     EXPECT_TRUE(std::isnan(analyze_friction(s, {}, params(), kV).stick_fraction));
 }
 
-TEST(FrictionAnalysis, MeanCofStandardErrorOverPeriods) {
+TEST(FrictionAnalysis, MeanCofIntervalFromBatchMeansOfPeriods) {
     // The CoF of each period of the window (rows 100 + 100 k …) is the tooth shifted by +d for
-    // even k and −d for odd k: 9 period means base ± d, 5 of them +d. Their sample standard
-    // deviation is d sqrt(10/9), so the standard error is d sqrt(10/9) / 3 = d sqrt(10) / 9.
-    FrictionSeries s = stick_slip_series(1051);
+    // even k and −d for odd k: 20 period means base ± d, 10 of each. Anticorrelated, their
+    // autocorrelation time is ½ (Sokal's window stops at lag 1): blocks of one period, 20 of
+    // them; sample standard deviation d sqrt(20/19), standard error d / sqrt(19). (21.5 a_CG:
+    // the window holds 20 whole periods of the measured period, a rounding above a_CG.)
+    FrictionSeries s = stick_slip_series(2151);
     const double d = 0.01;
     for (std::size_t i = 100; i < s.cof.size(); ++i) s.cof[i] += ((i - 100) / 100) % 2 ? -d : d;
     const FrictionSummary r = analyze_friction(s, {}, params(), kV);
     ASSERT_NEAR(r.stick_slip_period_m, kACg, 1e-9 * kACg);
-    EXPECT_EQ(r.mean_cof_periods, 9u);
-    EXPECT_NEAR(r.mean_cof_stderr, d * std::sqrt(10.0) / 9.0, 1e-12);
-    EXPECT_NEAR(r.mean_cof, mean_of(s.cof, 100, 1000), 1e-15);
+    EXPECT_EQ(r.mean_cof_periods, 20u);
+    EXPECT_EQ(r.blocks, 20u);
+    EXPECT_NEAR(r.block_length_m, kACg, 1e-9 * kACg);
+    EXPECT_NEAR(r.correlation_length_m, 0.5 * kACg, 1e-9 * kACg);
+    EXPECT_NEAR(r.mean_cof_stderr, d / std::sqrt(19.0), 1e-12);
+    EXPECT_NEAR(r.mean_cof_ci95, 2.093024054 * d / std::sqrt(19.0), 1e-8);
+    EXPECT_NEAR(r.mean_cof, mean_of(s.cof, 100, 2100), 1e-15);
 
-    // A regular tooth has the same mean in every period: no error.
-    EXPECT_NEAR(analyze_friction(stick_slip_series(1051), {}, params(), kV).mean_cof_stderr, 0.0,
-                1e-15);
-    // Without a period the blocks are a_CG long; under two blocks there is no error.
+    // A regular tooth has the same mean in every period: a zero-width interval.
+    const FrictionSummary regular = analyze_friction(stick_slip_series(2151), {}, params(), kV);
+    EXPECT_NEAR(regular.mean_cof_ci95, 0.0, 1e-15);
+    EXPECT_EQ(regular.blocks, 20u);
+    // Nine periods are fewer than min_blocks = 10: no error bar, however regular the signal.
+    const FrictionSummary nine = analyze_friction(stick_slip_series(1051), {}, params(), kV);
+    EXPECT_EQ(nine.mean_cof_periods, 9u);
+    EXPECT_EQ(nine.blocks, 9u);
+    EXPECT_TRUE(std::isnan(nine.mean_cof_stderr));
+    EXPECT_TRUE(std::isnan(nine.mean_cof_ci95));
+    EXPECT_TRUE(std::isnan(nine.mean_F_fri_ci95_N));
+    // Without a period the units are a_CG long.
     FrictionSeries flat = stick_slip_series(1001);
     std::fill(flat.F_fri_N.begin(), flat.F_fri_N.end(), 3e-7);
     const FrictionSummary no_period = analyze_friction(flat, {}, params(), kV);
     ASSERT_TRUE(std::isnan(no_period.stick_slip_period_m));
     EXPECT_EQ(no_period.mean_cof_periods, 9u);  // rows 100 … 1000: 9 whole a_CG
-    const FrictionSummary short_run = analyze_friction(stick_slip_series(250), {}, params(), kV);
-    EXPECT_EQ(short_run.mean_cof_periods, 1u);
-    EXPECT_TRUE(std::isnan(short_run.mean_cof_stderr));
+}
+
+TEST(FrictionAnalysis, CorrelatedPeriodMeansGiveLongerBlocks) {
+    // Period means that follow an AR(1) process (φ = 0.7, τ = ½ + φ/(1 − φ) = 2.8 periods)
+    // over 400 periods: blocks of 1 + ceil(8 (τ − ½)) ≈ 20 periods, so fewer blocks than
+    // periods, and an interval wider than the naive one from independent periods.
+    FrictionSeries s = stick_slip_series(40151);
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> noise(0.0, 0.01);
+    double level = 0.0;
+    for (std::size_t i = 100; i < s.cof.size(); ++i) {
+        if ((i - 100) % 100 == 0) level = 0.7 * level + noise(rng);
+        s.cof[i] += level;
+    }
+    const FrictionSummary r = analyze_friction(s, {}, params(), kV);
+    ASSERT_EQ(r.mean_cof_periods, 400u);
+    const double tau = r.correlation_length_m / kACg;
+    EXPECT_GT(tau, 1.8);
+    EXPECT_LT(tau, 5.0);
+    EXPECT_NEAR(r.block_length_m / kACg, 1.0 + std::ceil(8.0 * (tau - 0.5) - 1e-9), 1e-6);
+    EXPECT_EQ(r.blocks, static_cast<std::size_t>(400 / std::lround(r.block_length_m / kACg)));
+    EXPECT_GE(r.blocks, 10u);
+    // The naive error (period means as independent) is smaller than the batch means' by about
+    // sqrt(2 τ) = 2.4.
+    AnalysisParams naive = params();
+    naive.block_correlation_times = 1e-12;  // blocks of one period
+    const FrictionSummary n = analyze_friction(s, {}, naive, kV);
+    EXPECT_EQ(n.blocks, 400u);
+    EXPECT_GT(r.mean_cof_stderr, 1.6 * n.mean_cof_stderr);
+}
+
+TEST(FrictionAnalysis, MserWindowStartsAfterTheStartTransient) {
+    // The CoF relaxes from +0.5 with a decay length of 5 a_CG onto the tooth, whose period
+    // means scatter by 0.002: MSER puts the window's start where the excess has fallen to the
+    // scatter's standard error (near 5 ln(0.5 / 2e-4) = 39 a_CG), well before half the 100.
+    FrictionSeries s = stick_slip_series(10001);
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> scatter(0.0, 0.002);
+    double shift = 0.0;
+    for (std::size_t i = 0; i < s.cof.size(); ++i) {
+        if (i % kPerPeriod == 0) shift = scatter(rng);
+        s.cof[i] += 0.5 * std::exp(-static_cast<double>(i) * kDx / (5.0 * kACg)) + shift;
+    }
+    AnalysisParams mser = params();
+    mser.window_start = "mser";
+    const FrictionSummary r = analyze_friction(s, {}, mser, kV);
+    EXPECT_EQ(r.window_start_rule, "mser");
+    EXPECT_GT(r.window_start_m, 10.0 * kACg);
+    EXPECT_LT(r.window_start_m, 50.0 * kACg);
+    const FrictionSummary one = analyze_friction(s, {}, params(), kV);
+    EXPECT_EQ(one.window_start_rule, "one_a_cg");
+    EXPECT_NEAR(one.window_start_m, kACg, 1e-9 * kACg);
+    EXPECT_GT(one.mean_cof, r.mean_cof + 0.01);  // the transient biases the default window
+    AnalysisParams fixed = params();
+    fixed.window_start = "fixed";
+    fixed.fixed_start_m = 42.0 * kACg;
+    EXPECT_NEAR(analyze_friction(s, {}, fixed, kV).window_start_m, 42.0 * kACg, 1e-9 * kACg);
+}
+
+TEST(FrictionAnalysis, SteadyEnergyFailsWhileTheSystemStillStoresEnergy) {
+    // 20 a_CG with the drive putting in 1e-15 J per a_CG: all of it lost at the interface
+    // (steady), or half of it lost and half stored as spring energy (still storing).
+    const FrictionSeries s = stick_slip_series(2001);
+    auto energy = [&](double stored_share) {
+        EnergySeries e;
+        for (std::size_t i = 0; i < s.sliding_m.size(); ++i) {
+            const double w = 1e-15 * s.sliding_m[i] / kACg;
+            e.kinetic_J.push_back(1e-12);
+            e.internal_J.push_back(0.0);
+            e.spring_J.push_back(stored_share * w);
+            e.work_drive_J.push_back(w);
+            e.work_dissipation_J.push_back(0.0);
+            e.work_load_J.push_back(0.0);
+            e.work_interface_J.push_back(-(1.0 - stored_share) * w);
+            e.heat_viscosity_J.push_back(0.0);
+        }
+        return e;
+    };
+    const FrictionSummary steady = analyze_friction(s, energy(0.0), params(), kV);
+    EXPECT_TRUE(steady.steady_energy_known);
+    EXPECT_TRUE(steady.steady_energy);
+    EXPECT_NEAR(steady.stored_fraction, 0.0, 1e-9);
+    EXPECT_NEAR(steady.interface_loss_per_a_cg_ci95_J, 0.0, 1e-24);
+    const FrictionSummary storing = analyze_friction(s, energy(0.5), params(), kV);
+    EXPECT_TRUE(storing.steady_energy_known);
+    EXPECT_FALSE(storing.steady_energy);
+    EXPECT_NEAR(storing.stored_fraction, 0.5, 1e-9);
+    // Nothing flowing: undecided.
+    const FrictionSummary idle = analyze_friction(s, {}, params(), kV);
+    EXPECT_FALSE(idle.steady_energy_known);
+    EXPECT_TRUE(to_json(idle)["steady_energy"].is_null());
 }
 
 TEST(FrictionAnalysis, EnergyPerACgSplitsTheDrivesWorkOverTheWindow) {
@@ -349,8 +451,20 @@ TEST(FrictionAnalysis, JsonHasExactlyTheSummaryFieldsWithNullForNaN) {
                                          "heat_viscosity_J",
                                          "energy_balance_error",
                                          "stick_fraction",
+                                         "window_start_rule",
                                          "mean_cof_stderr",
                                          "mean_cof_periods",
+                                         "correlation_length_m",
+                                         "block_length_m",
+                                         "blocks",
+                                         "mean_cof_ci95",
+                                         "mean_F_fri_ci95_N",
+                                         "interface_loss_per_a_cg_ci95_J",
+                                         "damping_loss_per_a_cg_ci95_J",
+                                         "viscous_heat_per_a_cg_ci95_J",
+                                         "stored_per_a_cg_ci95_J",
+                                         "stored_fraction",
+                                         "steady_energy",
                                          "drive_work_per_a_cg_J",
                                          "load_work_per_a_cg_J",
                                          "interface_loss_per_a_cg_J",

@@ -535,8 +535,14 @@ TEST(SweepCli, TwoStartsTabulateTheStickSlipFields) {
         // The window starts one a_CG after the start, and takes two periods (a_CG: the regular
         // modulation at V; no period at rest, so blocks of a_CG).
         EXPECT_GE(value(k, "window_start_m"), value(k, "start_travel_m") + a_cg - 1e-12);
+        // Two periods are fewer than analysis.min_blocks = 10: no standard error, no interval
+        // (empty cells), whatever the two values.
         EXPECT_EQ(value(k, "mean_cof_periods"), 2.0);
-        EXPECT_GE(value(k, "mean_cof_stderr"), 0.0);
+        EXPECT_EQ(rows[k].at("mean_cof_stderr"), "");
+        EXPECT_EQ(rows[k].at("mean_cof_ci95"), "");
+        EXPECT_EQ(rows[k].at("interface_loss_per_a_cg_ci95_J"), "");
+        EXPECT_LE(value(k, "blocks"), 2.0);
+        EXPECT_EQ(rows[k].at("window_start_rule"), "one_a_cg");
         const double in = value(k, "drive_work_per_a_cg_J") + value(k, "load_work_per_a_cg_J");
         const double out_ = value(k, "interface_loss_per_a_cg_J") +
                             value(k, "damping_loss_per_a_cg_J") +
@@ -546,10 +552,13 @@ TEST(SweepCli, TwoStartsTabulateTheStickSlipFields) {
         const double kinetic = 0.5 * 4000 * 5.00757e-15 * 2500.0 * 2500.0;
         EXPECT_NEAR(in, out_, 1e-3 * std::max(std::abs(in), std::abs(out_)) + 1e-15 * kinetic);
     }
-    // At rest the drive's work goes into the stretching springs: all of it stays.
+    // At rest the drive's work goes into the stretching springs: all of it stays, and the
+    // steady-state check of the budget fails.
     EXPECT_GT(value(1, "drive_work_per_a_cg_J"), 0.0);
     EXPECT_NEAR(value(1, "stored_per_a_cg_J"), value(1, "drive_work_per_a_cg_J"),
                 1e-3 * value(1, "drive_work_per_a_cg_J"));
+    EXPECT_NEAR(value(1, "stored_fraction"), 1.0, 1e-3);
+    EXPECT_EQ(rows[1].at("steady_energy"), "false");
 
     // `tribosph analyze` recomputes them from the time series and the run's facts (here from a
     // summary that has lost them all but start_travel_m).
@@ -557,7 +566,8 @@ TEST(SweepCli, TwoStartsTabulateTheStickSlipFields) {
     const auto before = nlohmann::json::parse(read_text(rest / "summary.json"));
     const char* recomputed[] = {"window_start_m",    "stick_fraction",
                                 "mean_cof_stderr",   "mean_cof_periods",
-                                "stored_per_a_cg_J", "interface_loss_per_a_cg_J"};
+                                "stored_per_a_cg_J", "interface_loss_per_a_cg_J",
+                                "blocks",            "steady_energy"};
     auto stripped = before;
     for (const char* key : recomputed) stripped.erase(key);
     write_text(rest / "summary.json", stripped.dump());
@@ -566,6 +576,19 @@ TEST(SweepCli, TwoStartsTabulateTheStickSlipFields) {
     const auto after = nlohmann::json::parse(read_text(rest / "summary.json"));
     for (const char* key : recomputed) EXPECT_EQ(after.at(key), before.at(key)) << key;
     EXPECT_EQ(after.at("start_travel_m"), before.at("start_travel_m"));
+    // With another [analysis] rule given to analyze: the window starts where it says.
+    const Result fixed = run_tribosph(
+        "analyze " + quote(rest) +
+            " --set 'analysis.window_start=\"fixed\"' --set analysis.window_start_um=1.5",
+        dir.io, "fixed");
+    ASSERT_EQ(fixed.status, 0) << fixed.err;
+    const auto moved = nlohmann::json::parse(read_text(rest / "summary.json"));
+    EXPECT_EQ(moved.at("window_start_rule"), "fixed");
+    EXPECT_NEAR(moved.at("window_start_m").get<double>(), 1.5e-6, 0.05e-6);
+    // analyze takes no key of the run itself.
+    const Result bad = run_tribosph("analyze " + quote(rest) + " --set run.steps=3", dir.io, "bad");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_TRUE(Contains(bad.err, "analyze takes [analysis] keys only")) << bad.err;
 }
 
 TEST(SweepCli, UnstableCaseExitsThreeAndIsTabulated) {
