@@ -44,6 +44,24 @@ lowest layer crosses once per a_CG (only k_x enters it; k_z sets the height).
    tau_PT/4 to reach V, i.e. a travel of about V tau_PT / 4 ... V tau_PT / 2 of its anchors,
    which on the 16k substrate (40 a_CG of free travel) fits only below V_fit = 2 L_free / tau_PT.
 
+5. The reduced model (--reduced V1,V2,... [--gamma G1,...] [--passages N]): the rigid slider
+   of 1.-3. integrated in time: its displacement X (all N particles together, mass N M_CG) on
+   its N drive springs K (eq. 11), damped relative to V by eq. (10) (gamma_dis N M_CG (v - V)),
+   against the corrugation force N_f f_x(X) of eq. (12) at the balanced sliding height, started
+   at V. Velocity Verlet with dt = min(tau_PT, a_CG/V)/64; 5/gamma_dis of transient, then a
+   window of --passages passages of a_CG (default 400). Per case: the mean CoF of eqs. (13)-(15)
+   evaluated on the rigid slider's lowest layer (N_f [K (V t - X) + f_x] over N_f [K (gap0 - g)
+   + f_z]) with its 95 % interval from batch means of the passage means (the rule of
+   summary.json: blocks of 1 + ceil(8 (tau - 1/2)) passages, null below 10 blocks; for a rigid
+   slider it is -(1 - N_f/N) times the drive's: the lowest layer's own springs pull with N_f/N
+   of the drive, the layers above push it through the solid, which eq. (13) does not count),
+   the drive's mean force on the whole slider and drive_cof = that over the interface's normal
+   force N_f <f_z> (the friction coefficient proper), the stick fraction (time with v < V/2) and
+   the work split per
+   a_CG: the drive's work, the damping's loss, and the interface's (0: at a fixed height eq. (12)
+   is conservative in X; the SPH model's interface loss comes from the height changing as it
+   slides, which this model freezes).
+
 With --json the numbers are printed as one JSON object (used by scripts/plot_figures.py).
 """
 import argparse
@@ -222,6 +240,122 @@ class Model:
         }
 
 
+def _t975(dof):
+    """0.975 quantile of Student's t: tabulated to 8, Cornish-Fisher beyond (as in C++)."""
+    small = [math.nan, 12.706204736, 4.302652730, 3.182446305, 2.776445105, 2.570581836,
+             2.446911851, 2.364624252, 2.306004135]
+    if dof < len(small):
+        return small[dof]
+    z, v = 1.959963984540054, float(dof)
+    return (z + (z ** 3 + z) / (4 * v) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * v * v)
+            + (3 * z ** 7 + 19 * z ** 5 + 17 * z ** 3 - 15 * z) / (384 * v ** 3)
+            + (79 * z ** 9 + 776 * z ** 7 + 1482 * z ** 5 - 1920 * z ** 3 - 945 * z) / (92160 * v ** 4))
+
+
+def batch_interval(units, min_blocks=10, k=8.0):
+    """(mean, 95 % half-width or None, blocks) of a series of unit means, by summary.json's rule."""
+    y = np.asarray(units, dtype=float)
+    n = len(y)
+    if n < 4 or np.ptp(y) <= 1e-12 * np.abs(y).max():
+        tau = 0.5
+    else:
+        c = y - y.mean()
+        c0 = float(c @ c)
+        tau = 0.5
+        for lag in range(1, n // 4 + 1):
+            tau += float(c[:-lag] @ c[lag:]) / c0
+            if lag >= 5.0 * tau:
+                break
+        else:
+            tau = math.nan
+    block = 1 + math.ceil(k * max(0.0, tau - 0.5) - 1e-9) if math.isfinite(tau) else n
+    blocks = n // block if block > 0 else 0
+    means = y[: blocks * block].reshape(blocks, block).mean(axis=1) if blocks else y[:0]
+    mean = float(means.mean()) if blocks else math.nan
+    if blocks < max(min_blocks, 2):
+        return mean, None, blocks
+    return mean, _t975(blocks - 1) * float(means.std(ddof=1)) / math.sqrt(blocks), blocks
+
+
+def reduced_run(model, kx_over_K, V, gamma, passages=400):
+    """The rigid-slider Prandtl-Tomlinson model (see the module's point 5) for one case."""
+    a, M, K, n, n_f = model.a, model.M, model.K, model.n, model.n_f
+    g = model.equilibrium_gap(kx_over_K, sliding=True)
+    table = 4096
+    X_tab = np.arange(table) * a / table
+    kx, kz = model.k(kx_over_K)
+    dx, r, o = model._pairs(X_tab + model.phase0, g)
+    fx_tab = (kx * o * dx / r).sum(axis=-1)
+    fz_tab = (kz * o * g / r).sum(axis=-1)
+    tau_pt = model.pt_period()
+    dt = min(tau_pt, a / V) / 64.0
+    per_passage = max(1, round(a / V / dt))
+    dt = a / V / per_passage  # whole steps per passage
+    transient = 5.0 / gamma if gamma > 0 else 10 * tau_pt
+    n_transient = int(math.ceil(transient / (a / V))) * per_passage
+    total = n_transient + passages * per_passage
+    mass = n * M
+
+    def fx(X):
+        u = (X % a) / a * table
+        i = int(u)
+        w = u - i
+        return fx_tab[i] * (1 - w) + fx_tab[(i + 1) % table] * w, fz_tab[i] * (1 - w) + fz_tab[(i + 1) % table] * w
+
+    X, v, t = 0.0, V, 0.0
+    f_int, f_n = fx(X)
+    acc = (n * K * (V * t - X) - gamma * mass * (v - V) + n_f * f_int) / mass
+    fri_units, nor_units, drive_units = [], [], []
+    fri_sum = nor_sum = drive_sum = damp = 0.0
+    stick = 0
+    for step in range(1, total + 1):
+        # Velocity Verlet; the damping's velocity term taken at the half step.
+        v_half = v + 0.5 * dt * acc
+        X += dt * v_half
+        t += dt
+        f_int, f_n = fx(X)
+        force = n * K * (V * t - X) + n_f * f_int
+        v = (v_half + 0.5 * dt * (force / mass + gamma * V)) / (1.0 + 0.5 * dt * gamma)
+        acc = (force - gamma * mass * (v - V)) / mass
+        if step > n_transient:
+            fri_sum += n_f * (K * (V * t - X) + f_int)
+            nor_sum += n_f * (K * (model.gap0 - g) + f_n)
+            drive_sum += n * K * (V * t - X)
+            damp += gamma * mass * (v - V) ** 2 * dt
+            stick += v < 0.5 * V
+            if (step - n_transient) % per_passage == 0:
+                fri_units.append(fri_sum / per_passage)
+                nor_units.append(nor_sum / per_passage)
+                drive_units.append(drive_sum / per_passage)
+                fri_sum = nor_sum = drive_sum = 0.0
+    fri, nor = np.array(fri_units), np.array(nor_units)
+    mean_cof, ci, blocks = batch_interval(fri / nor)
+    drive = float(np.mean(drive_units))
+    # The interface's mean normal force N_f <f_z> (the load and the z springs balance it).
+    normal = float(np.mean(nor)) - n_f * K * (model.gap0 - g)
+    return {"kx_over_K": kx_over_K, "V_m_s": V, "gamma_dis_per_s": gamma,
+            "gap_a_cg": g / a, "dt_s": dt, "transient_s": n_transient * dt,
+            "passages": passages, "mean_cof": mean_cof, "mean_cof_ci95": ci, "blocks": blocks,
+            "ratio_of_means_cof": float(fri.mean() / nor.mean()),
+            "drive_force_N": drive, "drive_cof": drive / normal,
+            "stick_fraction": stick / (passages * per_passage),
+            "drive_work_per_a_cg_J": drive * a, "damping_loss_per_a_cg_J": damp / passages,
+            "interface_loss_per_a_cg_J": 0.0}
+
+
+def print_reduced(rows):
+    print("| k_x/K | V (m/s) | gamma_dis (1/s) | gap (a_CG) | mean CoF (13)-(15) | 95 % | blocks | "
+          "drive force (N) | drive CoF | stick fraction | drive work / a_CG (J) | damping / a_CG (J) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        ci = "null" if r["mean_cof_ci95"] is None else f"{r['mean_cof_ci95']:.2g}"
+        print(f"| {r['kx_over_K']:g} | {r['V_m_s']:g} | {r['gamma_dis_per_s']:g} | {r['gap_a_cg']:.4f} | "
+              f"{r['mean_cof']:.4g} | {ci} | {r['blocks']} | {r['drive_force_N']:.3e} | "
+              f"{r['drive_cof']:.4g} | "
+              f"{r['stick_fraction']:.3f} | {r['drive_work_per_a_cg_J']:.3e} | "
+              f"{r['damping_loss_per_a_cg_J']:.3e} |")
+
+
 def load(path):
     with open(path, "rb") as f:
         return Model(tomllib.load(f))
@@ -257,9 +391,22 @@ def main():
     p.add_argument("--kx", default=",".join(f"{k:g}" for k in KX_OVER_K),
                    help="comma-separated k_x/K values")
     p.add_argument("--json", action="store_true")
+    p.add_argument("--reduced", help="comma-separated velocities V (m/s): run the reduced model")
+    p.add_argument("--gamma", help="comma-separated gamma_dis (1/s) for --reduced (default: the config's)")
+    p.add_argument("--passages", type=int, default=400, help="window of --reduced, in passages of a_CG")
     args = p.parse_args()
     model = load(args.config)
-    s = model.summary([float(k) for k in args.kx.split(",")])
+    ks = [float(k) for k in args.kx.split(",")]
+    if args.reduced:
+        gammas = [float(g) for g in args.gamma.split(",")] if args.gamma else [model.gamma]
+        rows = [reduced_run(model, k, float(v), gm, args.passages)
+                for k in ks for gm in gammas for v in args.reduced.split(",")]
+        if args.json:
+            print(json.dumps(rows, indent=1))
+        else:
+            print_reduced(rows)
+        return 0
+    s = model.summary(ks)
     if args.json:
         print(json.dumps(s, indent=1))
     else:

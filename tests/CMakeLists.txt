@@ -30,3 +30,11 @@ if(TRIBOSPH_ENABLE_MPI)
         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;ASAN_OPTIONS=detect_leaks=0")
   endforeach()
 endif()
+
+# The Python scripts' own checks (Debian's python3 with python3-numpy, scripts/install-deps.sh).
+find_program(TRIBOSPH_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(TRIBOSPH_PYTHON3)
+  add_test(NAME python.reduced_model
+           COMMAND ${TRIBOSPH_PYTHON3} -m unittest -v ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_reduced_model.py)
+  set_tests_properties(python.reduced_model PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,51 @@
+"""The reduced rigid-slider model of scripts/stick_slip_estimates.py (point 5): its energy
+budget closes in a steady state, it sticks where the Prandtl-Tomlinson parameter says, and the
+batch-means rule gives no interval below 10 blocks. Run by ctest (python.reduced_model)."""
+import math
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import stick_slip_estimates as sse  # noqa: E402
+
+CONFIG = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                      "configs", "paper", "reference-16k.toml")
+
+
+class ReducedModel(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.model = sse.load(CONFIG)
+
+    def test_steady_state_drive_work_equals_damping_loss(self):
+        # gamma_dis = 1e5/s relaxes in 10 us, within the 50 us of transient: what the drive puts
+        # in per a_CG the damping takes (the interface is conservative at a fixed height).
+        r = sse.reduced_run(self.model, 200.0, 1.0, 1e5, passages=200)
+        self.assertGreater(r["drive_work_per_a_cg_J"], 0.0)
+        self.assertAlmostEqual(r["damping_loss_per_a_cg_J"] / r["drive_work_per_a_cg_J"], 1.0,
+                               delta=0.05)
+        self.assertGreater(r["stick_fraction"], 0.1)  # eta(200 K) > 1: it sticks and slips
+        self.assertGreater(r["drive_cof"], 0.0)
+        # Eq. (13) on a rigid slider's lowest layer: -(1 - N_f/N) of the drive's force.
+        ratio = r["ratio_of_means_cof"] / r["drive_cof"]
+        self.assertLess(ratio, 0.0)
+
+    def test_below_the_pt_boundary_it_slides_smoothly(self):
+        # k_x = 0.2 K: eta far below 1, no stick at 10 m/s.
+        r = sse.reduced_run(self.model, 0.2, 10.0, 1e5, passages=50)
+        self.assertEqual(r["stick_fraction"], 0.0)
+
+    def test_batch_interval_needs_ten_blocks(self):
+        mean, ci, blocks = sse.batch_interval([1.0, 2.0] * 4)
+        self.assertEqual(blocks, 8)
+        self.assertIsNone(ci)
+        mean, ci, blocks = sse.batch_interval([1.0, 3.0] * 10)
+        self.assertEqual(blocks, 20)
+        self.assertAlmostEqual(mean, 2.0)
+        # Anticorrelated units: tau = 1/2, blocks of one; t(19) s / sqrt(20), s = sqrt(20/19).
+        self.assertAlmostEqual(ci, 2.093024054 * math.sqrt(20.0 / 19.0) / math.sqrt(20.0), places=6)
+
+
+if __name__ == "__main__":
+    unittest.main()
