@@ -49,6 +49,7 @@ endif()
 
 file(GLOB_RECURSE TRIBOSPH_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER TRIBOSPH_CORE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+list(FILTER TRIBOSPH_CORE_SOURCES EXCLUDE REGEX ".*/src/python/.*")
 
 add_library(tribosph_core STATIC ${TRIBOSPH_CORE_SOURCES})
 target_include_directories(tribosph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -76,6 +77,40 @@ target_compile_definitions(tribosph_core PUBLIC TRIBOSPH_VERSION="${PROJECT_VERS
 add_executable(tribosph src/app/main.cpp)
 target_link_libraries(tribosph PRIVATE tribosph_core)
 set_target_properties(tribosph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The Python package (README "Python"): python/tribosph copied to build/python/tribosph beside
+# its engine module _core (pybind11, Debian's pybind11-dev, for Debian's /usr/bin/python3):
+# `export PYTHONPATH=$PWD/build/python` after `make build` and `import tribosph` works.
+option(TRIBOSPH_ENABLE_PYTHON "Build the Python module tribosph._core (pybind11)" ON)
+if(TRIBOSPH_ENABLE_PYTHON)
+  if(EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(pybind11 CONFIG)
+endif()
+if(TRIBOSPH_ENABLE_PYTHON AND pybind11_FOUND)
+  # The engine module links the core: position-independent code, without the interposition
+  # that -fPIC would otherwise assume of every global function (it would stop GCC inlining them).
+  set_target_properties(tribosph_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(tribosph_core PRIVATE -fno-semantic-interposition)
+  pybind11_add_module(tribosph_python src/python/bindings.cpp)
+  target_link_libraries(tribosph_python PRIVATE tribosph_core)
+  target_compile_options(tribosph_python PRIVATE -Wno-psabi)
+  set_target_properties(tribosph_python PROPERTIES OUTPUT_NAME _core
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/tribosph)
+  file(GLOB TRIBOSPH_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/tribosph/*.py)
+  set(TRIBOSPH_PYTHON_COPIES)
+  foreach(source ${TRIBOSPH_PYTHON_SOURCES})
+    get_filename_component(name ${source} NAME)
+    set(copy ${CMAKE_BINARY_DIR}/python/tribosph/${name})
+    add_custom_command(OUTPUT ${copy} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${copy}
+                       DEPENDS ${source})
+    list(APPEND TRIBOSPH_PYTHON_COPIES ${copy})
+  endforeach()
+  add_custom_target(tribosph_python_package ALL DEPENDS ${TRIBOSPH_PYTHON_COPIES})
+  add_dependencies(tribosph_python tribosph_python_package)
+endif()
 
 if(TRIBOSPH_ENABLE_TESTS)
   enable_testing()

@@ -35,6 +35,13 @@ endif()
 find_program(TRIBOSPH_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(TRIBOSPH_PYTHON3)
   add_test(NAME python.reduced_model
-           COMMAND ${TRIBOSPH_PYTHON3} -m unittest -v ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_reduced_model.py)
+           COMMAND ${TRIBOSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_reduced_model.py -v)
   set_tests_properties(python.reduced_model PROPERTIES TIMEOUT 300)
+endif()
+if(TRIBOSPH_PYTHON3 AND TARGET tribosph_python)
+  # The Python package (python/tests, pytest from Debian's python3-pytest) on the built engine.
+  add_test(NAME python.package
+           COMMAND ${TRIBOSPH_PYTHON3} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python.package PROPERTIES TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TRIBOSPH_BINARY=$<TARGET_FILE:tribosph>;TRIBOSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()

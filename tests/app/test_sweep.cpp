@@ -564,10 +564,10 @@ TEST(SweepCli, TwoStartsTabulateTheStickSlipFields) {
     // summary that has lost them all but start_travel_m).
     const fs::path rest = out / rows[1].at("dir");
     const auto before = nlohmann::json::parse(read_text(rest / "summary.json"));
-    const char* recomputed[] = {"window_start_m",    "stick_fraction",
-                                "mean_cof_stderr",   "mean_cof_periods",
-                                "stored_per_a_cg_J", "interface_loss_per_a_cg_J",
-                                "blocks",            "steady_energy"};
+    const char* recomputed[] = {
+        "window_start_m",   "stick_fraction",    "mean_cof_stderr",
+        "mean_cof_periods", "stored_per_a_cg_J", "interface_loss_per_a_cg_J",
+        "blocks",           "steady_energy"};
     auto stripped = before;
     for (const char* key : recomputed) stripped.erase(key);
     write_text(rest / "summary.json", stripped.dump());
