@@ -94,7 +94,7 @@ if(TRIBOSPH_ENABLE_PYTHON AND pybind11_FOUND)
   # that -fPIC would otherwise assume of every global function (it would stop GCC inlining them).
   set_target_properties(tribosph_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_options(tribosph_core PRIVATE -fno-semantic-interposition)
-  pybind11_add_module(tribosph_python src/python/bindings.cpp)
+  pybind11_add_module(tribosph_python NO_EXTRAS src/python/bindings.cpp)  # no LTO: a quick link
   target_link_libraries(tribosph_python PRIVATE tribosph_core)
   target_compile_options(tribosph_python PRIVATE -Wno-psabi)
   set_target_properties(tribosph_python PROPERTIES OUTPUT_NAME _core

@@ -17,7 +17,7 @@ models per rank and step (the staggered step, two pair passes):
 Time per step = compute (the measured one-rank 432k step scaled to the rank's owned particles)
 + the bytes of all ranks of a node through its network link + each rank's pack/unpack copy +
 the latencies. It is a projection from these stated assumptions, not a measurement. The memory
-column is the estimator's (README: Memory; measured up to 3.46 M particles and 8 ranks); "fits"
+column is the estimator's (docs/mpi.md: Memory; measured up to 3.46 M particles and 8 ranks); "fits"
 says whether the node's ranks (ranks per node, or P if fewer) fit in the node's memory.
 
   bench/comm_model.py --n-l 250 --n-l 100 --ranks 64 --ranks 4096 --step-s-432k 0.12

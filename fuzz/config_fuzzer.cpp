@@ -1,4 +1,4 @@
-// libFuzzer target for the configuration loader (README: Fuzzing the configuration loader):
+// libFuzzer target for the configuration loader (docs/development.md):
 // any bytes given to config::parse_config must either load or raise config::ConfigError, never
 // crash, hang, leak or trip AddressSanitizer/UndefinedBehaviorSanitizer. Any other exception
 // escapes and is reported by libFuzzer as a crash. Built and run by scripts/fuzz-config.sh.

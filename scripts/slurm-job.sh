@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Example Slurm job script for one tribosph run on several nodes (README: Running with MPI).
+# Example Slurm job script for one tribosph run on several nodes (docs/mpi.md).
 # Submit:  sbatch scripts/slurm-job.sh configs/paper/reference-432k.toml results/432k
 # Re-submitting the same command continues the run from its checkpoint (tribosph run --restart).
 # RUN_DIR must be on a file system that every node sees (Lustre, GPFS, BeeGFS): each checkpoint

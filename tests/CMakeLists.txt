@@ -45,3 +45,10 @@ if(TRIBOSPH_PYTHON3 AND TARGET tribosph_python)
   set_tests_properties(python.package PROPERTIES TIMEOUT 600
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TRIBOSPH_BINARY=$<TARGET_FILE:tribosph>;TRIBOSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+if(TRIBOSPH_PYTHON3)
+  # The documentation against the binary and its links (tests/docs, pytest).
+  add_test(NAME python.docs
+           COMMAND ${TRIBOSPH_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+  set_tests_properties(python.docs PROPERTIES TIMEOUT 120
+      ENVIRONMENT "TRIBOSPH_BINARY=$<TARGET_FILE:tribosph>;TRIBOSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -6,8 +6,8 @@
 
 namespace tribosph::analysis {
 
-/// [analysis]: how summary.json reads a time series (README "Steady window and error bars").
-/// It changes no trajectory, only the analysis, so it may change on restart and `tribosph
+/// [analysis]: how summary.json reads a time series (docs/outputs.md "Steady window and error
+/// bars"). It changes no trajectory, only the analysis, so it may change on restart and `tribosph
 /// analyze DIR` applies DIR/config.toml's values.
 struct AnalysisOptions {
     std::string window_start = "one_a_cg";

@@ -74,8 +74,8 @@ struct FrictionSummary {
     /// Fraction of the window's rows (of its time: rows are evenly spaced in time) in which the
     /// lowest layer's mean x-velocity is below V_drive / 2.
     double stick_fraction = kNaN;
-    /// Error bars from batch means (README "Steady window and error bars"). The window is cut
-    /// into mean_cof_periods units of one period (stick_slip_period_m, or a_CG when none was
+    /// Error bars from batch means (docs/outputs.md "Steady window and error bars"). The window is
+    /// cut into mean_cof_periods units of one period (stick_slip_period_m, or a_CG when none was
     /// found); the units' means of the CoF are correlated over correlation_length_m (their
     /// integrated autocorrelation time, Sokal's window, times the unit; NaN when longer than
     /// a twentieth of the window); blocks of block_length_m (1 + ceil(k (τ − ½)) units, k =

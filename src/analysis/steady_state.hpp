@@ -1,8 +1,8 @@
 #pragma once
 
-// Steady-state statistics of a friction series (README "Steady window and error bars"): where a
-// start transient ends, how long the signal stays correlated, and a 95 % interval of a mean from
-// batch means. Every function accepts short input and answers NaN / 0 instead of failing.
+// Steady-state statistics of a friction series (docs/outputs.md "Steady window and error bars"):
+// where a start transient ends, how long the signal stays correlated, and a 95 % interval of a mean
+// from batch means. Every function accepts short input and answers NaN / 0 instead of failing.
 
 #include <cstddef>
 #include <span>

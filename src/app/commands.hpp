@@ -33,11 +33,23 @@ struct RunOptions {
     bool quiet = false;
 };
 
+/// `tribosph sweep --slurm`: the job array's resources (sbatch options).
+struct SlurmOptions {
+    long cpus_per_task = 1;  ///< OpenMP threads of each case
+    std::string time;        ///< --time of each array task ("" = the cluster's default)
+    std::string partition;   ///< --partition ("" = the default)
+    std::string account;     ///< --account ("" = the default)
+};
+
 struct SweepOptions {
     std::filesystem::path sweep;  ///< the sweep file (TOML, app/sweep_spec.hpp)
     std::filesystem::path out;    ///< the sweep directory: one sub-directory per case
     long jobs = 1;                ///< cases run at once (>= 1)
     bool quiet = false;
+    long case_number = 0;  ///< > 0: run only this case (1-based; a job-array task), no table
+    bool slurm = false;    ///< write OUT/slurm-array.sh instead of running
+    SlurmOptions slurm_options;
+    std::filesystem::path collect;  ///< non-empty: write this sweep directory's sweep.csv
 };
 
 /// `tribosph model`: builds the CG model and prints its table (SPEC §1), no simulation.

@@ -76,12 +76,35 @@ int main(int argc, char** argv) {
                             "override an [analysis] key of DIR/config.toml: analysis.key=value");
 
     SweepOptions sweep;
-    auto* sweep_cmd = app.add_subcommand("sweep", "run a grid or a list of cases (README: Sweeps)");
-    sweep_cmd->add_option("SWEEP", sweep.sweep, "sweep file (TOML)")->required();
-    sweep_cmd->add_option("--out", sweep.out, "sweep directory (created; resumed if it exists)")
-        ->required();
+    auto* sweep_cmd = app.add_subcommand("sweep", "run a grid or a list of cases (docs/sweeps.md)");
+    auto* sweep_file = sweep_cmd->add_option("SWEEP", sweep.sweep, "sweep file (TOML)");
+    auto* sweep_out = sweep_cmd->add_option("--out", sweep.out,
+                                            "sweep directory (created; resumed if it exists)");
     sweep_cmd->add_option("--jobs", sweep.jobs, "cases run at once (default 1)");
     sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress on stderr");
+    auto* sweep_case = sweep_cmd->add_option(
+        "--case", sweep.case_number,
+        "run case K (1-based) only, as a job-array task does; sweep.csv is left to --collect");
+    auto* sweep_slurm = sweep_cmd->add_flag(
+        "--slurm", sweep.slurm, "write OUT/slurm-array.sh (one case per array task), run nothing");
+    sweep_cmd
+        ->add_option("--cpus-per-task", sweep.slurm_options.cpus_per_task,
+                     "--slurm: threads of each case (default 1)")
+        ->needs(sweep_slurm);
+    sweep_cmd->add_option("--time", sweep.slurm_options.time, "--slurm: each task's time limit")
+        ->needs(sweep_slurm);
+    sweep_cmd->add_option("--partition", sweep.slurm_options.partition, "--slurm: the partition")
+        ->needs(sweep_slurm);
+    sweep_cmd->add_option("--account", sweep.slurm_options.account, "--slurm: the account")
+        ->needs(sweep_slurm);
+    sweep_cmd
+        ->add_option("--collect", sweep.collect,
+                     "write DIR/sweep.csv from the summaries of its cases (after a job array)")
+        ->excludes(sweep_file)
+        ->excludes(sweep_out)
+        ->excludes(sweep_case)
+        ->excludes(sweep_slurm);
+    sweep_slurm->excludes(sweep_case);
 
     auto* config_cmd = app.add_subcommand("config", "print the default configuration (every key)");
     bool markdown = false;
@@ -102,6 +125,9 @@ int main(int argc, char** argv) {
                 throw tribosph::config::ConfigError(
                     "sweep: start it without mpirun (its cases are separate processes; run one "
                     "case under MPI with mpirun -np N tribosph run)");
+            if (sweep.collect.empty() && (sweep.sweep.empty() || sweep.out.empty()))
+                throw tribosph::config::ConfigError(
+                    "sweep: give SWEEP and --out DIR (or --collect DIR)");
             return sweep_command(sweep);
         }
         if (*config_cmd) {

@@ -5,7 +5,7 @@
 
 namespace tribosph::app {
 
-/// The peak resident memory a run is expected to take on its largest rank (README: Memory).
+/// The peak resident memory a run is expected to take on its largest rank (docs/mpi.md: Memory).
 struct MemoryEstimate {
     int ranks = 1;
     long particles = 0;           ///< N, the whole model

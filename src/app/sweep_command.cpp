@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <thread>
 
 #include "app/commands.hpp"
 #include "app/sweep_runner.hpp"
+#include "app/sweep_slurm.hpp"
 #include "app/sweep_spec.hpp"
 #include "app/sweep_table.hpp"
 #include "config/config_error.hpp"
@@ -16,6 +18,8 @@
 
 namespace tribosph::app {
 namespace {
+
+namespace fs = std::filesystem;
 
 std::size_t count(const SweepRun& run, CaseState state) {
     return static_cast<std::size_t>(
@@ -36,18 +40,76 @@ void share_the_cores(std::size_t jobs, bool quiet) {
                    jobs, cores, each);
 }
 
+/// The exit status of a sweep that ended as `run` says (its cases that ran or were skipped).
+int sweep_status(const SweepRun& run, bool table_failed) {
+    if (run.signal == SIGINT) return exit_sigint;
+    if (run.signal != 0) return exit_sigterm;
+    if (count(run, CaseState::output_failed) > 0 || table_failed) return exit_output_failed;
+    if (count(run, CaseState::failed) + count(run, CaseState::interrupted) > 0) return exit_failure;
+    return count(run, CaseState::unstable) > 0 ? exit_unstable : exit_completed;
+}
+
+/// `tribosph sweep --collect DIR`: DIR/sweep.csv from DIR/sweep.toml and the cases' summaries.
+int collect_sweep(const fs::path& dir, bool quiet) {
+    if (!fs::is_regular_file(dir / "sweep.toml"))
+        throw config::ConfigError(fmt::format(
+            "--collect {}: no {} (is it a sweep directory, written by `tribosph sweep`?)",
+            dir.string(), (dir / "sweep.toml").string()));
+    const SweepSpec spec = load_sweep(dir / "sweep.toml");
+    std::vector<nlohmann::json> summaries;
+    std::size_t found = 0;
+    for (const auto& c : spec.cases) {
+        summaries.push_back(read_case_summary(dir / c.name));
+        found += summaries.back().is_object();
+    }
+    io::write_file_atomically(dir / "sweep.csv", sweep_table_csv(spec, summaries));
+    if (!quiet)
+        fmt::print(stderr, "sweep: {} of {} cases have a summary; {}\n", found, spec.cases.size(),
+                   (dir / "sweep.csv").string());
+    return exit_completed;
+}
+
 }  // namespace
 
 int sweep_command(const SweepOptions& options) {
+    if (!options.collect.empty()) return collect_sweep(options.collect, options.quiet);
     // Every case's configuration is checked before anything is written or run.
     if (options.jobs < 1)
         throw config::ConfigError(fmt::format("--jobs {}: must be at least 1", options.jobs));
     const SweepSpec spec = load_sweep(options.sweep);
     const std::vector<std::string> configs = validate_sweep(spec);
+    const auto n = static_cast<long>(spec.cases.size());
+    if (options.case_number < 0 || options.case_number > n)
+        throw config::ConfigError(
+            fmt::format("--case {}: the sweep has cases 1 to {}", options.case_number, n));
+    if (options.slurm && options.slurm_options.cpus_per_task < 1)
+        throw config::ConfigError(fmt::format("--cpus-per-task {}: must be at least 1",
+                                              options.slurm_options.cpus_per_task));
     io::check_writable_place(options.out, "--out");
 
     io::create_directories(options.out);
     io::write_file_atomically(options.out / "sweep.toml", spec.resolved_toml);
+    if (options.slurm) {
+        const fs::path out = fs::absolute(options.out).lexically_normal();
+        const fs::path script = out / "slurm-array.sh";
+        io::write_file_atomically(
+            script, slurm_array_script(fs::read_symlink("/proc/self/exe"), out, spec.cases.size(),
+                                       options.slurm_options));
+        fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec,
+                        fs::perm_options::add);
+        fmt::print("{}\nsubmit it with: sbatch {}\n", script.string(), script.string());
+        return exit_completed;
+    }
+    if (options.case_number > 0) {
+        // One job-array task: this case alone, no table (the tasks run at once; --collect
+        // writes it when they have ended).
+        SweepRunOptions pool{options.out, 1, options.quiet, {}};
+        pool.only_case = static_cast<std::size_t>(options.case_number - 1);
+        SweepRun run = run_sweep_cases(spec, configs, pool);
+        const CaseOutcome mine = run.cases[*pool.only_case];
+        run.cases = {mine};
+        return sweep_status(run, false);
+    }
     const auto table = options.out / "sweep.csv";
     // The table of every case directory as it stands: at the start, after each case, at the end.
     // False (and said) if it cannot be written: then the sweep starts no more cases.
@@ -82,11 +144,7 @@ int sweep_command(const SweepOptions& options) {
                    "interrupted or not started; {}\n",
                    spec.cases.size(), count(run, CaseState::completed), unstable, failed,
                    output_failed, interrupted, table.string());
-    if (run.signal == SIGINT) return exit_sigint;
-    if (run.signal != 0) return exit_sigterm;
-    if (output_failed > 0 || table_failed) return exit_output_failed;
-    if (failed + interrupted > 0) return exit_failure;
-    return unstable > 0 ? exit_unstable : exit_completed;
+    return sweep_status(run, table_failed);
 }
 
 }  // namespace tribosph::app

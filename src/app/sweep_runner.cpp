@@ -235,6 +235,10 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
     std::vector<std::size_t> pending;
     std::vector<bool> resume(n, false);
     for (std::size_t k = 0; k < n; ++k) {
+        if (options.only_case && *options.only_case != k) {
+            run.cases[k] = {CaseState::interrupted, true, "not this task's case"};
+            continue;
+        }
         const auto summary = read_case_summary(dir(k));
         const std::string state = summary_state(summary);
         const bool done = state == "completed" || state == "unstable";
@@ -247,11 +251,12 @@ SweepRun run_sweep_cases(const SweepSpec& spec, const std::vector<std::string>& 
         resume[k] = same_config && fs::is_regular_file(dir(k) / "checkpoint.h5", ec);
         pending.push_back(k);
     }
-    if (!options.quiet)
+    if (!options.quiet && !options.only_case)
         fmt::print(stderr, "sweep: {} cases, {} to run ({} finished before), {} at a time\n", n,
                    pending.size(), n - pending.size(), options.jobs);
     for (std::size_t k = 0; k < n; ++k)
-        if (run.cases[k].skipped) report(k, "skipped", run.cases[k]);
+        if (run.cases[k].skipped && (!options.only_case || *options.only_case == k))
+            report(k, "skipped", run.cases[k]);
 
     const SignalCatcher catcher;
     std::map<pid_t, std::size_t> running;

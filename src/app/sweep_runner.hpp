@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ struct SweepRunOptions {
     /// Called after each case that ran here has ended (with its index), e.g. to rewrite the
     /// table; returns false to start no more cases.
     std::function<bool(std::size_t)> case_ended;
+    /// Set: only this case (its index) is considered, the others neither run nor reported.
+    std::optional<std::size_t> only_case;
 };
 
 /// The outcomes of the cases, in case order, and the signal (SIGINT, SIGTERM) that stopped the

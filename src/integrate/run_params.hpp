@@ -64,9 +64,10 @@ struct RunParams {
         v.number("max_density_ratio", max_density_ratio, Range::positive, "1",
                  "instability bound: rho/rho0 outside [1/r, r]");
         v.number("max_energy_error", max_energy_error, Range::positive, "1",
-                 "instability bound: the energy balance error since t = 0 (|dE - W| over the "
-                 "budget's largest term), or a fall of the internal energy by more than this "
-                 "fraction of that term; checked from step sqrt(10 / bound) on");
+                 "instability bound: the drift of the energy balance residual (dE - W) since "
+                 "the first check, step n0 = sqrt(10 / bound), over the budget's largest term so "
+                 "far; or a fall of the internal energy below its start by more than this "
+                 "fraction of that term; checked from step n0 on");
         v.boolean("skip_memory_check", skip_memory_check,
                   "start even if the memory estimate exceeds what this process may use");
     }

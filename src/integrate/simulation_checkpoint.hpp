@@ -26,7 +26,7 @@ struct SimulationCheckpointView {
 };
 
 /// Everything a Simulation carries from one step to the next, so that a run continued from it
-/// is bit-identical to one that never stopped (README: Checkpoints and restart):
+/// is bit-identical to one that never stopped (docs/checkpoints.md):
 /// - the evolved state (with the time) and the step count;
 /// - the rates of the last evaluation: the kick–drift–kick step starts with a half-kick by the
 ///   rates evaluated at the *predicted* state of the previous step, which re-evaluating them at

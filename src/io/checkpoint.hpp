@@ -13,7 +13,7 @@
 
 namespace tribosph::io {
 
-/// The contents of DIR/checkpoint.h5: all a run needs to continue exactly (README: Checkpoints
+/// The contents of DIR/checkpoint.h5: all a run needs to continue exactly (docs/checkpoints.md
 /// and restart).
 struct Checkpoint {
     std::string config_toml;  ///< the effective configuration (config::to_toml)

@@ -11,10 +11,11 @@ class Simulation;
 
 namespace tribosph::io {
 
-/// Particle snapshots for ParaView (README: Snapshots): DIR/snapshots/snapshot_STEP.h5 for each
-/// snapshot (STEP zero-padded to 6 digits; the arrays of io/snapshot_layout.hpp, root attributes
-/// `step`, `time_s`, `n_particles`) and DIR/snapshots/snapshots.xdmf describing the whole series,
-/// rewritten after each snapshot. Every file is written whole or not at all (temporary + rename).
+/// Particle snapshots for ParaView (docs/outputs.md: Snapshots): DIR/snapshots/snapshot_STEP.h5 for
+/// each snapshot (STEP zero-padded to 6 digits; the arrays of io/snapshot_layout.hpp, root
+/// attributes `step`, `time_s`, `n_particles`) and DIR/snapshots/snapshots.xdmf describing the
+/// whole series, rewritten after each snapshot. Every file is written whole or not at all
+/// (temporary + rename).
 class SnapshotWriter {
   public:
     /// Writes into `dir` (created at the first snapshot), continuing the series `existing`

@@ -25,7 +25,7 @@ struct LocalParticles {
     const std::vector<double>*x = nullptr, *y = nullptr, *z = nullptr;
 };
 
-/// Domain decomposition (README: Running with MPI). Each rank owns the particles of its blocks
+/// Domain decomposition (docs/mpi.md). Each rank owns the particles of its blocks
 /// (GridCuts) and holds ghost copies of the particles of other ranks that lie within the halo
 /// radius (the neighbour-list radius κ h_max + skin) of the bounding box of its own particles of
 /// the same body (of any body when SPH crosses bodies; the distance in y a minimum image when y

@@ -6,7 +6,7 @@
 
 namespace tribosph::parallel {
 
-/// [parallel]: how the bodies are cut over the MPI ranks (README: Running with MPI). It changes
+/// [parallel]: how the bodies are cut over the MPI ranks (docs/mpi.md). It changes
 /// which rank computes a particle, never the result, so it may change on restart.
 struct ParallelParams {
     std::string decomposition = "auto";

@@ -1,4 +1,4 @@
-// tribosph._core: the engine for Python (python/tribosph, README "Python"). One process, one
+// tribosph._core: the engine for Python (python/tribosph, docs/python.md). One process, one
 // rank, run.threads OpenMP threads. A Simulation here is the one `tribosph run` steps: the same
 // configuration loading (CONFIG and --set overrides), the same step, observables (13)-(15) and
 // energy ledger, so its time series is the CLI's bit for bit at the same thread count.

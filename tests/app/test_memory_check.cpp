@@ -1,7 +1,7 @@
-// The memory pre-flight of `tribosph run` (README: Memory): a model that does not fit is refused
-// with exit status 2 before anything is allocated or created, saying what it needs, what may be
-// used and how many ranks of this size fit; run.skip_memory_check lets it start (and fail as it
-// will); `tribosph model` prints the estimate, per rank with --ranks.
+// The memory pre-flight of `tribosph run` (docs/mpi.md: Memory): a model that does not fit is
+// refused with exit status 2 before anything is allocated or created, saying what it needs, what
+// may be used and how many ranks of this size fit; run.skip_memory_check lets it start (and fail as
+// it will); `tribosph model` prints the estimate, per rank with --ranks.
 #include <gtest/gtest.h>
 
 #include "run_dir_helpers.hpp"

@@ -1,5 +1,5 @@
 // The memory estimate (app/memory_estimate.cpp) against the peaks it was calibrated on: the
-// measured peak RSS of `tribosph run` (README: Memory) on 1, 2, 3, 4 and 8 ranks; the estimate
+// measured peak RSS of `tribosph run` (docs/mpi.md: Memory) on 1, 2, 3, 4 and 8 ranks; the estimate
 // must be at or above each measurement and at most 7 % above it on one rank, 15 % on several
 // (14 % for the smallest model on 2 ranks; it adds the largest block of each body with its halo).
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// Outputs that cannot be written (README: What survives a failure). One chosen write fails with
-// ENOSPC through the test hook TRIBOSPH_FAIL_WRITE (io/write_fault.hpp) — a time-series row, each
-// part of a checkpoint, its rename, a snapshot, the XDMF index, the summary — or for real,
-// past a file-size limit (RLIMIT_FSIZE: EFBIG, in HDF5's own writes). Each run ends with exit
+// Outputs that cannot be written (docs/checkpoints.md: What survives a failure). One chosen write
+// fails with ENOSPC through the test hook TRIBOSPH_FAIL_WRITE (io/write_fault.hpp) — a time-series
+// row, each part of a checkpoint, its rename, a snapshot, the XDMF index, the summary — or for
+// real, past a file-size limit (RLIMIT_FSIZE: EFBIG, in HDF5's own writes). Each run ends with exit
 // status 4, names the file and the system's reason, leaves no temporary file, keeps the last
 // whole checkpoint, and `run --restart` from it (also past a row cut short) gives the time
 // series (and snapshot index) of the run that never failed, row for row. A sweep stops starting

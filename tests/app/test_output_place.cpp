@@ -1,8 +1,10 @@
-// An output place that cannot be written (README: What survives a failure) is bad input: exit
-// status 2 naming the path and the reason, before anything is created — a file in the way of
+// An output place that cannot be written (docs/checkpoints.md: What survives a failure) is bad
+// input: exit status 2 naming the path and the reason, before anything is created — a file in the
+// way of
 // --out, a parent that is not a directory, a directory this user may not write into (for run
 // --out, run --restart and sweep --out). (A file system mounted read-only is the same check,
-// access(2) answering EROFS; it needs root to set up and is checked by hand, see README.)
+// access(2) answering EROFS; it needs root to set up and is checked by hand, see
+// docs/checkpoints.md.)
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-// `tribosph run --restart DIR` (README: Checkpoints and restart): a run split at a step and
+// `tribosph run --restart DIR` (docs/checkpoints.md): a run split at a step and
 // continued from its checkpoint writes a time series bit-identical, row by row, to the run that
 // never stopped; bad restarts (damaged, truncated, foreign or missing checkpoint, changed
 // configuration, unreadable files) exit with status 2, name the file and touch nothing; an

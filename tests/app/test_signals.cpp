@@ -1,4 +1,4 @@
-// Signals (README: Checkpoints and restart): SIGTERM/SIGINT finish the step, write a checkpoint,
+// Signals (docs/checkpoints.md): SIGTERM/SIGINT finish the step, write a checkpoint,
 // flush the outputs and exit with 143/130 and "state": "interrupted"; `--restart` then completes
 // the run bit-identically to an uninterrupted one. A second signal ends the process at once.
 // SIGKILL loses only the steps since the last periodic checkpoint. Each run is a child process.

@@ -591,6 +591,64 @@ TEST(SweepCli, TwoStartsTabulateTheStickSlipFields) {
     EXPECT_TRUE(Contains(bad.err, "analyze takes [analysis] keys only")) << bad.err;
 }
 
+TEST(SweepCli, AJobArrayOfTwoCasesCollectsTheLocalTable) {
+    // `--slurm` writes the array script and runs nothing; its per-case command, run for task 1
+    // and 2 (as Slurm would, SLURM_ARRAY_TASK_ID set), then `--collect`, gives the table of
+    // `tribosph sweep` run here, but for the wall times.
+    TempDir dir;
+    const fs::path sweep = write_sweep(dir, R"(
+[set]
+"run.steps" = 3
+"run.threads" = 1
+[grid]
+"load.normal_load_uN" = [0.1, 0.2]
+)");
+    const fs::path local = dir.work / "local", array = dir.work / "array";
+    ASSERT_EQ(run_tribosph("sweep " + quote(sweep) + " --out " + quote(local) + " --quiet", dir.io,
+                           "local")
+                  .status,
+              0);
+    Result r = run_tribosph("sweep " + quote(sweep) + " --out " + quote(array) +
+                                " --slurm --cpus-per-task 2 --time 01:00:00 --partition short",
+                            dir.io, "slurm");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string script = read_text(array / "slurm-array.sh");
+    EXPECT_TRUE(Contains(script, "#SBATCH --array=1-2\n"));
+    EXPECT_TRUE(Contains(script, "#SBATCH --cpus-per-task=2\n"));
+    EXPECT_TRUE(Contains(script, "#SBATCH --time=01:00:00\n"));
+    EXPECT_TRUE(Contains(script, "#SBATCH --partition=short\n"));
+    EXPECT_TRUE(Contains(script, "--case \"${SLURM_ARRAY_TASK_ID}\""));
+    EXPECT_EQ(listing(array), (std::set<std::string>{"slurm-array.sh", "sweep.toml"}));
+    for (const std::string task : {"2", "1", "1"}) {  // the last: a completed case does nothing
+        const fs::path log = dir.io / ("task" + task + ".log");
+        const std::string cmd = "SLURM_ARRAY_TASK_ID=" + task + " bash " +
+                                quote(array / "slurm-array.sh") + " >" + quote(log) + " 2>&1";
+        const int raw = std::system(cmd.c_str());
+        ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << read_text(log);
+    }
+    EXPECT_FALSE(fs::exists(array / "sweep.csv"));  // the tasks leave the table to --collect
+    r = run_tribosph("sweep --collect " + quote(array), dir.io, "collect");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto want = read_table(local / "sweep.csv"), got = read_table(array / "sweep.csv");
+    ASSERT_EQ(got.size(), 2u);
+    ASSERT_EQ(want.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+        ASSERT_EQ(got[k].size(), want[k].size());
+        for (const auto& [key, value] : want[k])
+            if (key != "wall_s" && key != "particle_steps_per_s")
+                EXPECT_EQ(got[k].at(key), value) << key << " of case " << k + 1;
+    }
+    // A case that is not in the sweep, and --collect of a directory that is none.
+    r = run_tribosph("sweep " + quote(sweep) + " --out " + quote(array) + " --case 3", dir.io,
+                     "case3");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(Contains(r.err, "--case 3: the sweep has cases 1 to 2")) << r.err;
+    fs::create_directories(dir.root / "empty");
+    r = run_tribosph("sweep --collect " + quote(dir.root / "empty"), dir.io, "nosweep");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(Contains(r.err, "is it a sweep directory")) << r.err;
+}
+
 TEST(SweepCli, UnstableCaseExitsThreeAndIsTabulated) {
     TempDir dir;
     // dt = 2000 ps (Courant number about 5) blows up within a few steps.
