@@ -21,17 +21,21 @@ double total_energy(const Simulation& sim) {
 
 }  // namespace
 
-config::Config free_block_config(const std::string& integrator, double courant) {
-    config::Config c;
-    c.model.n_l = 3000;
-    c.model.slider_um = {5.13, 5.13, 5.13};
-    c.model.substrate_um = {5.13, 5.13, 5.13};
+void free_the_bodies(config::Config& c) {
     c.model.fixed_substrate_layers = 0;
     c.drive.K_N_m = 0.0;
     c.drive.gamma_dis_per_s = 0.0;
     c.drive.slider_initial_velocity = "rest";
     c.interface.kx_over_K = 0.0;
     c.load.normal_load_uN = 0.0;
+}
+
+config::Config free_block_config(const std::string& integrator, double courant) {
+    config::Config c;
+    c.model.n_l = 3000;
+    c.model.slider_um = {5.13, 5.13, 5.13};
+    c.model.substrate_um = {5.13, 5.13, 5.13};
+    free_the_bodies(c);
     c.sph.av_A = 0.0;
     c.sph.av_B = 0.0;
     c.run.integrator = integrator;

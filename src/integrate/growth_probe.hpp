@@ -18,6 +18,11 @@ namespace tribosph::integrate {
 /// scheme.
 config::Config free_block_config(const std::string& integrator, double courant);
 
+/// Leaves the SPH solids alone in `c`: nothing fixed, no drive springs (11), no dissipation
+/// (10), no interface springs (12), no load, the slider at rest: what the conservation tests
+/// and the growth probe integrate.
+void free_the_bodies(config::Config& c);
+
 struct Growth {
     /// Amplitude growth per step, g = (E_end / E_mid)^{1/(2 (n_end − n_mid))}, over the second
     /// half of the run (after the fastest-growing mode has come to dominate).

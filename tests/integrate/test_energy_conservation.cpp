@@ -10,6 +10,7 @@
 #include <string>
 
 #include "config/config.hpp"
+#include "integrate/growth_probe.hpp"
 #include "integrate/simulation.hpp"
 #include "single_thread.hpp"
 
@@ -30,12 +31,7 @@ static config::Config isolated_config(const std::string& integrator, double cour
     c.model.n_l = 3000;
     c.model.slider_um = {3.42, 3.42, 3.42};
     c.model.substrate_um = {6.84, 3.42, 3.42};
-    c.model.fixed_substrate_layers = 0;
-    c.drive.K_N_m = 0.0;
-    c.drive.gamma_dis_per_s = 0.0;
-    c.drive.slider_initial_velocity = "rest";
-    c.interface.kx_over_K = 0.0;
-    c.load.normal_load_uN = 0.0;
+    integrate::free_the_bodies(c);
     c.sph.u0_J_kg = u0;
     c.run.courant = courant;  // dt_ps = "auto": dt = C min h / c_max
     c.run.integrator = integrator;

@@ -14,6 +14,7 @@
 
 #include "config/config.hpp"
 #include "config/config_error.hpp"
+#include "integrate/growth_probe.hpp"
 #include "integrate/simulation.hpp"
 #include "single_thread.hpp"
 
@@ -98,12 +99,7 @@ TEST(PeriodicTrack, AFreePeriodicBodyConservesMomentumAndEnergy) {
     // dissipation, no interface, no load; random velocities that carry particles across x = 0.
     config::Config c = track_config(0.0);
     c.model.slider_um[0] = c.model.substrate_um[0];
-    c.model.fixed_substrate_layers = 0;
-    c.drive.K_N_m = 0.0;
-    c.drive.gamma_dis_per_s = 0.0;
-    c.drive.slider_initial_velocity = "rest";
-    c.interface.kx_over_K = 0.0;
-    c.load.normal_load_uN = 0.0;
+    integrate::free_the_bodies(c);
     c.sph.u0_J_kg = 2e4;
     c.run.courant = 0.1;
     integrate::Simulation sim(c);

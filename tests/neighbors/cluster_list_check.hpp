@@ -99,4 +99,21 @@ inline void expect_each_pair_once(const particles::ParticleState& s,
     EXPECT_GT(pairs, 0u);
 }
 
+/// Every owned particle's list equals brute_force_entries, and every pair within `radius` is
+/// computed once (expect_each_pair_once).
+inline void expect_list_is_brute_force(const particles::ParticleState& s,
+                                       const particles::ParticleTags& t,
+                                       const neighbors::VerletList& list, double radius,
+                                       bool cross_body, particles::PeriodicBox periodic = {}) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (!t.owned[i]) continue;
+        const ExpectedEntries want =
+            brute_force_entries(s, t, list, i, radius, cross_body, periodic);
+        const ExpectedEntries got = listed_entries(list, i);
+        ASSERT_EQ(got.pairs, want.pairs) << "particle " << i;
+        ASSERT_EQ(got.others, want.others) << "particle " << i;
+    }
+    expect_each_pair_once(s, t, list, radius, cross_body, periodic);
+}
+
 }  // namespace tribosph::test

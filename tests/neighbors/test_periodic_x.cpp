@@ -70,14 +70,7 @@ TEST_P(PeriodicXList, MatchesBruteForceMinimumImage) {
         EXPECT_EQ(list.slab_count(), 2u);
         EXPECT_EQ(list.next_slab(1), 2u);  // no wrap: slab 1 is the last
     }
-    for (std::size_t i = 0; i < b.state.size(); ++i) {
-        const test::ExpectedEntries want =
-            test::brute_force_entries(b.state, b.tags, list, i, radius, false, periodic);
-        const test::ExpectedEntries got = test::listed_entries(list, i);
-        ASSERT_EQ(got.pairs, want.pairs) << "particle " << i;
-        ASSERT_EQ(got.others, want.others) << "particle " << i;
-    }
-    test::expect_each_pair_once(b.state, b.tags, list, radius, false, periodic);
+    test::expect_list_is_brute_force(b.state, b.tags, list, radius, false, periodic);
 }
 
 sph::SphModel model_with(double period) {

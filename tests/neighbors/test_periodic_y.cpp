@@ -51,14 +51,7 @@ TEST(PeriodicY, ListMatchesBruteForceMinimumImage) {
     neighbors::VerletList list;
     list.build(b.state, b.tags, radius - 0.1 * a, 0.1 * a, false, periodic);
     ASSERT_GT(list.cluster_count(), 0u);
-    for (std::size_t i = 0; i < b.state.size(); ++i) {
-        const test::ExpectedEntries want =
-            test::brute_force_entries(b.state, b.tags, list, i, radius, false, periodic);
-        const test::ExpectedEntries got = test::listed_entries(list, i);
-        ASSERT_EQ(got.pairs, want.pairs) << "particle " << i;
-        ASSERT_EQ(got.others, want.others) << "particle " << i;
-    }
-    test::expect_each_pair_once(b.state, b.tags, list, radius, false, periodic);
+    test::expect_list_is_brute_force(b.state, b.tags, list, radius, false, periodic);
 }
 
 TEST(PeriodicY, RatesDoNotDependOnThePositionInY) {
