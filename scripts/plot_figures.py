@@ -10,8 +10,6 @@ directory per case. A missing sweep is skipped with a note, so a partial study s
 it has.
 """
 import argparse
-import csv
-import json
 import math
 import os
 import sys
@@ -23,7 +21,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 import stick_slip_estimates  # noqa: E402
+import tribosph  # noqa: E402
 
 SYSTEMS = {3000: "16 000 particles (N_l = 3000)", 1000: "432 000 particles (N_l = 1000)",
            500: "3 456 000 particles (N_l = 500)"}
@@ -34,8 +34,7 @@ def read_sweep(results, name):
     if not os.path.isfile(path):
         print(f"plot_figures: {path} missing, skipped", file=sys.stderr)
         return []
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = tribosph.load_sweep(os.path.join(results, name)).rows
     for r in rows:
         r["_dir"] = os.path.join(results, name, r["dir"]) if not os.path.isabs(r["dir"]) else r["dir"]
     finished = [r for r in rows if r.get("state") in ("completed", "unstable")]
@@ -53,10 +52,8 @@ def num(row, key):
 
 
 def read_series(case_dir):
-    data = np.genfromtxt(os.path.join(case_dir, "timeseries.csv"), delimiter=",", names=True)
-    with open(os.path.join(case_dir, "summary.json")) as f:
-        summary = json.load(f)
-    return data, summary
+    run = tribosph.load_run(case_dir)
+    return run.timeseries, run.summary
 
 
 def mark_lattice(ax, a_cg_um, xmax):

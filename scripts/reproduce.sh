@@ -26,4 +26,7 @@ for s in $SWEEPS; do
   fi
 done
 /usr/bin/python3 scripts/plot_figures.py "$RESULTS" --out figures
+if [ -f "$RESULTS/friction-law/sweep.csv" ]; then
+  /usr/bin/python3 scripts/plot_friction_law.py "$RESULTS/friction-law" --out figures/friction_law.png
+fi
 echo "reproduce: done in $(( $(date +%s) - start )) s" >&2

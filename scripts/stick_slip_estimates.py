@@ -338,6 +338,7 @@ def reduced_run(model, kx_over_K, V, gamma, passages=400):
             "passages": passages, "mean_cof": mean_cof, "mean_cof_ci95": ci, "blocks": blocks,
             "ratio_of_means_cof": float(fri.mean() / nor.mean()),
             "drive_force_N": drive, "drive_cof": drive / normal,
+            "mean_F_fri_N": float(fri.mean()), "mean_F_nor_N": float(nor.mean()),
             "stick_fraction": stick / (passages * per_passage),
             "drive_work_per_a_cg_J": drive * a, "damping_loss_per_a_cg_J": damp / passages,
             "interface_loss_per_a_cg_J": 0.0}

@@ -9,13 +9,14 @@ Usage: /usr/bin/python3 scripts/summarize_reproduction.py [RESULTS_DIR]   (defau
          the two terms of F_fri (13) and F_nor (14), the contacts and the energy budget of one run,
          over its steady window (from one a_CG of sliding on)
 """
-import csv
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 import stick_slip_estimates  # noqa: E402
+import tribosph  # noqa: E402
 
 COLUMNS = [
     ("state", "state", None),
@@ -48,13 +49,8 @@ def cell(row, key, fmt):
 
 
 def force_terms(case_dir):
-    import json
-
-    import numpy as np
-
-    data = np.genfromtxt(os.path.join(case_dir, "timeseries.csv"), delimiter=",", names=True)
-    with open(os.path.join(case_dir, "summary.json")) as f:
-        summary = json.load(f)
+    run = tribosph.load_run(case_dir)
+    data, summary = run.timeseries, run.summary
     window = data["sliding_m"] >= summary["a_cg_m"]
     print(f"\n### force terms of `{case_dir}` (sliding >= a_CG)\n")
     print("| column | mean | min | max |\n|---|---|---|---|")
@@ -71,11 +67,9 @@ def force_terms(case_dir):
 
 
 def read_sweep(path):
-    with open(path, newline="") as f:
-        reader = csv.DictReader(f)
-        rows = list(reader)
-        fields = reader.fieldnames or []
-    return rows, [f for f in fields[2:] if "." in f]  # configuration keys are dotted
+    """The rows of the sweep whose sweep.csv is `path`, and its swept (dotted) keys."""
+    sweep = tribosph.load_sweep(os.path.dirname(path))
+    return sweep.rows, [f for f in sweep.names[2:] if "." in f]
 
 
 def compare_systems(results, name):

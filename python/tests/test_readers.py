@@ -50,6 +50,9 @@ def test_sweep_table_and_its_runs(tmp_path):
     runs = s.runs
     assert [len(r.timeseries) for r in runs] == [4, 4]
     assert math.isclose(runs[1].config["load"]["normal_load_uN"], 0.2)
+    # A case that has not run is None.
+    (tmp_path / "out" / s.rows[1]["dir"] / "timeseries.csv").unlink()
+    assert tribosph.load_sweep(tmp_path / "out").runs[1] is None
 
 
 def test_a_missing_run_says_what_is_missing(tmp_path):

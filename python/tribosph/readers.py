@@ -154,7 +154,9 @@ class Sweep:
 
     @property
     def runs(self):
-        return [Run(self.dir / r["dir"]) for r in self.rows]
+        """Each case's Run, in table order; None for a case that has not run (yet)."""
+        return [Run(self.dir / r["dir"]) if (self.dir / r["dir"] / "timeseries.csv").is_file()
+                else None for r in self.rows]
 
     def __len__(self):
         return len(self.rows)

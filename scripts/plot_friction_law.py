@@ -1,0 +1,110 @@
+#!/usr/bin/python3
+"""The friction law: figures/friction_law.png from the friction-law sweep and the reduced model.
+
+Usage: /usr/bin/python3 scripts/plot_friction_law.py SWEEP_DIR [--out PNG]
+       (SWEEP_DIR: `tribosph sweep configs/paper/sweeps/friction-law.toml --out SWEEP_DIR`, or
+       results/reproduce/friction-law after `SWEEPS=friction-law make reproduce`)
+
+Two panels against the sliding velocity V, one colour per k_x:
+- the mean CoF of eqs. (13)-(15) with its 95 % interval (summary.json's mean_cof_ci95; cases
+  without an interval are drawn hollow), the reduced rigid-slider model's (scripts/
+  stick_slip_estimates.py point 5) as a line;
+- the drive's friction coefficient, the drive's work per a_CG over a_CG (the mean force the
+  drive needs) over the mean F_nor of eq. (14), for the SPH cases and the reduced model.
+The paper's CoF 0.3 is marked. Prints the table it draws. Exit status 2 on a missing input.
+"""
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "python"))
+sys.path.insert(0, str(ROOT / "scripts"))
+import stick_slip_estimates as sse  # noqa: E402
+import tribosph  # noqa: E402
+
+PAPER_COF = 0.3
+
+
+def sph_cases(sweep):
+    rows = []
+    for run in sweep.runs:
+        if run is None:
+            continue
+        s = run.summary
+        if s.get("state") != "completed":
+            continue
+        cfg = run.config
+        a = s["a_cg_m"]
+        rows.append({"kx": cfg["interface"]["kx_over_K"], "V": cfg["drive"]["velocity_m_s"],
+                     "gamma": cfg["drive"]["gamma_dis_per_s"], "cof": s["mean_cof"],
+                     "ci": s.get("mean_cof_ci95"), "blocks": s.get("blocks"),
+                     "drive_cof": s["drive_work_per_a_cg_J"] / a / s["mean_F_nor_N"],
+                     "steady": s.get("steady_energy"), "stick": s.get("stick_fraction"),
+                     "interface": s.get("interface_loss_per_a_cg_J"),
+                     "damping": s.get("damping_loss_per_a_cg_J")})
+    return rows
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("sweep_dir", type=Path)
+    p.add_argument("--out", type=Path, default=ROOT / "figures" / "friction_law.png")
+    args = p.parse_args()
+    try:
+        sweep = tribosph.load_sweep(args.sweep_dir)
+    except FileNotFoundError as e:
+        print(f"plot_friction_law.py: {e}", file=sys.stderr)
+        return 2
+    cases = sph_cases(sweep)
+    if not cases:
+        print(f"plot_friction_law.py: {args.sweep_dir}: no completed case", file=sys.stderr)
+        return 2
+    model = sse.load(ROOT / "configs" / "paper" / "reference-16k.toml")
+    velocities = [10 ** (e / 4) for e in range(-4, 5)]  # 0.1 ... 10 m/s
+    fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(7, 8))
+    print("| k_x/K | V (m/s) | gamma_dis | mean CoF (13) | 95 % | blocks | steady | stick | "
+          "drive CoF | interface / a_CG (J) | damping / a_CG (J) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for colour, kx in zip(("C0", "C1", "C2", "C3"), sorted({c["kx"] for c in cases})):
+        mine = sorted((c for c in cases if c["kx"] == kx), key=lambda c: c["V"])
+        gamma = mine[0]["gamma"]
+        reduced = [sse.reduced_run(model, kx, v, gamma, 200) for v in velocities]
+        ax1.plot(velocities, [r["mean_cof"] for r in reduced], color=colour, lw=1,
+                 label=f"reduced model, k_x = {kx:g} K")
+        ax2.plot(velocities, [r["drive_force_N"] / r["mean_F_nor_N"] for r in reduced],
+                 color=colour, lw=1, label=f"reduced model, k_x = {kx:g} K")
+        for c in mine:
+            filled = c["ci"] is not None
+            ax1.errorbar(c["V"], c["cof"], yerr=c["ci"] if filled else None, fmt="o",
+                         color=colour, mfc=colour if filled else "none", capsize=3)
+            ax2.plot(c["V"], c["drive_cof"], "o", color=colour)
+            ci = "null" if c["ci"] is None else f"{c['ci']:.2g}"
+            print(f"| {kx:g} | {c['V']:g} | {c['gamma']:g} | {c['cof']:.3g} | {ci} | "
+                  f"{c['blocks']} | {c['steady']} | {c['stick']:.3f} | {c['drive_cof']:.3g} | "
+                  f"{c['interface']:.3e} | {c['damping']:.3e} |")
+        ax1.plot([], [], "o", color=colour, label=f"SPH, k_x = {kx:g} K, γ = {gamma:g}/s")
+    for ax in (ax1, ax2):
+        ax.set_xscale("log")
+        ax.axhline(PAPER_COF, color="grey", ls="--", lw=0.8)
+        ax.axhline(0.0, color="black", lw=0.5)
+    ax1.text(0.11, PAPER_COF, " the paper's CoF 0.3", va="bottom", color="grey")
+    ax1.set_ylabel("mean CoF, eqs. (13)-(15), 95 %")
+    ax2.set_ylabel("drive's CoF: W_drive / (a_CG <F_nor>)")
+    ax2.set_xlabel("sliding velocity V (m/s)")
+    ax1.legend(fontsize=7)
+    fig.tight_layout()
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(args.out, dpi=130)
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
