@@ -25,8 +25,8 @@ def _toml_value(v):
 class Simulation:
     """One simulation in this process: Simulation(config_path, overrides={"run.steps": 50}).
 
-    overrides are the CLI's --set section.key=value (Python values, or TOML text as str when
-    prefixed by nothing else: {"run.dt_ps": "auto"} sets the string "auto"). Bad input raises
+    overrides are the CLI's --set section.key=value with Python values (bool, int, float, str,
+    lists of them), written as TOML: {"run.dt_ps": "auto", "run.steps": 50}. Bad input raises
     tribosph.ConfigError with the CLI's message. Threads: run.threads (0 = all cores).
     """
 
