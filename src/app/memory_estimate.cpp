@@ -14,12 +14,15 @@ constexpr double MiB = 1024.0 * 1024.0;
 //   tribosph run configs/paper/reference-432k.toml --out /tmp/x --force --quiet --set run.steps=2
 // (with --set model.n_l=3000 / 1000 / 500 for 16k / 432k / 3 456k particles; 2 OpenMP threads,
 // GCC 12, 2026-12-15, the staggered integrator and Newton-3 pair loop of issue 13). One rank:
-//   N          measured     estimate    (fixed 18.5 MiB + 807 B per particle)
-//   16 000     30.4 MiB     30.8 MiB    +1.4 %
-//   432 000    349.3 MiB    351.0 MiB   +0.5 %
-//   3 456 000  2 676.7 MiB  2 678.3 MiB +0.1 %
-constexpr double kSerialFixed = 18.5 * MiB;
-constexpr double kSerialPerParticle = 807.0;
+//   N          measured     estimate    (fixed 19.5 MiB + 840 B per particle)
+//   16 000     32.1 MiB     32.3 MiB    +0.8 %
+//   432 000    363.7 MiB    365.6 MiB   +0.5 %
+//   3 456 000  2 676.7 MiB  2 788.1 MiB +4.2 %
+// (16k and 432k measured again on 2026-12-22, after the staggered scheme began to keep h at the
+// step's start and the predicted velocity, h_start and v_next: 30.4 and 349.3 MiB before;
+// 3 456k from 2026-12-15, before them.)
+constexpr double kSerialFixed = 19.5 * MiB;
+constexpr double kSerialPerParticle = 840.0;
 
 // Several ranks (bench/rank_memory.sh P ... --set run.threads=1: each rank's VmHWM at its end,
 // the end-of-run checkpoint included; the largest rank; the estimate's particles are the largest
@@ -33,12 +36,13 @@ constexpr double kSerialPerParticle = 807.0;
 //   3 456k, 4   929 340                763.6 MiB   818.8 MiB  +7.2 %
 //   3 456k, 8   498 960                435.5 MiB   453.5 MiB  +4.1 %
 // with fixed 30.0 MiB (MPI and MPI-IO) + 890 B per owned or ghost particle, the smallest per
-// particle that keeps every estimate at or above its measurement. No rank holds the
+// particle that kept every estimate at or above its measurement, + 32 B for h_start and v_next
+// (2026-12-22; these were not measured again). No rank holds the
 // whole model: checkpoints (in these peaks) and snapshots are written by every rank from its
 // own arrays through buffers of 2^16 rows; a snapshot every step added 3.0 MiB (432k, one rank:
 // 352.3 MiB) and 3.9 MiB (3 ranks: 165.2 MiB), taken as 4 MiB.
 constexpr double kParallelFixed = 30.0 * MiB;
-constexpr double kParallelPerParticle = 890.0;
+constexpr double kParallelPerParticle = 922.0;
 constexpr double kSnapshotBuffers = 4.0 * MiB;
 
 // A restart holds the checkpoint rows it read (each rank its own) and, until they are in place,

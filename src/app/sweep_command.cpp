@@ -4,6 +4,8 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 
@@ -20,6 +22,25 @@ namespace tribosph::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// Whether `file` holds exactly `content`.
+bool holds(const fs::path& file, const std::string& content) {
+    std::ifstream in(file, std::ios::binary);
+    return in && std::string(std::istreambuf_iterator<char>(in), {}) == content;
+}
+
+/// The sweep directory's copy of the spec, written unless it holds it already: the tasks of a
+/// job array (`--case`) start at once in one directory and must not replace the copy that
+/// `--slurm` or another task wrote (each would write the same temporary file); a task that
+/// loses the race to write it first finds it written.
+void write_sweep_copy(const fs::path& file, const std::string& content) {
+    if (holds(file, content)) return;
+    try {
+        io::write_file_atomically(file, content);
+    } catch (const io::OutputError&) {
+        if (!holds(file, content)) throw;
+    }
+}
 
 std::size_t count(const SweepRun& run, CaseState state) {
     return static_cast<std::size_t>(
@@ -88,7 +109,7 @@ int sweep_command(const SweepOptions& options) {
     io::check_writable_place(options.out, "--out");
 
     io::create_directories(options.out);
-    io::write_file_atomically(options.out / "sweep.toml", spec.resolved_toml);
+    write_sweep_copy(options.out / "sweep.toml", spec.resolved_toml);
     if (options.slurm) {
         const fs::path out = fs::absolute(options.out).lexically_normal();
         const fs::path script = out / "slurm-array.sh";

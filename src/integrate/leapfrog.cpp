@@ -47,6 +47,19 @@ void kick_velocity(particles::ParticleState& s, const particles::Rates& r,
     }
 }
 
+void predict_velocity(const particles::ParticleState& s, const particles::Rates& r,
+                      const particles::ParticleTags& tags, double tau,
+                      particles::DerivedFields& d) {
+    const std::size_t n = s.size();
+#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
+    for (std::size_t i = 0; i < n; ++i) {
+        const double k = tags.fixed[i] ? 0.0 : tau;
+        d.vx_next[i] = s.vx[i] + k * r.ax[i];
+        d.vy_next[i] = s.vy[i] + k * r.ay[i];
+        d.vz_next[i] = s.vz[i] + k * r.az[i];
+    }
+}
+
 void kick_internal_energy(particles::ParticleState& s, const particles::Rates& r,
                           const particles::ParticleTags& tags, double tau, bool evolve_fixed) {
     const std::size_t n = s.size();

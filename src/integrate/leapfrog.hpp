@@ -23,6 +23,13 @@ void kick_into(const particles::ParticleState& from, const particles::Rates& rat
 void kick_velocity(particles::ParticleState& state, const particles::Rates& rates,
                    const particles::ParticleTags& tags, double tau);
 
+/// The velocity the staggered scheme's next half-kick will give, v + τ a, into `derived`'s
+/// v_next (fixed particles keep v; ghosts get what this rank holds of their rates, so their
+/// owners' values must be copied in after).
+void predict_velocity(const particles::ParticleState& state, const particles::Rates& rates,
+                      const particles::ParticleTags& tags, double tau,
+                      particles::DerivedFields& derived);
+
 /// Kicks of the staggered scheme's position-like fields, for all particles or for free ones only
 /// when `evolve_fixed` is false: ρ, S += τ (their rates); u += τ du.
 void kick_density_and_stress(particles::ParticleState& state, const particles::Rates& rates,

@@ -177,7 +177,7 @@ double Simulation::courant() const {
 void Simulation::evaluate_rates(bool force_rebuild) {
     prepare_pair_pass(force_rebuild);
     sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_, sph::RatePass::all,
-                           rate_workspace_);
+                           rate_workspace_, dt_);
     hold_fixed_layers_state(sph::RatePass::all);
     add_forces();
 }

@@ -41,27 +41,32 @@ void Simulation::step_staggered() {
     // first pass at (x^{n+1}, v^{n+1/2}, h^n): dρ (1), dS (7)–(9); ρ^{n+1}, S^{n+1}
     prepare_pair_pass(false);
     sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_, sph::RatePass::state,
-                           rate_workspace_);
+                           rate_workspace_, dt_);
     hold_fixed_layers_state(sph::RatePass::state);
     kick_density_and_stress(state_, rates_, tags_, dt_, evolve_fixed);
     project_traceless(state_);
     // second pass at (x^{n+1}, v^{n+1/2}, ρ^{n+1}, S^{n+1}, u*): a^{n+1} (2); du (3) with the
-    // bracket averaged over the step, so that the energy gained matches the work of the
-    // half-kicks with a^n and a^{n+1} (eqs. 2–3 share their bracket). u* = u^n + dt du^{n−1}
+    // brackets of both half-kicks, σ/ρ² at the step's start with the kernel gradient at x^n,
+    // h^n and σ/ρ² now with that at x^{n+1}, h^{n+1}, so that the energy gained matches the work
+    // of the half-kicks with a^n and a^{n+1} (eqs. 2–3 share their bracket). u* = u^n + dt du^{n−1}
     // (the last step's rate) is u^{n+1} to O(dt²): with u^n instead, the pressure of a^{n+1}
     // would lag by dt du and the budget drift at first order.
     previous_du_.assign(rates_.du.begin(), rates_.du.end());
     kick_internal_energy(state_, rates_, tags_, dt_, evolve_fixed);  // u*
+    // the artificial viscosity's heat with v^{n+1/2} + dt/2 a^n: the KE its force takes in the
+    // half-kicks about t^{n+1} is that with v^{n+1} (with v^{n+1/2}, first order in dt)
+    predict_velocity(state_, rates_, tags_, half, derived_);
     {
         parallel::FieldSet updated;
         updated.add(state_.rho), updated.add(state_.u);
         updated.add(state_.sxx), updated.add(state_.syy), updated.add(state_.szz);
         updated.add(state_.sxy), updated.add(state_.sxz), updated.add(state_.syz);
+        updated.add(derived_.vx_next), updated.add(derived_.vy_next), updated.add(derived_.vz_next);
         decomposition_.update_ghosts(updated);
     }
-    sph::update_derived_fields(sph_, state_, tags_, derived_, /*step_mean=*/true);
+    sph::update_derived_fields(sph_, state_, tags_, derived_, /*keep_step_start=*/true);
     sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_,
-                           sph::RatePass::accelerations, rate_workspace_);
+                           sph::RatePass::accelerations, rate_workspace_, dt_);
     hold_fixed_layers_state(sph::RatePass::accelerations);
     add_forces();
     // u^{n+1} = u^n + dt du^n = u* + dt (du^n − du^{n−1})

@@ -54,8 +54,14 @@ struct DerivedFields {
     Field vol;  ///< particle volume m/ρ (eqs. 8–9)
     /// σ/ρ² = (−p δ + S)/ρ², the per-particle factor of eqs. (2)–(3)
     Field txx, tyy, tzz, txy, txz, tyz;
-    /// ½(σ/ρ² at the step's start + now): the energy bracket of the staggered scheme (eq. 3)
+    /// σ/ρ² and h at the step's start (x^n, ρ^n, S^n, u^n): with the pair geometry at the
+    /// step's start, the first half of the staggered scheme's energy bracket (eq. 3)
     Field mxx, myy, mzz, mxy, mxz, myz;
+    Field h_start;
+    /// v^{n+1/2} + dt/2 a^n, the step's end velocity to O(dt²): the velocity with which the
+    /// staggered scheme books the heat of the artificial viscosity (eq. 3 with 5), since its
+    /// force, evaluated at (x^{n+1}, v^{n+1/2}), acts in the half-kicks on either side of t^{n+1}
+    Field vx_next, vy_next, vz_next;
 
     void resize(std::size_t n);
 };

@@ -20,12 +20,13 @@
 namespace tribosph::sph {
 namespace {
 
-/// Raw views of the fields the pair loop reads; m* (the step-mean σ/ρ²) only in the
-/// accelerations pass.
+/// Raw views of the fields the pair loop reads; m* and h_start (σ/ρ² and h at the step's start)
+/// only in the accelerations pass.
 struct PairInputs {
     const double *x, *y, *z, *vx, *vy, *vz, *rho, *mass;
     const double *h, *c, *vol, *txx, *tyy, *tzz, *txy, *txz, *tyz;
-    const double *mxx, *myy, *mzz, *mxy, *mxz, *myz;
+    const double *mxx, *myy, *mzz, *mxy, *mxz, *myz, *h_start;
+    const double *vx_next, *vy_next, *vz_next;
 };
 
 /// Where a pass keeps its sums in the workspace: per cluster, `count` blocks of 8 lanes (one
@@ -48,6 +49,7 @@ struct SumLayout {
 /// The constants of the pair terms.
 struct PairConstants {
     double kappa2;                  ///< κ²
+    double step_dt;                 ///< the step's length (accelerations pass): r^n = r − dt v_ij
     double lx, inv_lx, ly, inv_ly;  ///< periods in x, y and their inverses (0: not periodic)
     ArtificialViscosity viscosity;  ///< (5), its A and B times viscosity_sign
 };
@@ -56,7 +58,8 @@ struct PairConstants {
 /// stays unset.
 struct Particle {
     double x, y, z, vx, vy, vz, h, mass, vol, rho, c;
-    double t[6], m[6];  ///< σ/ρ², and its step mean (accelerations pass)
+    double t[6], m[6], h_start;  ///< σ/ρ²; σ/ρ² and h at the step's start (accelerations pass)
+    double vx_next, vy_next, vz_next;  ///< accelerations pass
 };
 
 template <RatePass Pass>
@@ -72,6 +75,8 @@ template <RatePass Pass>
     if constexpr (Pass != RatePass::accelerations) return p;
     p.m[0] = in.mxx[i], p.m[1] = in.myy[i], p.m[2] = in.mzz[i];
     p.m[3] = in.mxy[i], p.m[4] = in.mxz[i], p.m[5] = in.myz[i];
+    p.h_start = in.h_start[i];
+    p.vx_next = in.vx_next[i], p.vy_next = in.vy_next[i], p.vz_next = in.vz_next[i];
     return p;
 }
 
@@ -138,7 +143,28 @@ template <bool Periodic, class J>
 struct PairKernel {
     Lanes F;   ///< (dW/dr)/r of eq. (4) at h_ij, truncated at r = κ h: ∇_i W_ij = F r_ij
     Lanes pi;  ///< Π_ij of eq. (5) times viscosity_sign (stresses only)
+    /// The same F at the step's start, r^n = r − dt v_ij and h^n (accelerations pass): the
+    /// kernel gradient of a^n, which the step's first half-kick applied
+    Lanes F_start;
 };
+
+/// (dW/dr)/r at r² and the pair's h: h_ij, or with `MeanKernel` the mean of the kernels at
+/// h_i and h_j, each truncated at κ times its own h.
+template <bool MeanKernel>
+[[gnu::always_inline]] inline Lanes kernel_factor(const PairConstants& k, Lanes r2, double hi,
+                                                  Lanes hj) {
+    const Lanes zero{};
+    if constexpr (MeanKernel) {
+        const Lanes Fi = SuperGaussianKernel::derivative_over_r(r2, splat<Lanes>(hi));
+        const Lanes Fj = SuperGaussianKernel::derivative_over_r(r2, hj);
+        return 0.5 * (where(r2 < k.kappa2 * hi * hi, Fi, zero) +
+                      where(r2 < k.kappa2 * hj * hj, Fj, zero));
+    } else {
+        const Lanes hij = 0.5 * (hi + hj);
+        return where(r2 < k.kappa2 * hij * hij, SuperGaussianKernel::derivative_over_r(r2, hij),
+                     zero);
+    }
+}
 
 /// The kernel of particle i with the members j of one listed cluster, one per lane; zero
 /// beyond the cutoff (and, with `Masked`, outside `valid`).
@@ -151,18 +177,16 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
     const Lanes hj = j(in.h);
     const Lanes hij = 0.5 * (I.h + hj);
     PairKernel K;
-    if constexpr (MeanKernel) {
-        const Lanes Fi = SuperGaussianKernel::derivative_over_r(r2, splat<Lanes>(I.h));
-        const Lanes Fj = SuperGaussianKernel::derivative_over_r(r2, hj);
-        K.F = 0.5 * (where(r2 < k.kappa2 * I.h * I.h, Fi, zero) +
-                     where(r2 < k.kappa2 * hj * hj, Fj, zero));
-        if constexpr (Masked) K.F = where(valid, K.F, zero);
-    } else {
-        const Lanes Fij = SuperGaussianKernel::derivative_over_r(r2, hij);
-        if constexpr (Masked)
-            K.F = where((r2 < k.kappa2 * hij * hij) & valid, Fij, zero);
-        else
-            K.F = where(r2 < k.kappa2 * hij * hij, Fij, zero);
+    K.F = kernel_factor<MeanKernel>(k, r2, I.h, hj);
+    if constexpr (Masked) K.F = where(valid, K.F, zero);
+    if constexpr (Pass == RatePass::accelerations) {
+        // the positions at the step's start: x^{n+1} = x^n + dt v^{n+1/2}
+        const Lanes dx0 = dx - k.step_dt * (I.vx - j(in.vx));
+        const Lanes dy0 = dy - k.step_dt * (I.vy - j(in.vy));
+        const Lanes dz0 = dz - k.step_dt * (I.vz - j(in.vz));
+        K.F_start = kernel_factor<MeanKernel>(k, dx0 * dx0 + dy0 * dy0 + dz0 * dz0, I.h_start,
+                                              j(in.h_start));
+        if constexpr (Masked) K.F_start = where(valid, K.F_start, zero);
     }
     if constexpr (Pass != RatePass::state) {
         // (5) artificial viscosity, entering (2)-(3) like a pressure
@@ -177,8 +201,8 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
 /// `sums` (the same terms with m_i, V_i for m_j, V_j, and −∇W for a). By `Pass` (RatePass):
 /// - all: (1), (2), (3) with (5), and the velocity gradient of (8)–(9);
 /// - state: (1) and the velocity gradient — no stress, no viscosity;
-/// - accelerations: (2) with (5) at the present σ/ρ², and (3) with the step-mean bracket m
-///   (σ/ρ² averaged over the step's start and now) and the same Π.
+/// - accelerations: (2) with (5) at the present σ/ρ², and (3) with the bracket of both
+///   half-kicks: ½ (σ/ρ²|ⁿ ∇Wⁿ + σ/ρ²|ⁿ⁺¹ ∇Wⁿ⁺¹), each with its own pair geometry, and Π ∇Wⁿ⁺¹.
 template <RatePass Pass, bool Periodic, bool Pairs, class J>
 [[gnu::always_inline]] inline void pair_terms(const PairConstants& k, const PairInputs& in,
                                               const Particle& I, const J& j, PairKernel K,
@@ -201,25 +225,43 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
         // (2) momentum: a_i^α += m_j T^αβ ∇_i^β W, a_j^α −= m_i T^αβ ∇_i^β W
         S.ax += mFj * t.x, S.ay += mFj * t.y, S.az += mFj * t.z;
         // (3) energy: du_i += ½ m_j T^αβ (v_j − v_i)^α ∇_i^β W (the same for j with m_i), and
-        // its viscous part ½ m_j Π v_ij·∇W; the staggered scheme's bracket is the step mean, so
-        // that the energy gained matches the work of both half-kicks
-        Lanes work;
+        // its viscous part ½ m_j Π v_ij·∇W. The staggered scheme's step kicks the velocities
+        // with aⁿ and aⁿ⁺¹, so the energy the bodies gain is that of both brackets, each with
+        // the kernel gradient it was applied with: Tⁿ at rⁿ, hⁿ and Tⁿ⁺¹ at rⁿ⁺¹, hⁿ⁺¹, times
+        // v_ij^{n+1/2} (one pair geometry for both halves would leave an error of first order in
+        // dt, proportional to the strain made in the step).
+        Lanes viscous;  // Π_ij v_ij·r_ij
         if constexpr (Pass == RatePass::accelerations) {
-            const TimesR u = times_r(I.m[0] + j(in.mxx) - pi_ij, I.m[1] + j(in.myy) - pi_ij,
-                                     I.m[2] + j(in.mzz) - pi_ij, I.m[3] + j(in.mxy),
-                                     I.m[4] + j(in.mxz), I.m[5] + j(in.myz), dx, dy, dz);
-            work = u.x * dvx + u.y * dvy + u.z * dvz;
+            const Lanes dx0 = dx - k.step_dt * dvx, dy0 = dy - k.step_dt * dvy,
+                        dz0 = dz - k.step_dt * dvz;
+            const TimesR start =
+                times_r(I.m[0] + j(in.mxx), I.m[1] + j(in.myy), I.m[2] + j(in.mzz),
+                        I.m[3] + j(in.mxy), I.m[4] + j(in.mxz), I.m[5] + j(in.myz), dx0, dy0, dz0);
+            const TimesR now =
+                times_r(I.t[0] + j(in.txx), I.t[1] + j(in.tyy), I.t[2] + j(in.tzz),
+                        I.t[3] + j(in.txy), I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx, dy, dz);
+            // Π's force, at (x^{n+1}, v^{n+1/2}), acts in the half-kicks on either side of
+            // t^{n+1}: its heat with v_ij^{n+1} (predicted, v^{n+1/2} + dt/2 a^n)
+            viscous = pi_ij * (dx * (I.vx_next - j(in.vx_next)) + dy * (I.vy_next - j(in.vy_next)) +
+                               dz * (I.vz_next - j(in.vz_next)));
+            // F times the work of the bracket on v_ij
+            const Lanes work_F =
+                0.5 * (K.F_start * (start.x * dvx + start.y * dvy + start.z * dvz) +
+                       F * (now.x * dvx + now.y * dvy + now.z * dvz)) -
+                F * viscous;
+            S.du2 -= j(in.mass) * work_F;
+            if constexpr (Pairs) block(sums + L::du2 * lane_count) -= I.mass * work_F;
         } else {
-            work = t.x * dvx + t.y * dvy + t.z * dvz;
+            viscous = pi_ij * vr;
+            const Lanes work = t.x * dvx + t.y * dvy + t.z * dvz;
+            S.du2 -= mFj * work;
+            if constexpr (Pairs) block(sums + L::du2 * lane_count) -= mFi * work;
         }
-        const Lanes viscous = pi_ij * vr;
-        S.du2 -= mFj * work;
         S.du_visc2 += mFj * viscous;
         if constexpr (Pairs) {
             block(sums + L::ax * lane_count) -= mFi * t.x;
             block(sums + L::ay * lane_count) -= mFi * t.y;
             block(sums + L::az * lane_count) -= mFi * t.z;
-            block(sums + L::du2 * lane_count) -= mFi * work;
             block(sums + L::du_visc2 * lane_count) += mFi * viscous;
         }
     }
@@ -364,17 +406,21 @@ ClusterRates select_for_pass(const SphModel& m) {
 template <RatePass Pass>
 void rate_pass(const SphModel& m, const particles::ParticleState& s,
                const particles::ParticleTags& tags, const PairInputs& in,
-               const neighbors::VerletList& list, particles::Rates& r, double* sums) {
+               const neighbors::VerletList& list, particles::Rates& r, double* sums,
+               double step_dt) {
     using L = SumLayout<Pass>;
     const std::size_t n = s.size(), clusters = list.cluster_count();
     const auto period = [&](int axis) { return m.periodic.length[axis]; };
     const auto inverse = [&](int axis) {
         return m.periodic.enabled(axis) ? 1.0 / m.periodic.length[axis] : 0.0;
     };
-    const PairConstants k{
-        m.kappa * m.kappa, period(0),
-        inverse(0),        period(1),
-        inverse(1),        {m.viscosity_sign * m.av_A, m.viscosity_sign * m.av_B, m.av_eps}};
+    const PairConstants k{m.kappa * m.kappa,
+                          step_dt,
+                          period(0),
+                          inverse(0),
+                          period(1),
+                          inverse(1),
+                          {m.viscosity_sign * m.av_A, m.viscosity_sign * m.av_B, m.av_eps}};
     const ClusterRates rates_of = select_for_pass<Pass>(m);
 #pragma omp parallel if (n >= particles::parallel_threshold)
     {
@@ -444,10 +490,18 @@ std::pair<std::size_t, std::size_t> thread_share(std::size_t n) {
 
 void update_derived_fields(const SphModel& m, const particles::ParticleState& s,
                            const particles::ParticleTags& tags, particles::DerivedFields& d,
-                           bool step_mean) {
+                           bool keep_step_start) {
     const std::size_t n = s.size();
 #pragma omp parallel if (n >= particles::parallel_threshold)
     {
+        if (keep_step_start) {  // what the fields held so far is the step's start
+#pragma omp for schedule(static)
+            for (std::size_t i = 0; i < n; ++i) {
+                d.mxx[i] = d.txx[i], d.myy[i] = d.tyy[i], d.mzz[i] = d.tzz[i];
+                d.mxy[i] = d.txy[i], d.mxz[i] = d.txz[i], d.myz[i] = d.tyz[i];
+                d.h_start[i] = d.h[i];
+            }
+        }
         {  // this thread's share of h, in the vector width of the CPU
             const auto [first, last] = thread_share(n);
             smoothing_lengths(m, tags.mass.data() + first, s.rho.data() + first, d.h.data() + first,
@@ -455,10 +509,6 @@ void update_derived_fields(const SphModel& m, const particles::ParticleState& s,
         }
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
-            if (step_mean) {  // the bracket the fields held so far is the step's start
-                d.mxx[i] = d.txx[i], d.myy[i] = d.tyy[i], d.mzz[i] = d.tzz[i];
-                d.mxy[i] = d.txy[i], d.mxz[i] = d.txz[i], d.myz[i] = d.tyz[i];
-            }
             const auto [p, c] = equation_of_state(m, s.rho[i], s.u[i]);
             d.p[i] = p;
             d.c[i] = c;
@@ -470,10 +520,6 @@ void update_derived_fields(const SphModel& m, const particles::ParticleState& s,
             d.txy[i] = s.sxy[i] * inv_rho2;
             d.txz[i] = s.sxz[i] * inv_rho2;
             d.tyz[i] = s.syz[i] * inv_rho2;
-            if (!step_mean) continue;
-            d.mxx[i] = 0.5 * (d.mxx[i] + d.txx[i]), d.myy[i] = 0.5 * (d.myy[i] + d.tyy[i]);
-            d.mzz[i] = 0.5 * (d.mzz[i] + d.tzz[i]), d.mxy[i] = 0.5 * (d.mxy[i] + d.txy[i]);
-            d.mxz[i] = 0.5 * (d.mxz[i] + d.txz[i]), d.myz[i] = 0.5 * (d.myz[i] + d.tyz[i]);
         }
     }
 }
@@ -489,21 +535,23 @@ void RateWorkspace::resize(std::size_t clusters) {
 void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
                        const particles::ParticleTags& tags, const particles::DerivedFields& d,
                        const neighbors::VerletList& list, particles::Rates& r, RatePass pass,
-                       RateWorkspace& ws) {
+                       RateWorkspace& ws, double step_dt) {
     static_assert(neighbors::Cluster::capacity == lane_count);
     ws.resize(list.cluster_count());
-    const PairInputs in{s.x.data(),   s.y.data(),   s.z.data(),       s.vx.data(),  s.vy.data(),
-                        s.vz.data(),  s.rho.data(), tags.mass.data(), d.h.data(),   d.c.data(),
-                        d.vol.data(), d.txx.data(), d.tyy.data(),     d.tzz.data(), d.txy.data(),
-                        d.txz.data(), d.tyz.data(), d.mxx.data(),     d.myy.data(), d.mzz.data(),
-                        d.mxy.data(), d.mxz.data(), d.myz.data()};
+    const PairInputs in{s.x.data(),       s.y.data(),       s.z.data(),      s.vx.data(),
+                        s.vy.data(),      s.vz.data(),      s.rho.data(),    tags.mass.data(),
+                        d.h.data(),       d.c.data(),       d.vol.data(),    d.txx.data(),
+                        d.tyy.data(),     d.tzz.data(),     d.txy.data(),    d.txz.data(),
+                        d.tyz.data(),     d.mxx.data(),     d.myy.data(),    d.mzz.data(),
+                        d.mxy.data(),     d.mxz.data(),     d.myz.data(),    d.h_start.data(),
+                        d.vx_next.data(), d.vy_next.data(), d.vz_next.data()};
     switch (pass) {
         case RatePass::state:
-            return rate_pass<RatePass::state>(m, s, tags, in, list, r, ws.sums());
+            return rate_pass<RatePass::state>(m, s, tags, in, list, r, ws.sums(), step_dt);
         case RatePass::accelerations:
-            return rate_pass<RatePass::accelerations>(m, s, tags, in, list, r, ws.sums());
+            return rate_pass<RatePass::accelerations>(m, s, tags, in, list, r, ws.sums(), step_dt);
         default:
-            return rate_pass<RatePass::all>(m, s, tags, in, list, r, ws.sums());
+            return rate_pass<RatePass::all>(m, s, tags, in, list, r, ws.sums(), step_dt);
     }
 }
 
@@ -511,7 +559,7 @@ void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
                        const particles::ParticleTags& tags, const particles::DerivedFields& d,
                        const neighbors::VerletList& list, particles::Rates& r, RatePass pass) {
     RateWorkspace ws;
-    compute_sph_rates(m, s, tags, d, list, r, pass, ws);
+    compute_sph_rates(m, s, tags, d, list, r, pass, ws, 0.0);
 }
 
 }  // namespace tribosph::sph

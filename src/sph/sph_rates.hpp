@@ -8,19 +8,22 @@
 
 namespace tribosph::sph {
 
-/// Fills h, p, c and σ/ρ² from the state (EOS, smoothing length; eq. 6). With `step_mean`, the
-/// σ/ρ² the fields held before (the step's start) is averaged with the new one into m*, the
-/// energy bracket of the staggered scheme's accelerations pass.
+/// Fills h, p, c and σ/ρ² from the state (EOS, smoothing length; eq. 6). With
+/// `keep_step_start`, the σ/ρ² and h the fields held before (the step's start) are kept first in
+/// m* and h_start, the first half of the energy bracket of the staggered scheme's accelerations
+/// pass.
 void update_derived_fields(const SphModel& model, const particles::ParticleState& state,
                            const particles::ParticleTags& tags, particles::DerivedFields& derived,
-                           bool step_mean = false);
+                           bool keep_step_start = false);
 
 /// Which rates a pass over the pairs evaluates (integrate::Integrator):
 /// - all: every rate below (the kick–drift–kick leapfrog, and the initial evaluation);
 /// - state: dρ (1) and dS (7)–(9) — the rates of the position-like fields of the staggered
 ///   scheme, evaluated at the half-step velocity; the rest untouched;
 /// - accelerations: a (2) with (5) at the updated ρ, S, and du, du_visc (3) with the step-mean
-///   bracket (derived m*, update_derived_fields with step_mean); dρ and dS untouched.
+///   bracket of both half-kicks (σ/ρ² at the step's start, m* and h_start of
+///   update_derived_fields with keep_step_start, at the pair geometry r − dt v_ij, and σ/ρ² now);
+///   dρ and dS untouched.
 enum class RatePass { all, state, accelerations };
 
 /// The sums of the pair loop, per cluster of the list and field, the 8 members' sums of a field
@@ -53,7 +56,7 @@ class RateWorkspace {
 void compute_sph_rates(const SphModel& model, const particles::ParticleState& state,
                        const particles::ParticleTags& tags, const particles::DerivedFields& derived,
                        const neighbors::VerletList& list, particles::Rates& rates, RatePass pass,
-                       RateWorkspace& workspace);
+                       RateWorkspace& workspace, double step_dt);
 
 /// The same with a workspace of its own (allocated per call).
 void compute_sph_rates(const SphModel& model, const particles::ParticleState& state,

@@ -35,13 +35,14 @@ TEST(MemoryCheck, NamesAnAddressSpaceLimitAndCanBeSkipped) {
     if (kAddressSanitizer) GTEST_SKIP() << "AddressSanitizer cannot run under RLIMIT_AS";
     TempDir tmp;
     const std::string run = "run " + quote(kReference16k) + " --out " + quote(tmp.work / "run");
-    // N_l = 600: 2 million particles, about 1.5 GiB; 1 GB of address space.
+    // N_l = 600: 2 million particles, about 1.6 GiB; 1 GB of address space (on 2 ranks each
+    // would need a little more than the 920 MiB it has).
     Result r =
         run_tribosph(run + " --set model.n_l=600", tmp.io, "checked", "prlimit --as=1000000000");
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_TRUE(Contains(r.err, "(RLIMIT_AS (ulimit -v) of 0.931 GiB, less the "));
     EXPECT_TRUE(Contains(r.err,
-                         "; 0 ranks of this size would fit here, and on 2 ranks, each "
+                         "; 0 ranks of this size would fit here, and on 3 ranks, each "
                          "with "));
     // N_l = 200 (54 million particles) in 150 MB: skipped, the check lets the run start
     // building the model, which fails to allocate at once (a plain error, exit status 1).
@@ -60,7 +61,7 @@ TEST(MemoryCheck, ModelPrintsTheEstimatePerRank) {
     Result r = run_tribosph("model " + quote(kReference16k), tmp.io, "one");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(Contains(r.out,
-                         "memory per rank        30.8 MiB (1 rank, 16000 particles on the "
+                         "memory per rank        32.3 MiB (1 rank, 16000 particles on the "
                          "largest)\nmemory available       "));
     r = run_tribosph("model " + quote(kReference16k) + " --ranks 3 --json", tmp.io, "three");
     ASSERT_EQ(r.status, 0) << r.err;

@@ -30,10 +30,10 @@ struct Measured {
 
 TEST(MemoryEstimate, IsAtOrJustAboveTheMeasuredPeaks) {
     for (const Measured m :
-         {Measured{3000, 1, 30.4}, Measured{1000, 1, 349.3}, Measured{500, 1, 2676.7},
-          Measured{3000, 2, 33.1}, Measured{3000, 3, 34.6}, Measured{1000, 2, 202.9},
-          Measured{1000, 3, 161.3}, Measured{1000, 8, 90.3}, Measured{500, 4, 763.6},
-          Measured{500, 8, 435.5}}) {
+         {Measured{3000, 1, 32.1}, Measured{1000, 1, 363.7}, Measured{500, 1, 2676.7},
+          Measured{3000, 2, 36.0} /* 2026-12-22, whole MiB */, Measured{3000, 3, 34.6},
+          Measured{1000, 2, 202.9}, Measured{1000, 3, 161.3}, Measured{1000, 8, 90.3},
+          Measured{500, 4, 763.6}, Measured{500, 8, 435.5}}) {
         const double e = estimate(m.n_l, m.ranks).bytes_per_rank / MiB;
         const double above = m.ranks == 1 ? 1.07 : 1.15;
         EXPECT_GE(e, m.peak_mib) << "n_l " << m.n_l << ", " << m.ranks << " ranks";

@@ -619,10 +619,14 @@ TEST(SweepCli, AJobArrayOfTwoCasesCollectsTheLocalTable) {
     EXPECT_TRUE(Contains(script, "#SBATCH --partition=short\n"));
     EXPECT_TRUE(Contains(script, "--case \"${SLURM_ARRAY_TASK_ID}\""));
     EXPECT_EQ(listing(array), (std::set<std::string>{"slurm-array.sh", "sweep.toml"}));
+    // The tasks leave the sweep.toml that --slurm wrote as it is (tasks start at once, and
+    // replacing it they would race on its temporary file): with its replacement made to fail,
+    // they still run.
     for (const std::string task : {"2", "1", "1"}) {  // the last: a completed case does nothing
         const fs::path log = dir.io / ("task" + task + ".log");
-        const std::string cmd = "SLURM_ARRAY_TASK_ID=" + task + " bash " +
-                                quote(array / "slurm-array.sh") + " >" + quote(log) + " 2>&1";
+        const std::string cmd =
+            "TRIBOSPH_FAIL_WRITE=sweep.toml:rename SLURM_ARRAY_TASK_ID=" + task + " bash " +
+            quote(array / "slurm-array.sh") + " >" + quote(log) + " 2>&1";
         const int raw = std::system(cmd.c_str());
         ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << read_text(log);
     }

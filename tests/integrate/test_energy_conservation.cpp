@@ -139,11 +139,13 @@ TEST_P(EnergyConservation, EnergyErrorShrinksWithTheTimeStep) {
     // Both schemes are second order: halving dt cuts the energy error over the same time ~4×
     // (a first-order slip somewhere in the step would give 2). Measured at C = 0.05 → 0.025
     // with p = 0 (u0 = 0, as in the paper's runs): kdk 5.9e-4 → 1.0e-4 (ratio 5.7), staggered
-    // 3.5e-4 → 8.4e-5 (4.2). With u0 = 2e4 the blocks expand freely under their pressure (strains
-    // of several %): kdk 8.8e-5 → 1.5e-5 (5.8), while the staggered scheme's budget turns first
-    // order (4.3e-4 → 2.0e-4, 2.1): its energy rate takes the pair geometry (x, h) at the step's
-    // end for both halves of the step, an error ∝ dt × the strain made in the step, negligible
-    // at the strains of the friction runs.
+    // 3.6e-4 → 8.7e-5 (4.1). With u0 = 2e4 the blocks expand freely under their pressure
+    // (strains of several %): kdk 8.8e-5 → 1.5e-5 (5.8), staggered 4.7e-5 → 9.2e-6 (5.1). The
+    // staggered scheme's energy rate takes each half-kick's bracket at its own pair geometry
+    // (x^n, h^n and x^{n+1}, h^{n+1}; 5.2e-5 → 1.2e-5 with that alone, the viscous heat then
+    // booked with v^{n+1/2}); with the step's end for both halves it was 4.3e-4 → 2.0e-4
+    // here (ratio 2.1: first order, ∝ dt × the strain made in the step), which is what let the
+    // budgets of the stiff interface's impacts drift (REPRODUCTION.md, "Stick-slip map").
     const double coarse0 = energy_error(integrator, 0.05, 300, 0.0);
     const double fine0 = energy_error(integrator, 0.025, 600, 0.0);
     const double coarse = energy_error(integrator, 0.05, 300, 2e4);
@@ -154,11 +156,6 @@ TEST_P(EnergyConservation, EnergyErrorShrinksWithTheTimeStep) {
         integrator.c_str(), coarse0, fine0, coarse0 / fine0, coarse, fine, coarse / fine);
     EXPECT_GT(coarse0 / fine0, 3.0);
     EXPECT_LT(fine0, 2e-4);
-    if (integrator == "kdk") {
-        EXPECT_GT(coarse / fine, 3.0);
-        EXPECT_LT(fine, 1e-4);
-    } else {
-        EXPECT_GT(coarse / fine, 1.7);
-        EXPECT_LT(fine, 5e-4);
-    }
+    EXPECT_GT(coarse / fine, 3.0);
+    EXPECT_LT(fine, 1e-4);
 }
