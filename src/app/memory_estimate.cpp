@@ -19,7 +19,8 @@ constexpr double MiB = 1024.0 * 1024.0;
 //   432 000    363.7 MiB    365.6 MiB   +0.5 %
 //   3 456 000  2 676.7 MiB  2 788.1 MiB +4.2 %
 // (16k and 432k measured again on 2026-12-22, after the staggered scheme began to keep h at the
-// step's start and the predicted velocity, h_start and v_next: 30.4 and 349.3 MiB before;
+// step's start and the predicted velocity, h_start and v_next (since replaced by the viscous
+// acceleration a_visc, the same three fields): 30.4 and 349.3 MiB before;
 // 3 456k from 2026-12-15, before them.)
 constexpr double kSerialFixed = 19.5 * MiB;
 constexpr double kSerialPerParticle = 840.0;
@@ -36,11 +37,11 @@ constexpr double kSerialPerParticle = 840.0;
 //   3 456k, 4   929 340                763.6 MiB   818.8 MiB  +7.2 %
 //   3 456k, 8   498 960                435.5 MiB   453.5 MiB  +4.1 %
 // with fixed 30.0 MiB (MPI and MPI-IO) + 890 B per owned or ghost particle, the smallest per
-// particle that kept every estimate at or above its measurement, + 32 B for h_start and v_next
-// (2026-12-22; these were not measured again). No rank holds the
-// whole model: checkpoints (in these peaks) and snapshots are written by every rank from its
-// own arrays through buffers of 2^16 rows; a snapshot every step added 3.0 MiB (432k, one rank:
-// 352.3 MiB) and 3.9 MiB (3 ranks: 165.2 MiB), taken as 4 MiB.
+// particle that kept every estimate at or above its measurement, + 32 B for h_start and v_next (now
+// a_visc) (2026-12-22; these were not measured again). No rank holds the whole model: checkpoints
+// (in these peaks) and snapshots are written by every rank from its own arrays through buffers of
+// 2^16 rows; a snapshot every step added 3.0 MiB (432k, one rank: 352.3 MiB) and 3.9 MiB (3 ranks:
+// 165.2 MiB), taken as 4 MiB.
 constexpr double kParallelFixed = 30.0 * MiB;
 constexpr double kParallelPerParticle = 922.0;
 constexpr double kSnapshotBuffers = 4.0 * MiB;

@@ -47,16 +47,16 @@ void kick_velocity(particles::ParticleState& s, const particles::Rates& r,
     }
 }
 
-void predict_velocity(const particles::ParticleState& s, const particles::Rates& r,
-                      const particles::ParticleTags& tags, double tau,
-                      particles::DerivedFields& d) {
-    const std::size_t n = s.size();
+void complete_viscous_heat(particles::Rates& r, const particles::ParticleTags& tags,
+                           const particles::DerivedFields& d, double dt) {
+    const std::size_t n = r.ax.size();
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
-        const double k = tags.fixed[i] ? 0.0 : tau;
-        d.vx_next[i] = s.vx[i] + k * r.ax[i];
-        d.vy_next[i] = s.vy[i] + k * r.ay[i];
-        d.vz_next[i] = s.vz[i] + k * r.az[i];
+        if (tags.fixed[i]) continue;
+        const double heat =
+            -0.5 * dt * (d.ax_visc[i] * r.ax[i] + d.ay_visc[i] * r.ay[i] + d.az_visc[i] * r.az[i]);
+        r.du[i] += heat;
+        r.du_visc[i] += heat;
     }
 }
 

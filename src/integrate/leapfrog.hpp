@@ -23,12 +23,13 @@ void kick_into(const particles::ParticleState& from, const particles::Rates& rat
 void kick_velocity(particles::ParticleState& state, const particles::Rates& rates,
                    const particles::ParticleTags& tags, double tau);
 
-/// The velocity the staggered scheme's next half-kick will give, v + τ a, into `derived`'s
-/// v_next (fixed particles keep v; ghosts get what this rank holds of their rates, so their
-/// owners' values must be copied in after).
-void predict_velocity(const particles::ParticleState& state, const particles::Rates& rates,
-                      const particles::ParticleTags& tags, double tau,
-                      particles::DerivedFields& derived);
+/// The rest of the artificial viscosity's heat (eq. 3 with 5) in the staggered step, once a^{n+1}
+/// is complete: the pass booked it with v^{n+1/2}, while its force acts in the half-kicks about
+/// t^{n+1} with v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}; du and du_visc of each free particle gain
+/// −dt/2 a_visc·a (the kinetic energy its own viscous force takes with dt/2 a: the sum over the
+/// particles is the pairs' missing heat, exactly; fixed particles are not kicked).
+void complete_viscous_heat(particles::Rates& rates, const particles::ParticleTags& tags,
+                           const particles::DerivedFields& derived, double dt);
 
 /// Kicks of the staggered scheme's position-like fields, for all particles or for free ones only
 /// when `evolve_fixed` is false: ρ, S += τ (their rates); u += τ du.

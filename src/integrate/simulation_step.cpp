@@ -53,15 +53,11 @@ void Simulation::step_staggered() {
     // would lag by dt du and the budget drift at first order.
     previous_du_.assign(rates_.du.begin(), rates_.du.end());
     kick_internal_energy(state_, rates_, tags_, dt_, evolve_fixed);  // u*
-    // the artificial viscosity's heat with v^{n+1/2} + dt/2 a^n: the KE its force takes in the
-    // half-kicks about t^{n+1} is that with v^{n+1} (with v^{n+1/2}, first order in dt)
-    predict_velocity(state_, rates_, tags_, half, derived_);
     {
         parallel::FieldSet updated;
         updated.add(state_.rho), updated.add(state_.u);
         updated.add(state_.sxx), updated.add(state_.syy), updated.add(state_.szz);
         updated.add(state_.sxy), updated.add(state_.sxz), updated.add(state_.syz);
-        updated.add(derived_.vx_next), updated.add(derived_.vy_next), updated.add(derived_.vz_next);
         decomposition_.update_ghosts(updated);
     }
     sph::update_derived_fields(sph_, state_, tags_, derived_, /*keep_step_start=*/true);
@@ -69,6 +65,9 @@ void Simulation::step_staggered() {
                            sph::RatePass::accelerations, rate_workspace_, dt_);
     hold_fixed_layers_state(sph::RatePass::accelerations);
     add_forces();
+    // the artificial viscosity's heat, booked in the pass with v^{n+1/2}, completed to that with
+    // v^{n+1} now that a^{n+1} is known (the KE its force takes in the half-kicks about t^{n+1})
+    complete_viscous_heat(rates_, tags_, derived_, dt_);
     // u^{n+1} = u^n + dt du^n = u* + dt (du^n − du^{n−1})
     const std::size_t n = state_.size();
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)

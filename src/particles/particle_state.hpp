@@ -58,10 +58,11 @@ struct DerivedFields {
     /// step's start, the first half of the staggered scheme's energy bracket (eq. 3)
     Field mxx, myy, mzz, mxy, mxz, myz;
     Field h_start;
-    /// v^{n+1/2} + dt/2 a^n, the step's end velocity to O(dt²): the velocity with which the
-    /// staggered scheme books the heat of the artificial viscosity (eq. 3 with 5), since its
-    /// force, evaluated at (x^{n+1}, v^{n+1/2}), acts in the half-kicks on either side of t^{n+1}
-    Field vx_next, vy_next, vz_next;
+    /// The artificial viscosity's part of a^{n+1} (eq. 2 with 5; accelerations pass): its heat
+    /// is booked in the pass with v^{n+1/2}, and completed once a^{n+1} is known to the heat
+    /// with v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}, the velocity its force acts with in the
+    /// half-kicks on either side of t^{n+1}
+    Field ax_visc, ay_visc, az_visc;
 
     void resize(std::size_t n);
 };

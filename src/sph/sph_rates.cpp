@@ -26,20 +26,23 @@ struct PairInputs {
     const double *x, *y, *z, *vx, *vy, *vz, *rho, *mass;
     const double *h, *c, *vol, *txx, *tyy, *tzz, *txy, *txz, *tyz;
     const double *mxx, *myy, *mzz, *mxy, *mxz, *myz, *h_start;
-    const double *vx_next, *vy_next, *vz_next;
 };
 
 /// Where a pass keeps its sums in the workspace: per cluster, `count` blocks of 8 lanes (one
 /// per member), in this order: dρ (1); the velocity gradient G^αβ of (8)–(9), row-major (xx,
-/// xy, xz, yx, yy, yz, zx, zy, zz); a (2); 2 du and 2 du_visc (3) (the ½ applied after the loop).
+/// xy, xz, yx, yy, yz, zx, zy, zz); a (2); 2 du and 2 du_visc (3) (the ½ applied after the loop);
+/// in the accelerations pass, the artificial viscosity's part of a.
 template <RatePass Pass>
 struct SumLayout {
     static constexpr bool state_rates = Pass != RatePass::accelerations;
     static constexpr bool stresses = Pass != RatePass::state;
+    static constexpr bool viscous_acceleration = Pass == RatePass::accelerations;
     static constexpr std::size_t drho = 0, g = 1;
     static constexpr std::size_t ax = state_rates ? 10 : 0, ay = ax + 1, az = ax + 2;
     static constexpr std::size_t du2 = ax + 3, du_visc2 = ax + 4;
-    static constexpr std::size_t count = (state_rates ? 10 : 0) + (stresses ? 5 : 0);
+    static constexpr std::size_t ax_visc = ax + 5, ay_visc = ax + 6, az_visc = ax + 7;
+    static constexpr std::size_t count =
+        (state_rates ? 10 : 0) + (stresses ? 5 : 0) + (viscous_acceleration ? 3 : 0);
     /// The 8 lanes of field k of cluster c.
     static double* at(double* sums, std::size_t c, std::size_t k) {
         return sums + (c * count + k) * lane_count;
@@ -59,7 +62,6 @@ struct PairConstants {
 struct Particle {
     double x, y, z, vx, vy, vz, h, mass, vol, rho, c;
     double t[6], m[6], h_start;  ///< σ/ρ²; σ/ρ² and h at the step's start (accelerations pass)
-    double vx_next, vy_next, vz_next;  ///< accelerations pass
 };
 
 template <RatePass Pass>
@@ -76,13 +78,13 @@ template <RatePass Pass>
     p.m[0] = in.mxx[i], p.m[1] = in.myy[i], p.m[2] = in.mzz[i];
     p.m[3] = in.mxy[i], p.m[4] = in.mxz[i], p.m[5] = in.myz[i];
     p.h_start = in.h_start[i];
-    p.vx_next = in.vx_next[i], p.vy_next = in.vy_next[i], p.vz_next = in.vz_next[i];
     return p;
 }
 
 /// Particle i's sums over its list, one partial sum per lane (added up after the list).
 struct LaneSums {
     Lanes drho, g[9], ax, ay, az, du2, du_visc2;
+    Lanes ax_visc, ay_visc, az_visc;  ///< accelerations pass
 };
 
 /// Eight doubles at any address aligned to a double (the fields of a listed cluster).
@@ -230,7 +232,7 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
         // the kernel gradient it was applied with: Tⁿ at rⁿ, hⁿ and Tⁿ⁺¹ at rⁿ⁺¹, hⁿ⁺¹, times
         // v_ij^{n+1/2} (one pair geometry for both halves would leave an error of first order in
         // dt, proportional to the strain made in the step).
-        Lanes viscous;  // Π_ij v_ij·r_ij
+        const Lanes viscous = pi_ij * vr;  // Π_ij v_ij·r_ij
         if constexpr (Pass == RatePass::accelerations) {
             const Lanes dx0 = dx - k.step_dt * dvx, dy0 = dy - k.step_dt * dvy,
                         dz0 = dz - k.step_dt * dvz;
@@ -241,9 +243,16 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
                 times_r(I.t[0] + j(in.txx), I.t[1] + j(in.tyy), I.t[2] + j(in.tzz),
                         I.t[3] + j(in.txy), I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx, dy, dz);
             // Π's force, at (x^{n+1}, v^{n+1/2}), acts in the half-kicks on either side of
-            // t^{n+1}: its heat with v_ij^{n+1} (predicted, v^{n+1/2} + dt/2 a^n)
-            viscous = pi_ij * (dx * (I.vx_next - j(in.vx_next)) + dy * (I.vy_next - j(in.vy_next)) +
-                               dz * (I.vz_next - j(in.vz_next)));
+            // t^{n+1}, i.e. with v^{n+1}: its heat here with v_ij^{n+1/2}, the rest
+            // (dt/2 a^{n+1}) after the step's forces are known, from its part of a
+            const Lanes pull = mFj * pi_ij;
+            S.ax_visc -= pull * dx, S.ay_visc -= pull * dy, S.az_visc -= pull * dz;
+            if constexpr (Pairs) {
+                const Lanes push = mFi * pi_ij;
+                block(sums + L::ax_visc * lane_count) += push * dx;
+                block(sums + L::ay_visc * lane_count) += push * dy;
+                block(sums + L::az_visc * lane_count) += push * dz;
+            }
             // F times the work of the bracket on v_ij
             const Lanes work_F =
                 0.5 * (K.F_start * (start.x * dvx + start.y * dvy + start.z * dvz) +
@@ -252,7 +261,6 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
             S.du2 -= j(in.mass) * work_F;
             if constexpr (Pairs) block(sums + L::du2 * lane_count) -= I.mass * work_F;
         } else {
-            viscous = pi_ij * vr;
             const Lanes work = t.x * dvx + t.y * dvy + t.z * dvz;
             S.du2 -= mFj * work;
             if constexpr (Pairs) block(sums + L::du2 * lane_count) -= mFi * work;
@@ -373,6 +381,8 @@ template <RatePass Pass, bool MeanKernel, bool Periodic>
             add(L::ax, S.ax), add(L::ay, S.ay), add(L::az, S.az);
             add(L::du2, S.du2), add(L::du_visc2, S.du_visc2);
         }
+        if constexpr (L::viscous_acceleration)
+            add(L::ax_visc, S.ax_visc), add(L::ay_visc, S.ay_visc), add(L::az_visc, S.az_visc);
         if constexpr (L::state_rates) {
             add(L::drho, S.drho);
             for (std::size_t a = 0; a < 9; ++a) add(L::g + a, S.g[a]);
@@ -406,8 +416,8 @@ ClusterRates select_for_pass(const SphModel& m) {
 template <RatePass Pass>
 void rate_pass(const SphModel& m, const particles::ParticleState& s,
                const particles::ParticleTags& tags, const PairInputs& in,
-               const neighbors::VerletList& list, particles::Rates& r, double* sums,
-               double step_dt) {
+               const neighbors::VerletList& list, particles::Rates& r, double* sums, double step_dt,
+               particles::DerivedFields& d) {
     using L = SumLayout<Pass>;
     const std::size_t n = s.size(), clusters = list.cluster_count();
     const auto period = [&](int axis) { return m.periodic.length[axis]; };
@@ -444,6 +454,10 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
             if constexpr (L::stresses) {
                 r.ax[i] = sum(L::ax), r.ay[i] = sum(L::ay), r.az[i] = sum(L::az);
                 r.du[i] = 0.5 * sum(L::du2), r.du_visc[i] = 0.5 * sum(L::du_visc2);
+            }
+            if constexpr (L::viscous_acceleration) {
+                d.ax_visc[i] = sum(L::ax_visc), d.ay_visc[i] = sum(L::ay_visc);
+                d.az_visc[i] = sum(L::az_visc);
             }
             if constexpr (L::state_rates) {
                 r.drho[i] = m.continuity_sign * sum(L::drho);
@@ -533,30 +547,29 @@ void RateWorkspace::resize(std::size_t clusters) {
 }
 
 void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
-                       const particles::ParticleTags& tags, const particles::DerivedFields& d,
+                       const particles::ParticleTags& tags, particles::DerivedFields& d,
                        const neighbors::VerletList& list, particles::Rates& r, RatePass pass,
                        RateWorkspace& ws, double step_dt) {
     static_assert(neighbors::Cluster::capacity == lane_count);
     ws.resize(list.cluster_count());
-    const PairInputs in{s.x.data(),       s.y.data(),       s.z.data(),      s.vx.data(),
-                        s.vy.data(),      s.vz.data(),      s.rho.data(),    tags.mass.data(),
-                        d.h.data(),       d.c.data(),       d.vol.data(),    d.txx.data(),
-                        d.tyy.data(),     d.tzz.data(),     d.txy.data(),    d.txz.data(),
-                        d.tyz.data(),     d.mxx.data(),     d.myy.data(),    d.mzz.data(),
-                        d.mxy.data(),     d.mxz.data(),     d.myz.data(),    d.h_start.data(),
-                        d.vx_next.data(), d.vy_next.data(), d.vz_next.data()};
+    const PairInputs in{s.x.data(),   s.y.data(),   s.z.data(),       s.vx.data(),     s.vy.data(),
+                        s.vz.data(),  s.rho.data(), tags.mass.data(), d.h.data(),      d.c.data(),
+                        d.vol.data(), d.txx.data(), d.tyy.data(),     d.tzz.data(),    d.txy.data(),
+                        d.txz.data(), d.tyz.data(), d.mxx.data(),     d.myy.data(),    d.mzz.data(),
+                        d.mxy.data(), d.mxz.data(), d.myz.data(),     d.h_start.data()};
     switch (pass) {
         case RatePass::state:
-            return rate_pass<RatePass::state>(m, s, tags, in, list, r, ws.sums(), step_dt);
+            return rate_pass<RatePass::state>(m, s, tags, in, list, r, ws.sums(), step_dt, d);
         case RatePass::accelerations:
-            return rate_pass<RatePass::accelerations>(m, s, tags, in, list, r, ws.sums(), step_dt);
+            return rate_pass<RatePass::accelerations>(m, s, tags, in, list, r, ws.sums(), step_dt,
+                                                      d);
         default:
-            return rate_pass<RatePass::all>(m, s, tags, in, list, r, ws.sums(), step_dt);
+            return rate_pass<RatePass::all>(m, s, tags, in, list, r, ws.sums(), step_dt, d);
     }
 }
 
 void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
-                       const particles::ParticleTags& tags, const particles::DerivedFields& d,
+                       const particles::ParticleTags& tags, particles::DerivedFields& d,
                        const neighbors::VerletList& list, particles::Rates& r, RatePass pass) {
     RateWorkspace ws;
     compute_sph_rates(m, s, tags, d, list, r, pass, ws, 0.0);

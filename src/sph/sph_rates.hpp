@@ -45,8 +45,9 @@ class RateWorkspace {
 /// Evaluates the SPH rates of every owned particle over the half list: continuity (1),
 /// momentum (2), energy (3) with artificial viscosity (5), and the deviatoric stress rate (7)
 /// from the strain and rotation rates (8)–(9). Overwrites drho, du, du_visc, a (SPH part only)
-/// and dS of the owned particles (those of `pass`); zeroes them for ghosts. Each pair of owned
-/// particles is computed once and added to both (Newton's third law: the pair terms are
+/// and dS of the owned particles (those of `pass`); zeroes them for ghosts. The accelerations
+/// pass also writes the artificial viscosity's part of a into `derived` (ax_visc, ...). Each pair
+/// of owned particles is computed once and added to both (Newton's third law: the pair terms are
 /// antisymmetric, so total momentum is conserved to round-off); a pair with a ghost is computed
 /// on both ranks, each adding its own side. One listed cluster is computed against one
 /// particle, a member per SIMD lane; the slabs of the list are computed even ones first, then
@@ -54,13 +55,13 @@ class RateWorkspace {
 /// threads (not of ranks: a rank boundary changes the order of a sum; it may also differ in the
 /// last bits between instruction sets, where the compiler fuses multiply-adds).
 void compute_sph_rates(const SphModel& model, const particles::ParticleState& state,
-                       const particles::ParticleTags& tags, const particles::DerivedFields& derived,
+                       const particles::ParticleTags& tags, particles::DerivedFields& derived,
                        const neighbors::VerletList& list, particles::Rates& rates, RatePass pass,
                        RateWorkspace& workspace, double step_dt);
 
 /// The same with a workspace of its own (allocated per call).
 void compute_sph_rates(const SphModel& model, const particles::ParticleState& state,
-                       const particles::ParticleTags& tags, const particles::DerivedFields& derived,
+                       const particles::ParticleTags& tags, particles::DerivedFields& derived,
                        const neighbors::VerletList& list, particles::Rates& rates,
                        RatePass pass = RatePass::all);
 

@@ -68,8 +68,9 @@ INSTANTIATE_TEST_SUITE_P(Integrators, EnergyConservation, testing::Values("kdk",
 TEST_P(EnergyConservation, IsolatedBodiesConserveTotalEnergyAndMomentum) {
     const SingleThread one_thread;
     // Courant number 0.025 on c_max = c_L: the energy error over this run is 2.3e-5 KE_max for
-    // kdk and 2.1e-4 for the staggered scheme, whose budget is first order at the large strains
-    // of these freely expanding blocks (see EnergyErrorShrinksWithTheTimeStep).
+    // kdk and 1.4e-5 for the staggered scheme (2.1e-4 while its energy rate took both
+    // half-kicks' brackets at the step's end, first order at the large strains of these freely
+    // expanding blocks: see EnergyErrorShrinksWithTheTimeStep).
     integrate::Simulation sim(isolated_config(GetParam(), 0.025));
     ASSERT_EQ(sim.state().size(), 64u + 128u);
     EXPECT_NEAR(sim.courant(), 0.025, 1e-9);
@@ -110,7 +111,7 @@ TEST_P(EnergyConservation, IsolatedBodiesConserveTotalEnergyAndMomentum) {
         worst_energy / ke_max, worst_momentum / t0.momentum_scale, sim.neighbour_rebuilds());
     // The solid does something: internal energy is exchanged with kinetic energy.
     EXPECT_GT(std::abs(t1.kinetic - t0.kinetic), 0.05 * t0.kinetic);
-    EXPECT_LT(worst_energy, (std::string(GetParam()) == "kdk" ? 1e-4 : 5e-4) * ke_max);
+    EXPECT_LT(worst_energy, 1e-4 * ke_max);
     EXPECT_LT(worst_momentum, 1e-12 * t0.momentum_scale);
 }
 
@@ -158,4 +159,58 @@ TEST_P(EnergyConservation, EnergyErrorShrinksWithTheTimeStep) {
     EXPECT_LT(fine0, 2e-4);
     EXPECT_GT(coarse / fine, 3.0);
     EXPECT_LT(fine, 1e-4);
+}
+
+/// A run whose kinetic energy the artificial viscosity (5) takes: random velocities of
+/// ±`amplitude` in every component, the linear EOS (a pressure that the heat does not raise) and
+/// Monaghan's usual A = 1, B = 2 (10× and 20× the paper's). Returns the heat and the drift of the
+/// total energy from the run's tenth to its end, with u less the heat it holds ahead of the
+/// velocities: the staggered scheme books the heat of a^{n+1}'s viscous force for both
+/// half-kicks about t^{n+1}, the second of which (dt/2 of the heat rate) comes in the next step;
+/// the first half-kick with a^0 has no heat booked, which the start of the drift leaves out.
+struct ViscousRun {
+    double heat = 0, kinetic0 = 0, drift = 0;
+};
+static ViscousRun viscous_run(const std::string& integrator, double courant, int steps) {
+    config::Config c = isolated_config(integrator, courant, 0.0);
+    c.sph.eos = "linear";
+    c.sph.av_A = 1.0, c.sph.av_B = 2.0;
+    integrate::Simulation sim(c);
+    particles::ParticleState start = sim.state();
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> U(-200.0, 200.0);
+    for (std::size_t i = 0; i < start.size(); ++i)
+        start.vx[i] = U(rng), start.vy[i] = U(rng), start.vz[i] = U(rng);
+    sim.restore(start, 0);
+    const double lead = integrator == "staggered" ? 0.5 * sim.dt() : 0.0;
+    ViscousRun run;
+    run.kinetic0 = totals(sim).kinetic;
+    double reference = 0;
+    for (int n = 0; n < steps; ++n) {
+        sim.step();
+        const double heat_rate = sim.observe().power_viscosity;
+        run.heat += heat_rate * sim.dt();
+        const double energy = totals(sim).total() - lead * heat_rate;
+        if (n == steps / 10) reference = energy;
+        if (n >= steps / 10) run.drift = std::max(run.drift, std::abs(energy - reference));
+    }
+    return run;
+}
+
+TEST_P(EnergyConservation, TheViscousHeatIsTheKineticEnergyItsForceTakes) {
+    const SingleThread one_thread;
+    const std::string integrator = GetParam();
+    // Measured (drift / heat, C = 0.05 -> 0.025): kdk 1.3e-4 -> 3.5e-5 (3.5); staggered 1.4e-4 ->
+    // 3.4e-5 (ratio 4.00), while with the heat booked with v^{n+1/2} only (without
+    // complete_viscous_heat) it was 7.8e-4 -> 3.9e-4 (ratio 2.0: first order).
+    const ViscousRun coarse = viscous_run(integrator, 0.05, 300);
+    const ViscousRun fine = viscous_run(integrator, 0.025, 600);
+    std::printf(
+        "[ energy ] %s: AV heat %.3e J of KE0 %.3e J; energy drift / heat, C = 0.05 -> 0.025: "
+        "%.3e -> %.3e (ratio %.2f)\n",
+        integrator.c_str(), fine.heat, fine.kinetic0, coarse.drift / coarse.heat,
+        fine.drift / fine.heat, coarse.drift / fine.drift);
+    EXPECT_GT(fine.heat, 0.5 * fine.kinetic0);
+    EXPECT_GT(coarse.drift / fine.drift, 3.0);
+    EXPECT_LT(fine.drift, 1e-4 * fine.heat);
 }
