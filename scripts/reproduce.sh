@@ -3,7 +3,7 @@
 # Resumable: finished cases are skipped on a second call.
 #   SWEEPS="fig2 fig3"   run only these sweeps (default: the paper's, 16k first; the
 #                        stick-slip map, about 2.6 h (2.0 h with SWEEP_JOBS=2), only when
-#                        named: SWEEPS=stick-slip-map; the friction law, about 3.1 h with
+#                        named: SWEEPS=stick-slip-map; the friction law, about 4 h with
 #                        SWEEP_JOBS=2, likewise: SWEEPS=friction-law)
 #   RESULTS=dir          where the sweeps go (default results/reproduce)
 #   SWEEP_JOBS=N         cases run at once by each sweep (default 1; they share the cores)
