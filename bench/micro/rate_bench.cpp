@@ -17,10 +17,9 @@ namespace {
 template <sph::RatePass Pass>
 void sph_rates(benchmark::State& state, ReferenceCase& rc) {
     for (auto _ : state) {
-        sph::update_derived_fields(rc.sph, rc.state, rc.tags, rc.derived,
-                                   Pass == sph::RatePass::accelerations);
-        // step_dt = 0: the accelerations pass's kernel at the step's start then sits at the
-        // same r, at the same cost
+        sph::update_derived_fields(rc.sph, rc.state, rc.tags, rc.derived);
+        // step_dt = 0: the state pass's kernel at the step's start then sits at the same r, at
+        // the same cost
         sph::compute_sph_rates(rc.sph, rc.state, rc.tags, rc.derived, rc.list, rc.rates, Pass,
                                rc.workspace, 0.0);
         benchmark::DoNotOptimize(rc.rates.ax.data());

@@ -21,7 +21,10 @@ constexpr double MiB = 1024.0 * 1024.0;
 // (16k and 432k measured again on 2026-12-22, after the staggered scheme began to keep h at the
 // step's start and the predicted velocity, h_start and v_next (since replaced by the viscous
 // acceleration a_visc, the same three fields): 30.4 and 349.3 MiB before;
-// 3 456k from 2026-12-15, before them.)
+// 3 456k from 2026-12-15, before them. Since the state pass books the first half-kick's energy
+// bracket itself (2026-12-22: one field, du_start, for σ/ρ² and h of the step's start, seven
+// fields) the model needs 48 B per particle less — 16k 30.6 MiB, 432k 343.0 MiB — and these
+// constants, not lowered until the larger cases are measured again, sit that much above it.)
 constexpr double kSerialFixed = 19.5 * MiB;
 constexpr double kSerialPerParticle = 840.0;
 

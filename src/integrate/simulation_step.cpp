@@ -38,7 +38,8 @@ void Simulation::step_staggered() {
     kick_velocity(state_, rates_, tags_, half);
     drift(state_, tags_, dt_);
     state_.time = last_good_.time + dt_;
-    // first pass at (x^{n+1}, v^{n+1/2}, h^n): dρ (1), dS (7)–(9); ρ^{n+1}, S^{n+1}
+    // first pass at (x^{n+1}, v^{n+1/2}, h^n): dρ (1), dS (7)–(9); ρ^{n+1}, S^{n+1}; and the
+    // bracket of (3) of the first half-kick, σ/ρ²|ⁿ with the kernel gradient at x^n, h^n
     prepare_pair_pass(false);
     sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_, sph::RatePass::state,
                            rate_workspace_, dt_);
@@ -46,9 +47,9 @@ void Simulation::step_staggered() {
     kick_density_and_stress(state_, rates_, tags_, dt_, evolve_fixed);
     project_traceless(state_);
     // second pass at (x^{n+1}, v^{n+1/2}, ρ^{n+1}, S^{n+1}, u*): a^{n+1} (2); du (3) with the
-    // brackets of both half-kicks, σ/ρ² at the step's start with the kernel gradient at x^n,
-    // h^n and σ/ρ² now with that at x^{n+1}, h^{n+1}, so that the energy gained matches the work
-    // of the half-kicks with a^n and a^{n+1} (eqs. 2–3 share their bracket). u* = u^n + dt du^{n−1}
+    // brackets of both half-kicks, the first pass's and σ/ρ² now with the kernel gradient at
+    // x^{n+1}, h^{n+1}, so that the energy gained matches the work of the half-kicks with a^n
+    // and a^{n+1} (eqs. 2–3 share their bracket). u* = u^n + dt du^{n−1}
     // (the last step's rate) is u^{n+1} to O(dt²): with u^n instead, the pressure of a^{n+1}
     // would lag by dt du and the budget drift at first order.
     previous_du_.assign(rates_.du.begin(), rates_.du.end());
@@ -60,7 +61,7 @@ void Simulation::step_staggered() {
         updated.add(state_.sxy), updated.add(state_.sxz), updated.add(state_.syz);
         decomposition_.update_ghosts(updated);
     }
-    sph::update_derived_fields(sph_, state_, tags_, derived_, /*keep_step_start=*/true);
+    sph::update_derived_fields(sph_, state_, tags_, derived_);
     sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_,
                            sph::RatePass::accelerations, rate_workspace_, dt_);
     hold_fixed_layers_state(sph::RatePass::accelerations);

@@ -37,7 +37,7 @@ template <class Derived, class F>
 requires std::is_same_v<std::remove_const_t<Derived>, DerivedFields>
 void for_each_field(Derived& d, F&& f) {
     f(d.h), f(d.p), f(d.c), f(d.vol), f(d.txx), f(d.tyy), f(d.tzz), f(d.txy), f(d.txz), f(d.tyz);
-    f(d.mxx), f(d.myy), f(d.mzz), f(d.mxy), f(d.mxz), f(d.myz), f(d.h_start);
+    f(d.du_start);
     f(d.ax_visc), f(d.ay_visc), f(d.az_visc);
 }
 

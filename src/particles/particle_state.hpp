@@ -54,10 +54,10 @@ struct DerivedFields {
     Field vol;  ///< particle volume m/ρ (eqs. 8–9)
     /// σ/ρ² = (−p δ + S)/ρ², the per-particle factor of eqs. (2)–(3)
     Field txx, tyy, tzz, txy, txz, tyz;
-    /// σ/ρ² and h at the step's start (x^n, ρ^n, S^n, u^n): with the pair geometry at the
-    /// step's start, the first half of the staggered scheme's energy bracket (eq. 3)
-    Field mxx, myy, mzz, mxy, mxz, myz;
-    Field h_start;
+    /// The first half of the staggered scheme's energy bracket (eq. 3): Σ_j m_j of σ/ρ² at the
+    /// step's start with the kernel gradient at the step's start geometry, times v_ij^{n+1/2}
+    /// (the state pass; the accelerations pass adds it to du)
+    Field du_start;
     /// The artificial viscosity's part of a^{n+1} (eq. 2 with 5; accelerations pass): its heat
     /// is booked in the pass with v^{n+1/2}, and completed once a^{n+1} is known to the heat
     /// with v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}, the velocity its force acts with in the

@@ -20,29 +20,29 @@
 namespace tribosph::sph {
 namespace {
 
-/// Raw views of the fields the pair loop reads; m* and h_start (σ/ρ² and h at the step's start)
-/// only in the accelerations pass.
+/// Raw views of the fields the pair loop reads.
 struct PairInputs {
     const double *x, *y, *z, *vx, *vy, *vz, *rho, *mass;
     const double *h, *c, *vol, *txx, *tyy, *tzz, *txy, *txz, *tyz;
-    const double *mxx, *myy, *mzz, *mxy, *mxz, *myz, *h_start;
 };
 
 /// Where a pass keeps its sums in the workspace: per cluster, `count` blocks of 8 lanes (one
 /// per member), in this order: dρ (1); the velocity gradient G^αβ of (8)–(9), row-major (xx,
 /// xy, xz, yx, yy, yz, zx, zy, zz); a (2); 2 du and 2 du_visc (3) (the ½ applied after the loop);
-/// in the accelerations pass, the artificial viscosity's part of a.
+/// in the state pass, the energy bracket of the step's first half-kick (2 du of σ/ρ²|ⁿ at the
+/// step's start geometry); in the accelerations pass, the artificial viscosity's part of a.
 template <RatePass Pass>
 struct SumLayout {
     static constexpr bool state_rates = Pass != RatePass::accelerations;
     static constexpr bool stresses = Pass != RatePass::state;
+    static constexpr bool start_bracket = Pass == RatePass::state;
     static constexpr bool viscous_acceleration = Pass == RatePass::accelerations;
-    static constexpr std::size_t drho = 0, g = 1;
+    static constexpr std::size_t drho = 0, g = 1, du_start2 = 10;
     static constexpr std::size_t ax = state_rates ? 10 : 0, ay = ax + 1, az = ax + 2;
     static constexpr std::size_t du2 = ax + 3, du_visc2 = ax + 4;
     static constexpr std::size_t ax_visc = ax + 5, ay_visc = ax + 6, az_visc = ax + 7;
-    static constexpr std::size_t count =
-        (state_rates ? 10 : 0) + (stresses ? 5 : 0) + (viscous_acceleration ? 3 : 0);
+    static constexpr std::size_t count = (state_rates ? 10 : 0) + (start_bracket ? 1 : 0) +
+                                         (stresses ? 5 : 0) + (viscous_acceleration ? 3 : 0);
     /// The 8 lanes of field k of cluster c.
     static double* at(double* sums, std::size_t c, std::size_t k) {
         return sums + (c * count + k) * lane_count;
@@ -61,7 +61,7 @@ struct PairConstants {
 /// stays unset.
 struct Particle {
     double x, y, z, vx, vy, vz, h, mass, vol, rho, c;
-    double t[6], m[6], h_start;  ///< σ/ρ²; σ/ρ² and h at the step's start (accelerations pass)
+    double t[6];  ///< σ/ρ² (in the state pass: of the step's start)
 };
 
 template <RatePass Pass>
@@ -70,20 +70,17 @@ template <RatePass Pass>
     p.x = in.x[i], p.y = in.y[i], p.z = in.z[i];
     p.vx = in.vx[i], p.vy = in.vy[i], p.vz = in.vz[i];
     p.h = in.h[i], p.mass = in.mass[i], p.vol = in.vol[i];
-    if constexpr (Pass == RatePass::state) return p;
-    p.rho = in.rho[i], p.c = in.c[i];
     p.t[0] = in.txx[i], p.t[1] = in.tyy[i], p.t[2] = in.tzz[i];
     p.t[3] = in.txy[i], p.t[4] = in.txz[i], p.t[5] = in.tyz[i];
-    if constexpr (Pass != RatePass::accelerations) return p;
-    p.m[0] = in.mxx[i], p.m[1] = in.myy[i], p.m[2] = in.mzz[i];
-    p.m[3] = in.mxy[i], p.m[4] = in.mxz[i], p.m[5] = in.myz[i];
-    p.h_start = in.h_start[i];
+    if constexpr (Pass == RatePass::state) return p;
+    p.rho = in.rho[i], p.c = in.c[i];
     return p;
 }
 
 /// Particle i's sums over its list, one partial sum per lane (added up after the list).
 struct LaneSums {
     Lanes drho, g[9], ax, ay, az, du2, du_visc2;
+    Lanes du_start2;                  ///< state pass
     Lanes ax_visc, ay_visc, az_visc;  ///< accelerations pass
 };
 
@@ -145,7 +142,7 @@ template <bool Periodic, class J>
 struct PairKernel {
     Lanes F;   ///< (dW/dr)/r of eq. (4) at h_ij, truncated at r = κ h: ∇_i W_ij = F r_ij
     Lanes pi;  ///< Π_ij of eq. (5) times viscosity_sign (stresses only)
-    /// The same F at the step's start, r^n = r − dt v_ij and h^n (accelerations pass): the
+    /// The same F at the step's start, r^n = r − dt v_ij (state pass, whose h is h^n): the
     /// kernel gradient of a^n, which the step's first half-kick applied
     Lanes F_start;
 };
@@ -168,6 +165,30 @@ template <bool MeanKernel>
     }
 }
 
+/// kernel_factor at r² and at r0², the same h: one division for both.
+template <bool MeanKernel>
+[[gnu::always_inline]] inline void kernel_factors(const PairConstants& k, Lanes r2, Lanes r02,
+                                                  double hi, Lanes hj, Lanes& F, Lanes& F0) {
+    const Lanes zero{};
+    if constexpr (MeanKernel) {
+        const Lanes h_i = splat<Lanes>(hi);
+        Lanes Fi, Fi0, Fj, Fj0;
+        SuperGaussianKernel::derivative_over_r(r2, r02, h_i, Fi, Fi0);
+        SuperGaussianKernel::derivative_over_r(r2, r02, hj, Fj, Fj0);
+        const double ci = k.kappa2 * hi * hi;
+        const Lanes cj = k.kappa2 * hj * hj;
+        F = 0.5 * (where(r2 < ci, Fi, zero) + where(r2 < cj, Fj, zero));
+        F0 = 0.5 * (where(r02 < ci, Fi0, zero) + where(r02 < cj, Fj0, zero));
+    } else {
+        const Lanes hij = 0.5 * (hi + hj);
+        const Lanes cut = k.kappa2 * hij * hij;
+        Lanes Fa, Fb;
+        SuperGaussianKernel::derivative_over_r(r2, r02, hij, Fa, Fb);
+        F = where(r2 < cut, Fa, zero);
+        F0 = where(r02 < cut, Fb, zero);
+    }
+}
+
 /// The kernel of particle i with the members j of one listed cluster, one per lane; zero
 /// beyond the cutoff (and, with `Masked`, outside `valid`).
 template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, class Mask>
@@ -179,17 +200,18 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
     const Lanes hj = j(in.h);
     const Lanes hij = 0.5 * (I.h + hj);
     PairKernel K;
-    K.F = kernel_factor<MeanKernel>(k, r2, I.h, hj);
-    if constexpr (Masked) K.F = where(valid, K.F, zero);
-    if constexpr (Pass == RatePass::accelerations) {
-        // the positions at the step's start: x^{n+1} = x^n + dt v^{n+1/2}
+    if constexpr (Pass == RatePass::state) {
+        // and at the positions of the step's start: x^{n+1} = x^n + dt v^{n+1/2}
         const Lanes dx0 = dx - k.step_dt * (I.vx - j(in.vx));
         const Lanes dy0 = dy - k.step_dt * (I.vy - j(in.vy));
         const Lanes dz0 = dz - k.step_dt * (I.vz - j(in.vz));
-        K.F_start = kernel_factor<MeanKernel>(k, dx0 * dx0 + dy0 * dy0 + dz0 * dz0, I.h_start,
-                                              j(in.h_start));
+        kernel_factors<MeanKernel>(k, r2, dx0 * dx0 + dy0 * dy0 + dz0 * dz0, I.h, hj, K.F,
+                                   K.F_start);
         if constexpr (Masked) K.F_start = where(valid, K.F_start, zero);
+    } else {
+        K.F = kernel_factor<MeanKernel>(k, r2, I.h, hj);
     }
+    if constexpr (Masked) K.F = where(valid, K.F, zero);
     if constexpr (Pass != RatePass::state) {
         // (5) artificial viscosity, entering (2)-(3) like a pressure
         const Lanes vr = (I.vx - j(in.vx)) * dx + (I.vy - j(in.vy)) * dy + (I.vz - j(in.vz)) * dz;
@@ -229,16 +251,11 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
         // (3) energy: du_i += ½ m_j T^αβ (v_j − v_i)^α ∇_i^β W (the same for j with m_i), and
         // its viscous part ½ m_j Π v_ij·∇W. The staggered scheme's step kicks the velocities
         // with aⁿ and aⁿ⁺¹, so the energy the bodies gain is that of both brackets, each with
-        // the kernel gradient it was applied with: Tⁿ at rⁿ, hⁿ and Tⁿ⁺¹ at rⁿ⁺¹, hⁿ⁺¹, times
-        // v_ij^{n+1/2} (one pair geometry for both halves would leave an error of first order in
-        // dt, proportional to the strain made in the step).
+        // the kernel gradient it was applied with: Tⁿ at rⁿ, hⁿ (in the state pass, below) and
+        // Tⁿ⁺¹ at rⁿ⁺¹, hⁿ⁺¹ (here), times v_ij^{n+1/2} (one pair geometry for both halves would
+        // leave an error of first order in dt, proportional to the strain made in the step).
         const Lanes viscous = pi_ij * vr;  // Π_ij v_ij·r_ij
         if constexpr (Pass == RatePass::accelerations) {
-            const Lanes dx0 = dx - k.step_dt * dvx, dy0 = dy - k.step_dt * dvy,
-                        dz0 = dz - k.step_dt * dvz;
-            const TimesR start =
-                times_r(I.m[0] + j(in.mxx), I.m[1] + j(in.myy), I.m[2] + j(in.mzz),
-                        I.m[3] + j(in.mxy), I.m[4] + j(in.mxz), I.m[5] + j(in.myz), dx0, dy0, dz0);
             const TimesR now =
                 times_r(I.t[0] + j(in.txx), I.t[1] + j(in.tyy), I.t[2] + j(in.tzz),
                         I.t[3] + j(in.txy), I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx, dy, dz);
@@ -253,11 +270,9 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
                 block(sums + L::ay_visc * lane_count) += push * dy;
                 block(sums + L::az_visc * lane_count) += push * dz;
             }
-            // F times the work of the bracket on v_ij
+            // F times the work of the bracket on v_ij (its half of the step's end)
             const Lanes work_F =
-                0.5 * (K.F_start * (start.x * dvx + start.y * dvy + start.z * dvz) +
-                       F * (now.x * dvx + now.y * dvy + now.z * dvz)) -
-                F * viscous;
+                0.5 * (F * (now.x * dvx + now.y * dvy + now.z * dvz)) - F * viscous;
             S.du2 -= j(in.mass) * work_F;
             if constexpr (Pairs) block(sums + L::du2 * lane_count) -= I.mass * work_F;
         } else {
@@ -272,6 +287,18 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
             block(sums + L::az * lane_count) -= mFi * t.z;
             block(sums + L::du_visc2 * lane_count) += mFi * viscous;
         }
+    }
+    if constexpr (L::start_bracket) {
+        // (3)'s bracket of the step's first half-kick: σ/ρ²|ⁿ (this pass's, of the step's
+        // start) with the kernel gradient at rⁿ = r − dt v_ij^{n+1/2}, hⁿ (this pass's h)
+        const Lanes dx0 = dx - k.step_dt * dvx, dy0 = dy - k.step_dt * dvy,
+                    dz0 = dz - k.step_dt * dvz;
+        const TimesR start =
+            times_r(I.t[0] + j(in.txx), I.t[1] + j(in.tyy), I.t[2] + j(in.tzz), I.t[3] + j(in.txy),
+                    I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx0, dy0, dz0);
+        const Lanes work_F0 = K.F_start * (start.x * dvx + start.y * dvy + start.z * dvz);
+        S.du_start2 -= j(in.mass) * work_F0;
+        if constexpr (Pairs) block(sums + L::du_start2 * lane_count) -= I.mass * work_F0;
     }
     if constexpr (L::state_rates) {
         // (1) continuity: dρ_i/dt += m_j v_ij·∇_i W (the sign applied after the loop)
@@ -387,6 +414,7 @@ template <RatePass Pass, bool MeanKernel, bool Periodic>
             add(L::drho, S.drho);
             for (std::size_t a = 0; a < 9; ++a) add(L::g + a, S.g[a]);
         }
+        if constexpr (L::start_bracket) add(L::du_start2, S.du_start2);
     }
 }
 
@@ -453,8 +481,14 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
             auto sum = [&](std::size_t field) { return owned ? L::at(sums, c, field)[l] : 0.0; };
             if constexpr (L::stresses) {
                 r.ax[i] = sum(L::ax), r.ay[i] = sum(L::ay), r.az[i] = sum(L::az);
-                r.du[i] = 0.5 * sum(L::du2), r.du_visc[i] = 0.5 * sum(L::du_visc2);
+                r.du_visc[i] = 0.5 * sum(L::du_visc2);
+                // the accelerations pass: the state pass's start bracket, ½ of it in du2
+                if constexpr (L::viscous_acceleration)
+                    r.du[i] = 0.5 * (sum(L::du2) + 0.5 * d.du_start[i]);
+                else
+                    r.du[i] = 0.5 * sum(L::du2);
             }
+            if constexpr (L::start_bracket) d.du_start[i] = sum(L::du_start2);
             if constexpr (L::viscous_acceleration) {
                 d.ax_visc[i] = sum(L::ax_visc), d.ay_visc[i] = sum(L::ay_visc);
                 d.az_visc[i] = sum(L::az_visc);
@@ -503,19 +537,10 @@ std::pair<std::size_t, std::size_t> thread_share(std::size_t n) {
 }  // namespace
 
 void update_derived_fields(const SphModel& m, const particles::ParticleState& s,
-                           const particles::ParticleTags& tags, particles::DerivedFields& d,
-                           bool keep_step_start) {
+                           const particles::ParticleTags& tags, particles::DerivedFields& d) {
     const std::size_t n = s.size();
 #pragma omp parallel if (n >= particles::parallel_threshold)
     {
-        if (keep_step_start) {  // what the fields held so far is the step's start
-#pragma omp for schedule(static)
-            for (std::size_t i = 0; i < n; ++i) {
-                d.mxx[i] = d.txx[i], d.myy[i] = d.tyy[i], d.mzz[i] = d.tzz[i];
-                d.mxy[i] = d.txy[i], d.mxz[i] = d.txz[i], d.myz[i] = d.tyz[i];
-                d.h_start[i] = d.h[i];
-            }
-        }
         {  // this thread's share of h, in the vector width of the CPU
             const auto [first, last] = thread_share(n);
             smoothing_lengths(m, tags.mass.data() + first, s.rho.data() + first, d.h.data() + first,
@@ -552,11 +577,10 @@ void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
                        RateWorkspace& ws, double step_dt) {
     static_assert(neighbors::Cluster::capacity == lane_count);
     ws.resize(list.cluster_count());
-    const PairInputs in{s.x.data(),   s.y.data(),   s.z.data(),       s.vx.data(),     s.vy.data(),
-                        s.vz.data(),  s.rho.data(), tags.mass.data(), d.h.data(),      d.c.data(),
-                        d.vol.data(), d.txx.data(), d.tyy.data(),     d.tzz.data(),    d.txy.data(),
-                        d.txz.data(), d.tyz.data(), d.mxx.data(),     d.myy.data(),    d.mzz.data(),
-                        d.mxy.data(), d.mxz.data(), d.myz.data(),     d.h_start.data()};
+    const PairInputs in{s.x.data(),   s.y.data(),   s.z.data(),       s.vx.data(),  s.vy.data(),
+                        s.vz.data(),  s.rho.data(), tags.mass.data(), d.h.data(),   d.c.data(),
+                        d.vol.data(), d.txx.data(), d.tyy.data(),     d.tzz.data(), d.txy.data(),
+                        d.txz.data(), d.tyz.data()};
     switch (pass) {
         case RatePass::state:
             return rate_pass<RatePass::state>(m, s, tags, in, list, r, ws.sums(), step_dt, d);

@@ -8,22 +8,18 @@
 
 namespace tribosph::sph {
 
-/// Fills h, p, c and σ/ρ² from the state (EOS, smoothing length; eq. 6). With
-/// `keep_step_start`, the σ/ρ² and h the fields held before (the step's start) are kept first in
-/// m* and h_start, the first half of the energy bracket of the staggered scheme's accelerations
-/// pass.
+/// Fills h, p, c and σ/ρ² from the state (EOS, smoothing length; eq. 6).
 void update_derived_fields(const SphModel& model, const particles::ParticleState& state,
-                           const particles::ParticleTags& tags, particles::DerivedFields& derived,
-                           bool keep_step_start = false);
+                           const particles::ParticleTags& tags, particles::DerivedFields& derived);
 
 /// Which rates a pass over the pairs evaluates (integrate::Integrator):
 /// - all: every rate below (the kick–drift–kick leapfrog, and the initial evaluation);
 /// - state: dρ (1) and dS (7)–(9) — the rates of the position-like fields of the staggered
-///   scheme, evaluated at the half-step velocity; the rest untouched;
-/// - accelerations: a (2) with (5) at the updated ρ, S, and du, du_visc (3) with the step-mean
-///   bracket of both half-kicks (σ/ρ² at the step's start, m* and h_start of
-///   update_derived_fields with keep_step_start, at the pair geometry r − dt v_ij, and σ/ρ² now);
-///   dρ and dS untouched.
+///   scheme, evaluated at the half-step velocity — and the first half of (3)'s bracket, σ/ρ² of
+///   the step's start (the pass's own) at the pair geometry of the step's start, r − dt v_ij,
+///   and h^n (the pass's own), into `derived.du_start`; the rest untouched;
+/// - accelerations: a (2) with (5) at the updated ρ, S, and du, du_visc (3) with the bracket of
+///   both half-kicks (du_start of the state pass, σ/ρ² now at r); dρ and dS untouched.
 enum class RatePass { all, state, accelerations };
 
 /// The sums of the pair loop, per cluster of the list and field, the 8 members' sums of a field
@@ -46,9 +42,10 @@ class RateWorkspace {
 /// momentum (2), energy (3) with artificial viscosity (5), and the deviatoric stress rate (7)
 /// from the strain and rotation rates (8)–(9). Overwrites drho, du, du_visc, a (SPH part only)
 /// and dS of the owned particles (those of `pass`); zeroes them for ghosts. The accelerations
-/// pass also writes the artificial viscosity's part of a into `derived` (ax_visc, ...). Each pair
-/// of owned particles is computed once and added to both (Newton's third law: the pair terms are
-/// antisymmetric, so total momentum is conserved to round-off); a pair with a ghost is computed
+/// pass also writes the artificial viscosity's part of a into `derived` (ax_visc, ...), the state
+/// pass the first half-kick's energy bracket (du_start), which the accelerations pass reads. Each
+/// pair of owned particles is computed once and added to both (Newton's third law: the pair terms
+/// are antisymmetric, so total momentum is conserved to round-off); a pair with a ghost is computed
 /// on both ranks, each adding its own side. One listed cluster is computed against one
 /// particle, a member per SIMD lane; the slabs of the list are computed even ones first, then
 /// odd ones, each by one thread in its order, so the result is the same bits for any number of
