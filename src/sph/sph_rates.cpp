@@ -482,8 +482,9 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
             if constexpr (L::stresses) {
                 r.ax[i] = sum(L::ax), r.ay[i] = sum(L::ay), r.az[i] = sum(L::az);
                 r.du_visc[i] = 0.5 * sum(L::du_visc2);
-                // the accelerations pass: the state pass's start bracket, ½ of it in du2
-                if constexpr (L::viscous_acceleration)
+                // the accelerations pass: du2 holds the end bracket's half, du_start (of the
+                // state pass) the whole start bracket, which enters with the same ½
+                if constexpr (Pass == RatePass::accelerations)
                     r.du[i] = 0.5 * (sum(L::du2) + 0.5 * d.du_start[i]);
                 else
                     r.du[i] = 0.5 * sum(L::du2);
