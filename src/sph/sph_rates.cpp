@@ -370,29 +370,9 @@ template <RatePass Pass, bool MeanKernel, bool Periodic>
             add_pairs<Pass, MeanKernel, Periodic, false, true>(
                 k, in, I, PartialCluster{C.first, C.count}, lane < static_cast<double>(C.count), S,
                 nullptr);
-        const std::uint32_t* const pairs_end = list.pairs_end(i);
-        if constexpr (Pass == RatePass::state) {
-            // The pair entries in blocks: first the kernels of a block (their chains of a
-            // division and the exp independent of each other), then their terms — the state
-            // pass's terms are too few to hide the chain.
-            constexpr std::size_t block_size = 16;
-            PairKernel K[block_size];
-            for (const std::uint32_t* e = list.pairs_begin(i); e != pairs_end;) {
-                const std::size_t b = std::min<std::size_t>(block_size, pairs_end - e);
-                for (std::size_t q = 0; q < b; ++q)
-                    K[q] = pair_kernel<Pass, MeanKernel, Periodic, false>(
-                        k, in, I, FullCluster{list.cluster(e[q]).first}, none);
-                for (std::size_t q = 0; q < b; ++q)
-                    pair_terms<Pass, Periodic, true>(k, in, I,
-                                                     FullCluster{list.cluster(e[q]).first}, K[q], S,
-                                                     L::at(sums, e[q], 0));
-                e += b;
-            }
-        } else {
-            for (const std::uint32_t* e = list.pairs_begin(i); e != pairs_end; ++e)
-                add_pairs<Pass, MeanKernel, Periodic, true, false>(
-                    k, in, I, FullCluster{list.cluster(*e).first}, none, S, L::at(sums, *e, 0));
-        }
+        for (const std::uint32_t* e = list.pairs_begin(i); e != list.pairs_end(i); ++e)
+            add_pairs<Pass, MeanKernel, Periodic, true, false>(
+                k, in, I, FullCluster{list.cluster(*e).first}, none, S, L::at(sums, *e, 0));
         for (const std::uint32_t* e = list.others_begin(i); e != list.others_end(i); ++e) {
             const neighbors::Cluster D = list.cluster(*e);
             double* const to = L::at(sums, *e, 0);
