@@ -11,7 +11,10 @@ Two panels against the sliding velocity V, one colour per k_x:
   stick_slip_estimates.py point 5) as a line;
 - the drive's friction coefficient, the drive's work per a_CG over a_CG (the mean force the
   drive needs) over the mean F_nor of eq. (14), for the SPH cases and the reduced model.
-The paper's CoF 0.3 is marked. Prints the table it draws. Exit status 2 on a missing input.
+The paper's CoF 0.3 is marked as a line, and its three points (Fig. 3: V = 100 m/s, k_x = 0.1,
+0.2 and 1 K, gamma_dis = 1e3/s) at 100 m/s. Prints the table it draws, each SPH case beside the
+reduced model's run of the same k_x, V and gamma_dis (its stick fraction, drive CoF and damping
+per a_CG). Exit status 2 on a missing input.
 """
 import argparse
 import math
@@ -30,6 +33,9 @@ import stick_slip_estimates as sse  # noqa: E402
 import tribosph  # noqa: E402
 
 PAPER_COF = 0.3
+PAPER_POINTS = ((0.1, 0.565), (0.2, 0.3), (1.0, 0.058))  # (k_x / K, mean CoF) at 100 m/s, Fig. 3
+PAPER_V = 100.0
+REDUCED_PASSAGES = 200
 
 
 def sph_cases(sweep):
@@ -48,7 +54,11 @@ def sph_cases(sweep):
                      "drive_cof": s["drive_work_per_a_cg_J"] / a / s["mean_F_nor_N"],
                      "steady": s.get("steady_energy"), "stick": s.get("stick_fraction"),
                      "interface": s.get("interface_loss_per_a_cg_J"),
-                     "damping": s.get("damping_loss_per_a_cg_J")})
+                     "damping": s.get("damping_loss_per_a_cg_J"),
+                     "damping_ci": s.get("damping_loss_per_a_cg_ci95_J"),
+                     "interface_ci": s.get("interface_loss_per_a_cg_ci95_J"),
+                     "viscous": s.get("viscous_heat_per_a_cg_J"),
+                     "stored_fraction": s.get("stored_fraction")})
     return rows
 
 
@@ -69,13 +79,14 @@ def main():
     model = sse.load(ROOT / "configs" / "paper" / "reference-16k.toml")
     velocities = [10 ** (e / 4) for e in range(-4, 5)]  # 0.1 ... 10 m/s
     fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(7, 8))
-    print("| k_x/K | V (m/s) | gamma_dis | mean CoF (13) | 95 % | blocks | steady | stick | "
-          "drive CoF | interface / a_CG (J) | damping / a_CG (J) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| k_x/K | V (m/s) | gamma_dis (1/s) | mean CoF (13)-(15) | 95 % | blocks | steady | "
+          "stored / drive | stick (reduced) | drive CoF (reduced) | interface / a_CG (J) | "
+          "damping / a_CG (J) (reduced) | viscosity / a_CG (J) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for colour, kx in zip(("C0", "C1", "C2", "C3"), sorted({c["kx"] for c in cases})):
         mine = sorted((c for c in cases if c["kx"] == kx), key=lambda c: c["V"])
         gamma = mine[0]["gamma"]
-        reduced = [sse.reduced_run(model, kx, v, gamma, 200) for v in velocities]
+        reduced = [sse.reduced_run(model, kx, v, gamma, REDUCED_PASSAGES) for v in velocities]
         ax1.plot(velocities, [r["mean_cof"] for r in reduced], color=colour, lw=1,
                  label=f"reduced model, k_x = {kx:g} K")
         ax2.plot(velocities, [r["drive_force_N"] / r["mean_F_nor_N"] for r in reduced],
@@ -85,13 +96,24 @@ def main():
             ax1.errorbar(c["V"], c["cof"], yerr=c["ci"] if filled else None, fmt="o",
                          color=colour, mfc=colour if filled else "none", capsize=3)
             ax2.plot(c["V"], c["drive_cof"], "o", color=colour)
+            r = sse.reduced_run(model, kx, c["V"], c["gamma"], REDUCED_PASSAGES)
             ci = "null" if c["ci"] is None else f"{c['ci']:.2g}"
             print(f"| {kx:g} | {c['V']:g} | {c['gamma']:g} | {c['cof']:.3g} | {ci} | "
-                  f"{c['blocks']} | {c['steady']} | {c['stick']:.3f} | {c['drive_cof']:.3g} | "
-                  f"{c['interface']:.3e} | {c['damping']:.3e} |")
+                  f"{c['blocks']} | {c['steady']} | {c['stored_fraction']:.2g} | "
+                  f"{c['stick']:.3f} ({r['stick_fraction']:.3f}) | "
+                  f"{c['drive_cof']:.3g} ({r['drive_cof']:.3g}) | "
+                  f"{c['interface']:.3g} ± {c['interface_ci']:.2g} | "
+                  f"{c['damping']:.3g} ± {c['damping_ci']:.2g} "
+                  f"({r['damping_loss_per_a_cg_J']:.3g}) | {c['viscous']:.2g} |")
         ax1.plot([], [], "o", color=colour, label=f"SPH, k_x = {kx:g} K, γ = {gamma:g}/s")
+    for kx, cof in PAPER_POINTS:
+        ax1.plot(PAPER_V, cof, "*", color="grey", ms=9)
+        ax1.annotate(f"k_x = {kx:g} K", (PAPER_V, cof), textcoords="offset points",
+                     xytext=(-8, 4), ha="right", fontsize=7, color="grey")
+    ax1.plot([], [], "*", color="grey", label="the paper, Fig. 3 (V = 100 m/s, γ = 1e3/s)")
     for ax in (ax1, ax2):
         ax.set_xscale("log")
+        ax.set_xlim(0.07, 150)
         ax.axhline(PAPER_COF, color="grey", ls="--", lw=0.8)
         ax.axhline(0.0, color="black", lw=0.5)
     ax1.text(0.11, PAPER_COF, " the paper's CoF 0.3", va="bottom", color="grey")
