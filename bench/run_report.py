@@ -44,20 +44,23 @@ def read_peak(path):
 
 
 def step_time(case):
+    """The step loop's wall time per step (summary.json's loop_wall_s; wall_s, which adds the
+    first row and the last checkpoint, in a summary from before loop_wall_s)."""
     s = case["summary"]
-    return s["wall_s"] / s["steps"]
+    return s.get("loop_wall_s", s["wall_s"]) / s["steps"]
 
 
 def print_cases(cases):
-    print("| case | N | threads | steps | wall per step [ms] | particle-steps/s "
+    print("| case | N | threads | steps | wall per step [ms] | run's wall_s per step [ms] "
+          "| particle-steps/s "
           "| pair visits/s (N·n̄ per step, each pair both ways) | distinct pairs/s (N·n̄/2 per step) "
           "| n̄ | list rebuilds | peak RSS [MiB] | bytes per particle |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for c in cases:
         s, n_bar = c["summary"], c["model"]["neighbours_in_cutoff"]
         n, t = s["n_particles"], step_time(c)
         print(f"| {c['label']} | {n} | {c['threads']} | {s['steps']} | {t * 1e3:.2f} "
-              f"| {s['particle_steps_per_s']:.3g} | {n * n_bar / t:.3g} | {n * n_bar / 2 / t:.3g} "
+              f"| {s['wall_s'] / s['steps'] * 1e3:.2f} | {s['particle_steps_per_s']:.3g} | {n * n_bar / t:.3g} | {n * n_bar / 2 / t:.3g} "
               f"| {n_bar} | {s['neighbour_rebuilds']} | {c['rss_bytes'] / 2**20:.0f} "
               f"| {c['rss_bytes'] / n:.0f} |")
 
@@ -90,7 +93,8 @@ def main():
         sys.exit(__doc__)
     cases = read_cases(sys.argv[1])
     peak_text, peak = read_peak(sys.argv[2])
-    print("### Whole runs (wall time of the step loop; peak RSS of the whole process)\n")
+    print("### Whole runs (wall time of the step loop, summary.json's loop_wall_s; the run's "
+          "wall_s adds its first row and last checkpoint; peak RSS of the whole process)\n")
     print_cases(cases)
     print("\n### This machine (tribosph_peak)\n")
     print(peak_text.rstrip())

@@ -168,12 +168,17 @@ int run_command(const RunOptions& options) {
     info.ghost_particles = static_cast<long>(split.ghosts);
     const long first_step = sim.steps_done();
     io::Progress progress(setup.steps, quiet);
-    const auto start = std::chrono::steady_clock::now();
+    using clock = std::chrono::steady_clock;
+    const auto start = clock::now();
+    std::optional<clock::time_point> loop_start, loop_end;
     // What the run has done so far, for summary.json (no collective: an output failure leaves
     // the root rank alone).
     const auto account = [&] {
-        info.wall_s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const auto now = clock::now();
+        info.wall_s = std::chrono::duration<double>(now - start).count();
+        if (loop_start)
+            info.loop_wall_s =
+                std::chrono::duration<double>(loop_end.value_or(now) - *loop_start).count();
         const double stepped = static_cast<double>(sim.steps_done() - first_step);
         info.particle_steps_per_s = info.wall_s > 0 ? info.n_particles * stepped / info.wall_s : 0;
         info.neighbour_rebuilds = static_cast<long>(sim.neighbour_rebuilds());
@@ -183,7 +188,9 @@ int run_command(const RunOptions& options) {
     bool looped = false;
     try {
         outputs.start();
+        loop_start = clock::now();
         end = run_loop(setup, outputs, signals, progress);
+        loop_end = clock::now();
         looped = true;
         progress.finish();
         if (end.state == "unstable") {

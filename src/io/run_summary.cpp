@@ -21,6 +21,7 @@ nlohmann::json RunInfo::to_json() const {
             {"velocity_m_s", velocity_m_s},
             {"start_travel_m", start_travel_m},
             {"wall_s", wall_s},
+            {"loop_wall_s", loop_wall_s},
             {"particle_steps_per_s", particle_steps_per_s},
             {"neighbour_rebuilds", neighbour_rebuilds},
             {"threads", threads},
@@ -46,6 +47,7 @@ RunInfo RunInfo::from_json(const nlohmann::json& j) {
     r.velocity_m_s = j.value("velocity_m_s", 0.0);
     r.start_travel_m = j.value("start_travel_m", 0.0);
     r.wall_s = j.value("wall_s", 0.0);
+    r.loop_wall_s = j.value("loop_wall_s", 0.0);
     r.particle_steps_per_s = j.value("particle_steps_per_s", 0.0);
     r.neighbour_rebuilds = j.value("neighbour_rebuilds", 0L);
     r.threads = j.value("threads", 1L);

@@ -21,7 +21,8 @@ struct RunInfo {
     std::string layout_x = "finite";  ///< model::layout_name of the run's model
     double velocity_m_s = 0;
     double start_travel_m = 0;  ///< drive travel at the end of the start (the ramp)
-    double wall_s = 0;
+    double wall_s = 0;          ///< the run: its first outputs, the steps and the last checkpoint
+    double loop_wall_s = 0;     ///< the step loop alone (what a step costs, benchmarks)
     double particle_steps_per_s = 0;
     long neighbour_rebuilds = 0;
     long threads = 1;                 ///< OpenMP threads per rank

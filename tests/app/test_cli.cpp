@@ -61,6 +61,7 @@ const char* const kSummaryKeys[] = {"n_particles",
                                     "bottom_vx_max_m_s",
                                     "energy_balance_error",
                                     "wall_s",
+                                    "loop_wall_s",
                                     "particle_steps_per_s",
                                     "neighbour_rebuilds",
                                     "state"};
@@ -77,6 +78,7 @@ std::vector<std::string> analysis_keys(const nlohmann::json& summary) {
                                                     "a_cg_m",
                                                     "velocity_m_s",
                                                     "wall_s",
+                                                    "loop_wall_s",
                                                     "particle_steps_per_s",
                                                     "neighbour_rebuilds",
                                                     "threads",
@@ -335,6 +337,9 @@ TEST_F(CliShortRun, SummaryHasSpecKeys) {
     EXPECT_NEAR(s.at("dt_s").get<double>(), 0.7 * 1.03259e-6 / (std::sqrt(4.0 / 3.0) * 2584.4),
                 1e-3 * 2.422e-10);
     EXPECT_GT(s.at("wall_s").get<double>(), 0.0);
+    // the step loop alone: inside the run's wall time, which adds the first row and the checkpoint
+    EXPECT_GT(s.at("loop_wall_s").get<double>(), 0.0);
+    EXPECT_LT(s.at("loop_wall_s").get<double>(), s.at("wall_s").get<double>());
     EXPECT_GT(s.at("particle_steps_per_s").get<double>(), 0.0);
     EXPECT_GE(s.at("neighbour_rebuilds").get<long>(), 1);
     EXPECT_TRUE(s.at("energy_balance_error").is_number());

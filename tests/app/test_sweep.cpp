@@ -639,7 +639,7 @@ TEST(SweepCli, AJobArrayOfTwoCasesCollectsTheLocalTable) {
     for (std::size_t k = 0; k < 2; ++k) {
         ASSERT_EQ(got[k].size(), want[k].size());
         for (const auto& [key, value] : want[k])
-            if (key != "wall_s" && key != "particle_steps_per_s")
+            if (key != "wall_s" && key != "loop_wall_s" && key != "particle_steps_per_s")
                 EXPECT_EQ(got[k].at(key), value) << key << " of case " << k + 1;
     }
     // A case that is not in the sweep, and --collect of a directory that is none.
