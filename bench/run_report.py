@@ -60,7 +60,8 @@ def print_cases(cases):
         s, n_bar = c["summary"], c["model"]["neighbours_in_cutoff"]
         n, t = s["n_particles"], step_time(c)
         print(f"| {c['label']} | {n} | {c['threads']} | {s['steps']} | {t * 1e3:.2f} "
-              f"| {s['wall_s'] / s['steps'] * 1e3:.2f} | {s['particle_steps_per_s']:.3g} | {n * n_bar / t:.3g} | {n * n_bar / 2 / t:.3g} "
+              f"| {s['wall_s'] / s['steps'] * 1e3:.2f} | {s['particle_steps_per_s']:.3g} "
+              f"| {n * n_bar / t:.3g} | {n * n_bar / 2 / t:.3g} "
               f"| {n_bar} | {s['neighbour_rebuilds']} | {c['rss_bytes'] / 2**20:.0f} "
               f"| {c['rss_bytes'] / n:.0f} |")
 
