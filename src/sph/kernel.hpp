@@ -40,18 +40,6 @@ struct SuperGaussianKernel {
         const T factor = (2.0 * norm * q2 - 7.0 * norm) * (inv_h2 * inv_h2 * inv_h);
         return factor * fast_exp_nonpositive(-q2);
     }
-
-    /// derivative_over_r at two separations r² (`F`) and r0² (`F0`) with the same h: the powers
-    /// of 1/h (one division) shared, each value the same bits as derivative_over_r's.
-    template <class T>
-    [[gnu::always_inline]] static void derivative_over_r(T r2, T r02, T h, T& F, T& F0) {
-        const T inv_h = 1.0 / h;
-        const T inv_h2 = inv_h * inv_h;
-        const T inv_h5 = inv_h2 * inv_h2 * inv_h;
-        const T q2 = r2 * inv_h2, q02 = r02 * inv_h2;
-        F = ((2.0 * norm * q2 - 7.0 * norm) * inv_h5) * fast_exp_nonpositive(-q2);
-        F0 = ((2.0 * norm * q02 - 7.0 * norm) * inv_h5) * fast_exp_nonpositive(-q02);
-    }
 };
 
 }  // namespace tribosph::sph

@@ -165,30 +165,6 @@ template <bool MeanKernel>
     }
 }
 
-/// kernel_factor at r² and at r0², the same h: one division for both.
-template <bool MeanKernel>
-[[gnu::always_inline]] inline void kernel_factors(const PairConstants& k, Lanes r2, Lanes r02,
-                                                  double hi, Lanes hj, Lanes& F, Lanes& F0) {
-    const Lanes zero{};
-    if constexpr (MeanKernel) {
-        const Lanes h_i = splat<Lanes>(hi);
-        Lanes Fi, Fi0, Fj, Fj0;
-        SuperGaussianKernel::derivative_over_r(r2, r02, h_i, Fi, Fi0);
-        SuperGaussianKernel::derivative_over_r(r2, r02, hj, Fj, Fj0);
-        const double ci = k.kappa2 * hi * hi;
-        const Lanes cj = k.kappa2 * hj * hj;
-        F = 0.5 * (where(r2 < ci, Fi, zero) + where(r2 < cj, Fj, zero));
-        F0 = 0.5 * (where(r02 < ci, Fi0, zero) + where(r02 < cj, Fj0, zero));
-    } else {
-        const Lanes hij = 0.5 * (hi + hj);
-        const Lanes cut = k.kappa2 * hij * hij;
-        Lanes Fa, Fb;
-        SuperGaussianKernel::derivative_over_r(r2, r02, hij, Fa, Fb);
-        F = where(r2 < cut, Fa, zero);
-        F0 = where(r02 < cut, Fb, zero);
-    }
-}
-
 /// The kernel of particle i with the members j of one listed cluster, one per lane; zero
 /// beyond the cutoff (and, with `Masked`, outside `valid`).
 template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, class Mask>
@@ -205,8 +181,9 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
         const Lanes dx0 = dx - k.step_dt * (I.vx - j(in.vx));
         const Lanes dy0 = dy - k.step_dt * (I.vy - j(in.vy));
         const Lanes dz0 = dz - k.step_dt * (I.vz - j(in.vz));
-        kernel_factors<MeanKernel>(k, r2, dx0 * dx0 + dy0 * dy0 + dz0 * dz0, I.h, hj, K.F,
-                                   K.F_start);
+        // (the two share 1/h: the compiler forms it once)
+        K.F = kernel_factor<MeanKernel>(k, r2, I.h, hj);
+        K.F_start = kernel_factor<MeanKernel>(k, dx0 * dx0 + dy0 * dy0 + dz0 * dz0, I.h, hj);
         if constexpr (Masked) K.F_start = where(valid, K.F_start, zero);
     } else {
         K.F = kernel_factor<MeanKernel>(k, r2, I.h, hj);
