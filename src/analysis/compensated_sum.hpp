@@ -17,6 +17,11 @@ struct CompensatedSum {
         compensation += std::abs(sum) >= std::abs(x) ? (sum - t) + x : (x - t) + sum;
         sum = t;
     }
+    /// Another compensated sum's terms: its sum as a term, its compensation added to ours.
+    void add(const CompensatedSum& other) {
+        add(other.sum);
+        compensation += other.compensation;
+    }
     double value() const { return sum + compensation; }
 };
 

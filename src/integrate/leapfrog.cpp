@@ -6,6 +6,17 @@
 #include "particles/particle_fields.hpp"
 
 namespace tribosph::integrate {
+namespace {
+
+/// S of particle i without its trace.
+inline void remove_trace(particles::ParticleState& s, std::size_t i) {
+    const double third = (s.sxx[i] + s.syy[i] + s.szz[i]) / 3.0;
+    s.sxx[i] -= third;
+    s.syy[i] -= third;
+    s.szz[i] -= third;
+}
+
+}  // namespace
 
 void kick_into(const particles::ParticleState& from, const particles::Rates& r,
                const particles::ParticleTags& tags, double tau, bool evolve_fixed,
@@ -35,52 +46,64 @@ void kick(particles::ParticleState& state, const particles::Rates& rates,
     kick_into(state, rates, tags, tau, evolve_fixed, state);
 }
 
-void kick_velocity(particles::ParticleState& s, const particles::Rates& r,
-                   const particles::ParticleTags& tags, double tau) {
+void kick_velocity_and_drift(particles::ParticleState& s, const particles::Rates& r,
+                             const particles::ParticleTags& tags, double kick_tau,
+                             double drift_tau) {
     const std::size_t n = s.size();
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         if (tags.fixed[i]) continue;
-        s.vx[i] += tau * r.ax[i];
-        s.vy[i] += tau * r.ay[i];
-        s.vz[i] += tau * r.az[i];
+        s.vx[i] += kick_tau * r.ax[i];
+        s.vy[i] += kick_tau * r.ay[i];
+        s.vz[i] += kick_tau * r.az[i];
+        s.x[i] += drift_tau * s.vx[i];
+        s.y[i] += drift_tau * s.vy[i];
+        s.z[i] += drift_tau * s.vz[i];
     }
 }
 
-void complete_viscous_heat(particles::Rates& r, const particles::ParticleTags& tags,
-                           const particles::DerivedFields& d, double dt) {
-    const std::size_t n = r.ax.size();
+void kick_state_fields(particles::ParticleState& s, const particles::Rates& r,
+                       const particles::ParticleTags& tags, double tau, bool evolve_fixed,
+                       std::vector<double>& du_before) {
+    const std::size_t n = s.size();
+    du_before.resize(n);
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
-        if (tags.fixed[i]) continue;
-        const double heat =
-            -0.5 * dt * (d.ax_visc[i] * r.ax[i] + d.ay_visc[i] * r.ay[i] + d.az_visc[i] * r.az[i]);
-        r.du[i] += heat;
-        r.du_visc[i] += heat;
+        const bool kicked = evolve_fixed || !tags.fixed[i];
+        if (kicked) {
+            s.rho[i] += tau * r.drho[i];
+            s.sxx[i] += tau * r.dsxx[i];
+            s.syy[i] += tau * r.dsyy[i];
+            s.szz[i] += tau * r.dszz[i];
+            s.sxy[i] += tau * r.dsxy[i];
+            s.sxz[i] += tau * r.dsxz[i];
+            s.syz[i] += tau * r.dsyz[i];
+        }
+        remove_trace(s, i);
+        du_before[i] = r.du[i];
+        if (kicked) s.u[i] += tau * r.du[i];
     }
 }
 
-void kick_internal_energy(particles::ParticleState& s, const particles::Rates& r,
-                          const particles::ParticleTags& tags, double tau, bool evolve_fixed) {
+void close_staggered_step(particles::ParticleState& s, particles::Rates& r,
+                          const particles::ParticleTags& tags, const particles::DerivedFields& d,
+                          double dt, bool evolve_fixed, const std::vector<double>& du_before) {
     const std::size_t n = s.size();
-#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i)
-        if (evolve_fixed || !tags.fixed[i]) s.u[i] += tau * r.du[i];
-}
-
-void kick_density_and_stress(particles::ParticleState& s, const particles::Rates& r,
-                             const particles::ParticleTags& tags, double tau, bool evolve_fixed) {
-    const std::size_t n = s.size();
+    const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
-        if (tags.fixed[i] && !evolve_fixed) continue;
-        s.rho[i] += tau * r.drho[i];
-        s.sxx[i] += tau * r.dsxx[i];
-        s.syy[i] += tau * r.dsyy[i];
-        s.szz[i] += tau * r.dszz[i];
-        s.sxy[i] += tau * r.dsxy[i];
-        s.sxz[i] += tau * r.dsxz[i];
-        s.syz[i] += tau * r.dsyz[i];
+        const bool fixed = tags.fixed[i] != 0;
+        if (!fixed) {
+            const double heat =
+                -half * (d.ax_visc[i] * r.ax[i] + d.ay_visc[i] * r.ay[i] + d.az_visc[i] * r.az[i]);
+            r.du[i] += heat;
+            r.du_visc[i] += heat;
+        }
+        if (evolve_fixed || !fixed) s.u[i] += dt * (r.du[i] - du_before[i]);
+        if (fixed) continue;
+        s.vx[i] += half * r.ax[i];
+        s.vy[i] += half * r.ay[i];
+        s.vz[i] += half * r.az[i];
     }
 }
 
@@ -116,12 +139,7 @@ void copy_state(const particles::ParticleState& from, particles::ParticleState& 
 void project_traceless(particles::ParticleState& s) {
     const std::size_t n = s.size();
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i) {
-        const double third = (s.sxx[i] + s.syy[i] + s.szz[i]) / 3.0;
-        s.sxx[i] -= third;
-        s.syy[i] -= third;
-        s.szz[i] -= third;
-    }
+    for (std::size_t i = 0; i < n; ++i) remove_trace(s, i);
 }
 
 }  // namespace tribosph::integrate

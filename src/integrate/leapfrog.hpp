@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "particles/particle_state.hpp"
 
 namespace tribosph::integrate {
@@ -19,24 +21,33 @@ void kick_into(const particles::ParticleState& from, const particles::Rates& rat
                const particles::ParticleTags& tags, double tau, bool evolve_fixed,
                particles::ParticleState& to);
 
-/// Velocity kick of the staggered scheme: v += τ a for free particles (fixed ones keep v).
-void kick_velocity(particles::ParticleState& state, const particles::Rates& rates,
-                   const particles::ParticleTags& tags, double tau);
+/// The staggered step's (SPEC §5) opening, for free particles (fixed ones keep v and x):
+/// v^{n+1/2} = v^n + τ_kick a^n, then x^{n+1} = x^n + τ_drift v^{n+1/2}.
+void kick_velocity_and_drift(particles::ParticleState& state, const particles::Rates& rates,
+                             const particles::ParticleTags& tags, double kick_tau,
+                             double drift_tau);
 
-/// The rest of the artificial viscosity's heat (eq. 3 with 5) in the staggered step, once a^{n+1}
-/// is complete: the pass booked it with v^{n+1/2}, while its force acts in the half-kicks about
-/// t^{n+1} with v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}; du and du_visc of each free particle gain
-/// −dt/2 a_visc·a (the kinetic energy its own viscous force takes with dt/2 a: the sum over the
-/// particles is the pairs' missing heat, exactly; fixed particles are not kicked).
-void complete_viscous_heat(particles::Rates& rates, const particles::ParticleTags& tags,
-                           const particles::DerivedFields& derived, double dt);
+/// The staggered step's kick of the position-like fields after its first pass, for all particles
+/// or for free ones only when `evolve_fixed` is false: ρ, S += τ (their rates), S's trace
+/// round-off removed (eq. 7 keeps it traceless analytically; every particle), du kept in
+/// `du_before` (sized to the particles) and u* = u + τ du.
+void kick_state_fields(particles::ParticleState& state, const particles::Rates& rates,
+                       const particles::ParticleTags& tags, double tau, bool evolve_fixed,
+                       std::vector<double>& du_before);
 
-/// Kicks of the staggered scheme's position-like fields, for all particles or for free ones only
-/// when `evolve_fixed` is false: ρ, S += τ (their rates); u += τ du.
-void kick_density_and_stress(particles::ParticleState& state, const particles::Rates& rates,
-                             const particles::ParticleTags& tags, double tau, bool evolve_fixed);
-void kick_internal_energy(particles::ParticleState& state, const particles::Rates& rates,
-                          const particles::ParticleTags& tags, double tau, bool evolve_fixed);
+/// The staggered step's close, once a^{n+1} and du^n are complete:
+/// - the rest of the artificial viscosity's heat (eq. 3 with 5): the pass booked it with
+///   v^{n+1/2}, while its force acts in the half-kicks about t^{n+1} with v^{n+1} = v^{n+1/2} +
+///   dt/2 a^{n+1}; du and du_visc of each free particle gain −dt/2 a_visc·a (the kinetic energy
+///   its own viscous force takes with dt/2 a: the sum over the particles is the pairs' missing
+///   heat, exactly; fixed particles are not kicked);
+/// - u^{n+1} = u* + dt (du^n − du_before), for all particles or for free ones only when
+///   `evolve_fixed` is false;
+/// - v^{n+1} = v^{n+1/2} + dt/2 a^{n+1} for free particles.
+void close_staggered_step(particles::ParticleState& state, particles::Rates& rates,
+                          const particles::ParticleTags& tags,
+                          const particles::DerivedFields& derived, double dt, bool evolve_fixed,
+                          const std::vector<double>& du_before);
 
 /// Drift: x += τ v for free particles (fixed ones keep x).
 void drift(particles::ParticleState& state, const particles::ParticleTags& tags, double tau);

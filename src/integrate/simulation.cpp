@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -249,15 +250,28 @@ std::optional<std::string> Simulation::check_stability() const {
     const double max_disp = run.max_displacement_a_cg * cg_.a_cg_m;
     // Mean displacement of each body since t = 0: the bound is on deformation, not on the
     // body's rigid motion (a slider started at rest lags its anchors by V t).
-    std::vector<double> mean(8, 0.0);  // Σ dx, Σ dy, Σ dz, count per body
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        if (!tags_.owned[i]) continue;
-        double* d = mean.data() + 4 * static_cast<std::size_t>(tags_.body[i]);
-        d[0] += s.x[i] - tags_.x0[i];
-        d[1] += s.y[i] - tags_.y0[i];
-        d[2] += s.z[i] - tags_.z0[i];
-        d[3] += 1.0;
+    // Σ dx, Σ dy, Σ dz, count per body: each thread over its share, added in the threads' order
+    const std::size_t n = s.size();
+    std::vector<std::array<double, 8>> shares;
+#pragma omp parallel if (n >= particles::parallel_threshold)
+    {
+#pragma omp single
+        shares.resize(particles::team_size());
+        std::array<double, 8> sums{};
+        const auto [first, last] = particles::thread_share(n);
+        for (std::size_t i = first; i < last; ++i) {
+            if (!tags_.owned[i]) continue;
+            double* d = sums.data() + 4 * static_cast<std::size_t>(tags_.body[i]);
+            d[0] += s.x[i] - tags_.x0[i];
+            d[1] += s.y[i] - tags_.y0[i];
+            d[2] += s.z[i] - tags_.z0[i];
+            d[3] += 1.0;
+        }
+        shares[particles::thread_index()] = sums;
     }
+    std::vector<double> mean(8, 0.0);
+    for (const auto& share : shares)
+        for (std::size_t k = 0; k < 8; ++k) mean[k] += share[k];
     comm().sum(mean);
     for (std::size_t b = 0; b < 2; ++b)
         for (std::size_t k = 0; k < 3; ++k) mean[4 * b + k] /= std::max(mean[4 * b + 3], 1.0);
@@ -285,7 +299,6 @@ std::optional<std::string> Simulation::check_stability() const {
                m.ratio > run.max_density_ratio || m.ratio < 1.0 / run.max_density_ratio;
     };
     // The first owned particle at fault here (particles are in ascending global id).
-    const std::size_t n = s.size();
     std::size_t first_here = n;
 #pragma omp parallel for schedule(static) \
     reduction(min                         \

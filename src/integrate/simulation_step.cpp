@@ -1,7 +1,6 @@
 // The time step of integrate::Simulation, one function per Integrator (SPEC §5).
 #include "integrate/leapfrog.hpp"
 #include "integrate/simulation.hpp"
-#include "particles/parallel_threshold.hpp"
 #include "sph/sph_rates.hpp"
 
 namespace tribosph::integrate {
@@ -35,8 +34,7 @@ void Simulation::step_staggered() {
     const bool evolve_fixed = config_.model.fixed_layers_evolve_state;
     const double half = 0.5 * dt_;
     // v^{n+1/2} = v^n + dt/2 a^n, x^{n+1} = x^n + dt v^{n+1/2}
-    kick_velocity(state_, rates_, tags_, half);
-    drift(state_, tags_, dt_);
+    kick_velocity_and_drift(state_, rates_, tags_, half, dt_);
     state_.time = last_good_.time + dt_;
     // first pass at (x^{n+1}, v^{n+1/2}, h^n): dρ (1), dS (7)–(9); ρ^{n+1}, S^{n+1}; and the
     // bracket of (3) of the first half-kick, σ/ρ²|ⁿ with the kernel gradient at x^n, h^n
@@ -44,16 +42,13 @@ void Simulation::step_staggered() {
     sph::compute_sph_rates(sph_, state_, tags_, derived_, list_, rates_, sph::RatePass::state,
                            rate_workspace_, dt_);
     hold_fixed_layers_state(sph::RatePass::state);
-    kick_density_and_stress(state_, rates_, tags_, dt_, evolve_fixed);
-    project_traceless(state_);
     // second pass at (x^{n+1}, v^{n+1/2}, ρ^{n+1}, S^{n+1}, u*): a^{n+1} (2); du (3) with the
     // brackets of both half-kicks, the first pass's and σ/ρ² now with the kernel gradient at
     // x^{n+1}, h^{n+1}, so that the energy gained matches the work of the half-kicks with a^n
     // and a^{n+1} (eqs. 2–3 share their bracket). u* = u^n + dt du^{n−1}
     // (the last step's rate) is u^{n+1} to O(dt²): with u^n instead, the pressure of a^{n+1}
     // would lag by dt du and the budget drift at first order.
-    previous_du_.assign(rates_.du.begin(), rates_.du.end());
-    kick_internal_energy(state_, rates_, tags_, dt_, evolve_fixed);  // u*
+    kick_state_fields(state_, rates_, tags_, dt_, evolve_fixed, previous_du_);  // ρ, S; u*
     {
         parallel::FieldSet updated;
         updated.add(state_.rho), updated.add(state_.u);
@@ -66,15 +61,9 @@ void Simulation::step_staggered() {
                            sph::RatePass::accelerations, rate_workspace_, dt_);
     hold_fixed_layers_state(sph::RatePass::accelerations);
     add_forces();
-    // the artificial viscosity's heat, booked in the pass with v^{n+1/2}, completed to that with
-    // v^{n+1} now that a^{n+1} is known (the KE its force takes in the half-kicks about t^{n+1})
-    complete_viscous_heat(rates_, tags_, derived_, dt_);
-    // u^{n+1} = u^n + dt du^n = u* + dt (du^n − du^{n−1})
-    const std::size_t n = state_.size();
-#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i)
-        if (evolve_fixed || !tags_.fixed[i]) state_.u[i] += dt_ * (rates_.du[i] - previous_du_[i]);
-    kick_velocity(state_, rates_, tags_, half);  // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
+    // the artificial viscosity's heat completed to that with v^{n+1}; u^{n+1} = u^n + dt du^n =
+    // u* + dt (du^n − du^{n−1}); v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
+    close_staggered_step(state_, rates_, tags_, derived_, dt_, evolve_fixed, previous_du_);
 }
 
 }  // namespace tribosph::integrate

@@ -3,11 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <utility>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "particles/parallel_threshold.hpp"
 #include "sph/artificial_viscosity.hpp"
@@ -480,18 +475,6 @@ TRIBOSPH_TARGET_CLONES void smoothing_lengths(const SphModel& m, const double* m
     }
 }
 
-/// The calling thread's contiguous share [first, last) of n items (the whole outside a
-/// parallel region).
-std::pair<std::size_t, std::size_t> thread_share(std::size_t n) {
-#ifdef _OPENMP
-    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    return {n * t / threads, n * (t + 1) / threads};
-#else
-    return {0, n};
-#endif
-}
-
 }  // namespace
 
 void update_derived_fields(const SphModel& m, const particles::ParticleState& s,
@@ -500,7 +483,7 @@ void update_derived_fields(const SphModel& m, const particles::ParticleState& s,
 #pragma omp parallel if (n >= particles::parallel_threshold)
     {
         {  // this thread's share of h, in the vector width of the CPU
-            const auto [first, last] = thread_share(n);
+            const auto [first, last] = particles::thread_share(n);
             smoothing_lengths(m, tags.mass.data() + first, s.rho.data() + first, d.h.data() + first,
                               last - first);
         }
