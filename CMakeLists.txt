@@ -73,6 +73,16 @@ if(TRIBOSPH_ENABLE_MPI)
   target_compile_definitions(tribosph_core PUBLIC TRIBOSPH_HAVE_MPI)
 endif()
 target_compile_definitions(tribosph_core PUBLIC TRIBOSPH_VERSION="${PROJECT_VERSION}")
+# io::source_commit(): the sources' git commit, looked up at every build (cmake/source_commit.cmake)
+set(TRIBOSPH_SOURCE_COMMIT_CPP ${CMAKE_BINARY_DIR}/generated/source_commit.cpp)
+set(TRIBOSPH_SOURCE_COMMIT_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${TRIBOSPH_SOURCE_COMMIT_CPP}
+                                -P ${CMAKE_SOURCE_DIR}/cmake/source_commit.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${TRIBOSPH_SOURCE_COMMIT_ARGS})
+add_custom_target(tribosph_source_commit
+                  COMMAND ${CMAKE_COMMAND} ${TRIBOSPH_SOURCE_COMMIT_ARGS}
+                  BYPRODUCTS ${TRIBOSPH_SOURCE_COMMIT_CPP} VERBATIM)
+target_sources(tribosph_core PRIVATE ${TRIBOSPH_SOURCE_COMMIT_CPP})
+add_dependencies(tribosph_core tribosph_source_commit)
 
 add_executable(tribosph src/app/main.cpp)
 target_link_libraries(tribosph PRIVATE tribosph_core)

@@ -10,6 +10,7 @@
 #include "config/config_error.hpp"
 #include "config/config_writer.hpp"
 #include "io/output_error.hpp"
+#include "io/source_commit.hpp"
 #include "parallel/communicator.hpp"
 
 namespace {
@@ -38,7 +39,8 @@ int main(int argc, char** argv) {
         return exit_failure;
     }
     CLI::App app{"tribosph: coarse-grained SPH sliding friction of micron-scale iron"};
-    app.set_version_flag("--version", TRIBOSPH_VERSION);
+    app.set_version_flag("--version", fmt::format("tribosph {} ({})", TRIBOSPH_VERSION,
+                                                  tribosph::io::source_commit()));
     app.require_subcommand(1);
 
     ModelOptions model;

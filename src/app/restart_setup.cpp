@@ -140,6 +140,7 @@ RunSetup prepare_restart(const RunOptions& options, const parallel::Communicator
         throw io::InputError(fmt::format("{}: {}", checkpoint_file.string(), e.what()));
     }
     s.ledger.restore(c.ledger);
+    s.checkpoint_commit = c.tribosph_commit;
 
     const integrate::RunLength length = integrate::run_length(s.config);
     s.time_step = length.time_step;

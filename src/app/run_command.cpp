@@ -13,6 +13,7 @@
 #include "io/output_error.hpp"
 #include "io/progress.hpp"
 #include "io/run_summary.hpp"
+#include "io/source_commit.hpp"
 #include "io/state_dump.hpp"
 #ifdef _OPENMP
 #include <omp.h>
@@ -50,8 +51,8 @@ void print_start(const RunSetup& setup, long threads, const DecompositionSize& s
     const auto& cg = setup.sim->cg();
     const auto& ts = setup.time_step;
     const int ranks = setup.sim->comm().size();
-    fmt::print(stderr, "tribosph {}: N_l = {}, {} particles, a_CG = {:.6g} um, {}{} threads\n",
-               TRIBOSPH_VERSION, cg.n_l, cg.n_cg, cg.a_cg_m * 1e6,
+    fmt::print(stderr, "tribosph {} ({}): N_l = {}, {} particles, a_CG = {:.6g} um, {}{} threads\n",
+               TRIBOSPH_VERSION, io::source_commit(), cg.n_l, cg.n_cg, cg.a_cg_m * 1e6,
                ranks > 1 ? fmt::format("{} MPI ranks x ", ranks) : "", threads);
     if (ranks > 1) {
         const auto& cuts = setup.sim->decomposition().cuts();
@@ -72,6 +73,11 @@ void print_start(const RunSetup& setup, long threads, const DecompositionSize& s
     if (setup.restart)
         fmt::print(stderr, "continuing {} from its checkpoint at step {} (t = {:.6g} ns)\n",
                    setup.dir.string(), setup.sim->steps_done(), setup.sim->state().time * 1e9);
+    if (setup.restart && setup.checkpoint_commit != io::source_commit())
+        fmt::print(stderr,
+                   "note: the checkpoint was written by tribosph {}, this is {}: the continuation "
+                   "is bit-identical to an uninterrupted run only with the same binary\n",
+                   setup.checkpoint_commit, io::source_commit());
     if (ts.warn)
         fmt::print(
             stderr,
@@ -98,6 +104,8 @@ io::RunInfo run_info(const RunSetup& setup, long threads) {
     info.start_travel_m = forces.drive_travel(forces.start_duration());
     info.threads = threads;
     info.ranks = setup.sim->comm().size();
+    info.tribosph_commit = io::source_commit();
+    info.checkpoint_commit = setup.checkpoint_commit;
     return info;
 }
 

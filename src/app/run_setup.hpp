@@ -26,6 +26,7 @@ struct RunSetup {
 
     // Only for a restart:
     bool restart = false;
+    std::string checkpoint_commit;             ///< io::source_commit() of its writer
     std::string series_prefix;                 ///< timeseries.csv up to the checkpoint
     std::vector<io::SnapshotEntry> snapshots;  ///< the snapshot series up to the checkpoint
     std::vector<std::filesystem::path> later_snapshots;  ///< snapshot files after it (removed)

@@ -13,6 +13,7 @@
 #include "io/hdf5_file.hpp"
 #include "io/input_error.hpp"
 #include "io/row_checksum.hpp"
+#include "io/source_commit.hpp"
 
 namespace tribosph::io {
 namespace {
@@ -222,6 +223,13 @@ class Reader {
 };
 
 /// Opens a checkpoint and checks its format and version; `f(h5, n_particles)` reads the rest.
+/// The commit of the binary that wrote a checkpoint ("unknown" before checkpoints said it).
+std::string written_by(const Hdf5File& h5) {
+    return h5.has_attribute("/", "tribosph_commit")
+               ? h5.read_attribute<std::string>("/", "tribosph_commit")
+               : std::string("unknown");
+}
+
 /// Every failure becomes an io::InputError naming the file.
 template <class F>
 void read_fields(const std::filesystem::path& file, F&& f) {
@@ -263,6 +271,7 @@ void write_checkpoint(const std::filesystem::path& file, const CheckpointView& c
             h5.write_attribute<std::string>("/", "format", kFormat);
             h5.write_attribute("/", "format_version", kFormatVersion);
             h5.write_attribute<std::string>("/", "tribosph_version", TRIBOSPH_VERSION);
+            h5.write_attribute<std::string>("/", "tribosph_commit", source_commit());
             for (const char* group : {"/state", "/rates", "/tags", "/neighbors", "/ledger"})
                 h5.create_group(group);
             Fnv1aHash hash;
@@ -297,6 +306,7 @@ Checkpoint read_checkpoint_rows(const std::filesystem::path& file,
     Checkpoint c;
     read_fields(file, [&](const Hdf5File& h5, std::size_t n) {
         c.n_particles = n;
+        c.tribosph_commit = written_by(h5);
         for (std::size_t k = 0; k < rows.size(); ++k)
             if (rows[k] >= n || (k > 0 && rows[k] <= rows[k - 1]))
                 throw std::runtime_error(
@@ -314,6 +324,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     Checkpoint c;
     read_fields(file, [&](const Hdf5File& h5, std::size_t n) {
         c.n_particles = n;
+        c.tribosph_commit = written_by(h5);
         Reader reader(h5, n, nullptr, 0, nullptr);
         visit_fields(c, reader);
     });

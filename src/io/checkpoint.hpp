@@ -22,6 +22,8 @@ struct Checkpoint {
                                    ///< check the model; the index lists are not)
     analysis::EnergyLedger::Saved ledger;
     std::size_t n_particles = 0;  ///< of the model, as read (the arrays may hold some rows only)
+    /// io::source_commit() of the binary that wrote it ("unknown" from one that did not say)
+    std::string tribosph_commit;
 };
 
 /// What write_checkpoint reads: the simulation's parts by reference (the ledger's few numbers by

@@ -391,6 +391,12 @@ void Hdf5File::write_attribute_here(const std::string& object, const std::string
     }
 }
 
+bool Hdf5File::has_attribute(const std::string& object, const std::string& name) const {
+    const htri_t found = H5Aexists_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT);
+    if (found < 0) fail(fmt::format("cannot look for attribute {} on {}", name, object));
+    return found > 0;
+}
+
 template <class T>
 T Hdf5File::read_attribute(const std::string& object, const std::string& name) const {
     Id attr(H5Aopen_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);

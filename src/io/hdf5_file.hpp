@@ -122,6 +122,8 @@ class Hdf5File {
     void write_attribute(const std::string& object, const std::string& name, const T& value);
     template <class T>
     T read_attribute(const std::string& object, const std::string& name) const;
+    /// Whether `object` (which must exist) has the attribute `name`.
+    bool has_attribute(const std::string& object, const std::string& name) const;
 
     const std::filesystem::path& path() const { return path_; }
 

@@ -28,7 +28,10 @@ nlohmann::json RunInfo::to_json() const {
             {"ranks", ranks},
             {"ghost_particles", ghost_particles},
             {"state", state},
-            {"message", message}};
+            {"message", message},
+            {"tribosph_commit", tribosph_commit},
+            {"checkpoint_commit",
+             checkpoint_commit.empty() ? nlohmann::json() : nlohmann::json(checkpoint_commit)}};
 }
 
 RunInfo RunInfo::from_json(const nlohmann::json& j) {
@@ -55,6 +58,9 @@ RunInfo RunInfo::from_json(const nlohmann::json& j) {
     r.ghost_particles = j.value("ghost_particles", 0L);
     r.state = j.value("state", std::string("completed"));
     r.message = j.value("message", std::string());
+    r.tribosph_commit = j.value("tribosph_commit", std::string("unknown"));
+    if (j.contains("checkpoint_commit") && j["checkpoint_commit"].is_string())
+        r.checkpoint_commit = j["checkpoint_commit"].get<std::string>();
     return r;
 }
 

@@ -30,6 +30,9 @@ struct RunInfo {
     long ghost_particles = 0;         ///< ghost copies over all ranks at the end (0 on one rank)
     std::string state = "completed";  ///< "completed", "unstable", "interrupted"
     std::string message;              ///< why a run stopped early
+    std::string tribosph_commit;      ///< io::source_commit() of the binary that ran it
+    /// a restart: io::source_commit() of the checkpoint's writer (empty: a run started anew)
+    std::string checkpoint_commit;
 
     nlohmann::json to_json() const;
     static RunInfo from_json(const nlohmann::json& j);

@@ -86,7 +86,9 @@ std::vector<std::string> analysis_keys(const nlohmann::json& summary) {
                                                     "dt_limited_by",
                                                     "c_max_m_s",
                                                     "state",
-                                                    "message"};
+                                                    "message",
+                                                    "tribosph_commit",
+                                                    "checkpoint_commit"};
     std::vector<std::string> keys;
     for (const auto& [k, v] : summary.items())
         if (!run_facts.count(k)) keys.push_back(k);
@@ -385,6 +387,8 @@ TEST_F(CliShortRun, AnalyzeReproducesSummary) {
         EXPECT_TRUE(SameJson(k, again.at(k), original.at(k)));
     }
     for (const char* k : kSummaryKeys) EXPECT_TRUE(again.contains(k)) << k;
+    // the run's binary stays named (analyze rewrites the analysis, not the run's facts)
+    EXPECT_EQ(again.at("tribosph_commit"), original.at("tribosph_commit"));
     // Not vacuous: the energy budget is a number in both.
     EXPECT_TRUE(original.at("energy_balance_error").is_number());
     // It also prints the summary.

@@ -4,6 +4,7 @@
 // configuration, unreadable files) exit with status 2, name the file and touch nothing; an
 // unstable run keeps its last good state as a checkpoint that can be continued.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <map>
 #include <nlohmann/json.hpp>
@@ -70,6 +71,14 @@ class RestartSplit : public ::testing::Test {
         EXPECT_EQ(a["neighbour_rebuilds"], b["neighbour_rebuilds"]);
         EXPECT_GT(a["neighbour_rebuilds"].get<long>(), 2) << "the split should cross list rebuilds";
         EXPECT_EQ(a["mean_F_fri_N"], b["mean_F_fri_N"]);
+        // the binary is named: the same one ran both parts and wrote the checkpoint
+        const Result version = run_tribosph("--version", io, "version" + std::to_string(split));
+        const std::string commit = a["tribosph_commit"].get<std::string>();
+        EXPECT_FALSE(commit.empty());
+        EXPECT_NE(version.out.find("(" + commit + ")"), std::string::npos) << version.out;
+        EXPECT_TRUE(a["checkpoint_commit"].is_null());
+        EXPECT_EQ(b["tribosph_commit"], commit);
+        EXPECT_EQ(b["checkpoint_commit"], commit);
     }
 
     static TempDir* dir_;
@@ -249,6 +258,30 @@ TEST_F(RestartBadInput, RestartTakesNoConfigOrOut) {
 }
 
 // ---------------------------------------------------------------------------------------------
+
+// A checkpoint that does not name the binary that wrote it (as before checkpoints did): the
+// restart says so and records it, and continues.
+TEST(RestartProvenance, ACheckpointOfAnUnnamedBinaryIsContinuedWithANote) {
+    TempDir dir("restart_commit_");
+    const fs::path run = dir.root / "run", io = dir.root / "io";
+    Result r = run_tribosph(
+        "run " + quote(kReference16k) + " --out " + quote(run) + " --set run.steps=5 --quiet", io,
+        "first");
+    ASSERT_EQ(r.status, 0) << r.err;
+    {
+        const hid_t file = H5Fopen((run / "checkpoint.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+        ASSERT_GE(file, 0);
+        EXPECT_GE(H5Adelete_by_name(file, "/", "tribosph_commit", H5P_DEFAULT), 0);
+        H5Fclose(file);
+    }
+    r = run_tribosph("run --restart " + quote(run) + " --set run.steps=8", io, "rest");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("note: the checkpoint was written by tribosph unknown"), std::string::npos)
+        << r.err;
+    const auto s = read_json(run / "summary.json");
+    EXPECT_EQ(s["checkpoint_commit"], "unknown");
+    EXPECT_EQ(s["steps"], 8);
+}
 
 TEST(RestartUnstable, LastGoodStateIsCheckpointedAndCanBeContinued) {
     TempDir dir("restart_unstable_");
