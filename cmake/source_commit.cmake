@@ -10,9 +10,11 @@ if(GIT_FOUND)
                   RESULT_VARIABLE head_status)
   if(head_status EQUAL 0 AND NOT head STREQUAL "")
     set(commit "${head}")
-    execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${SOURCE_DIR}" diff-index --quiet HEAD --
-                    RESULT_VARIABLE clean_status OUTPUT_QUIET ERROR_QUIET)
-    if(NOT clean_status EQUAL 0)
+    # (status, not diff-index: it compares the contents of files whose time alone changed)
+    execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${SOURCE_DIR}" status --porcelain
+                            --untracked-files=no
+                    OUTPUT_VARIABLE changes RESULT_VARIABLE status_result ERROR_QUIET)
+    if(NOT status_result EQUAL 0 OR NOT changes STREQUAL "")
       string(APPEND commit "-dirty")
     endif()
   endif()
