@@ -41,38 +41,35 @@ Observables observe(const forces::ForceModel& m, const particles::ParticleState&
     // the threads' order (the same totals for a given thread count).
     using Sums = std::array<CompensatedSum, n_sums>;
     const std::size_t n = s.size();
-    std::vector<Sums> shares;
-#pragma omp parallel if (n >= particles::parallel_threshold)
-    {
-#pragma omp single
-        shares.resize(particles::team_size());
-        Sums& sum = shares[particles::thread_index()];
-        const auto [first, last] = particles::thread_share(n);
-        for (std::size_t i = first; i < last; ++i) {
-            if (!tags.owned[i]) continue;
-            const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
-            sum[kinetic].add(0.5 * tags.mass[i] * v2);
-            sum[internal].add(tags.mass[i] * s.u[i]);
-            sum[power_viscosity].add(tags.mass[i] * r.du_visc[i]);
-            sum[power_interface].add(r.fx_int[i] * s.vx[i] + r.fy_int[i] * s.vy[i] +
-                                     r.fz_int[i] * s.vz[i]);
-            if (tags.fixed[i]) continue;
-            const bool slider = tags.is_slider(i);
-            const auto f_dis =
-                forces::dissipation_force(tags.mass[i], m.gamma_dis, slider ? drive_velocity : 0.0,
-                                          s.vx[i], s.vy[i], s.vz[i]);
-            sum[power_dissipation].add(f_dis[0] * s.vx[i] + f_dis[1] * s.vy[i] +
-                                       f_dis[2] * s.vz[i]);
-            if (!slider) continue;
-            const auto f = forces::pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i],
-                                                   tags.z0[i], s.x[i], s.y[i], s.z[i]);
-            const double dx = tags.x0[i] + drive_offset - s.x[i], dy = tags.y0[i] - s.y[i],
-                         dz = tags.z0[i] - s.z[i];
-            sum[spring].add(0.5 * m.K * (dx * dx + dy * dy + dz * dz));
-            sum[power_drive].add(drive_velocity * f[0]);
-            if (forces::carries_load(m, tags, i)) sum[power_load].add(-load_each * s.vz[i]);
-        }
-    }
+    const auto shares =
+        particles::parts_by_thread_share<Sums>(n, [&](std::size_t first, std::size_t last) {
+            Sums sum;
+            for (std::size_t i = first; i < last; ++i) {
+                if (!tags.owned[i]) continue;
+                const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
+                sum[kinetic].add(0.5 * tags.mass[i] * v2);
+                sum[internal].add(tags.mass[i] * s.u[i]);
+                sum[power_viscosity].add(tags.mass[i] * r.du_visc[i]);
+                sum[power_interface].add(r.fx_int[i] * s.vx[i] + r.fy_int[i] * s.vy[i] +
+                                         r.fz_int[i] * s.vz[i]);
+                if (tags.fixed[i]) continue;
+                const bool slider = tags.is_slider(i);
+                const auto f_dis = forces::dissipation_force(tags.mass[i], m.gamma_dis,
+                                                             slider ? drive_velocity : 0.0, s.vx[i],
+                                                             s.vy[i], s.vz[i]);
+                sum[power_dissipation].add(f_dis[0] * s.vx[i] + f_dis[1] * s.vy[i] +
+                                           f_dis[2] * s.vz[i]);
+                if (!slider) continue;
+                const auto f = forces::pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i],
+                                                       tags.z0[i], s.x[i], s.y[i], s.z[i]);
+                const double dx = tags.x0[i] + drive_offset - s.x[i], dy = tags.y0[i] - s.y[i],
+                             dz = tags.z0[i] - s.z[i];
+                sum[spring].add(0.5 * m.K * (dx * dx + dy * dy + dz * dz));
+                sum[power_drive].add(drive_velocity * f[0]);
+                if (forces::carries_load(m, tags, i)) sum[power_load].add(-load_each * s.vz[i]);
+            }
+            return sum;
+        });
     Sums sum = shares.front();
     for (std::size_t t = 1; t < shares.size(); ++t)
         for (int k = 0; k < n_sums; ++k) sum[k].add(shares[t][k]);

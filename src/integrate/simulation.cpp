@@ -252,23 +252,19 @@ std::optional<std::string> Simulation::check_stability() const {
     // body's rigid motion (a slider started at rest lags its anchors by V t).
     // Σ dx, Σ dy, Σ dz, count per body: each thread over its share, added in the threads' order
     const std::size_t n = s.size();
-    std::vector<std::array<double, 8>> shares;
-#pragma omp parallel if (n >= particles::parallel_threshold)
-    {
-#pragma omp single
-        shares.resize(particles::team_size());
-        std::array<double, 8> sums{};
-        const auto [first, last] = particles::thread_share(n);
-        for (std::size_t i = first; i < last; ++i) {
-            if (!tags_.owned[i]) continue;
-            double* d = sums.data() + 4 * static_cast<std::size_t>(tags_.body[i]);
-            d[0] += s.x[i] - tags_.x0[i];
-            d[1] += s.y[i] - tags_.y0[i];
-            d[2] += s.z[i] - tags_.z0[i];
-            d[3] += 1.0;
-        }
-        shares[particles::thread_index()] = sums;
-    }
+    const auto shares = particles::parts_by_thread_share<std::array<double, 8>>(
+        n, [&](std::size_t first, std::size_t last) {
+            std::array<double, 8> sums{};
+            for (std::size_t i = first; i < last; ++i) {
+                if (!tags_.owned[i]) continue;
+                double* d = sums.data() + 4 * static_cast<std::size_t>(tags_.body[i]);
+                d[0] += s.x[i] - tags_.x0[i];
+                d[1] += s.y[i] - tags_.y0[i];
+                d[2] += s.z[i] - tags_.z0[i];
+                d[3] += 1.0;
+            }
+            return sums;
+        });
     std::vector<double> mean(8, 0.0);
     for (const auto& share : shares)
         for (std::size_t k = 0; k < 8; ++k) mean[k] += share[k];

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <utility>
+#include <vector>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -35,6 +36,21 @@ inline std::size_t team_size() {
 inline std::pair<std::size_t, std::size_t> thread_share(std::size_t n) {
     const std::size_t t = thread_index(), threads = team_size();
     return {n * t / threads, n * (t + 1) / threads};
+}
+
+/// `part(first, last)` of each thread's share of n items, in the threads' order (one part
+/// below parallel_threshold): partial sums whose order does not depend on the schedule.
+template <class Part, class F>
+std::vector<Part> parts_by_thread_share(std::size_t n, F&& part) {
+    std::vector<Part> parts;
+#pragma omp parallel if (n >= parallel_threshold)
+    {
+#pragma omp single
+        parts.resize(team_size());
+        const auto [first, last] = thread_share(n);
+        parts[thread_index()] = part(first, last);
+    }
+    return parts;
 }
 
 }  // namespace tribosph::particles
