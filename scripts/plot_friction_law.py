@@ -89,7 +89,7 @@ def main():
         reduced = [sse.reduced_run(model, kx, v, gamma, REDUCED_PASSAGES) for v in velocities]
         ax1.plot(velocities, [r["mean_cof"] for r in reduced], color=colour, lw=1,
                  label=f"reduced model, k_x = {kx:g} K")
-        ax2.plot(velocities, [r["drive_force_N"] / r["mean_F_nor_N"] for r in reduced],
+        ax2.plot(velocities, [r["drive_cof"] for r in reduced],
                  color=colour, lw=1, label=f"reduced model, k_x = {kx:g} K")
         for c in mine:
             filled = c["ci"] is not None

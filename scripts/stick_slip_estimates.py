@@ -55,9 +55,10 @@ lowest layer crosses once per a_CG (only k_x enters it; k_z sets the height).
    summary.json: blocks of 1 + ceil(8 (tau - 1/2)) passages, null below 10 blocks; for a rigid
    slider it is -(1 - N_f/N) times the drive's: the lowest layer's own springs pull with N_f/N
    of the drive, the layers above push it through the solid, which eq. (13) does not count),
-   the drive's mean force on the whole slider and drive_cof = that over the interface's normal
-   force N_f <f_z> (the friction coefficient proper), the stick fraction (time with v < V/2) and
-   the work split per
+   the drive's mean force on the whole slider and drive_cof = that over the mean F_nor of eq.
+   (14) on the lowest layer (the denominator of the SPH runs' drive CoF, W_drive / (a_CG
+   <F_nor>), so that the two compare; the interface's own normal force N_f <f_z> is
+   interface_normal_N), the stick fraction (time with v < V/2) and the work split per
    a_CG: the drive's work, the damping's loss, and the interface's (0: at a fixed height eq. (12)
    is conservative in X; the SPH model's interface loss comes from the height changing as it
    slides, which this model freezes).
@@ -332,12 +333,13 @@ def reduced_run(model, kx_over_K, V, gamma, passages=400):
     mean_cof, ci, blocks = batch_interval(fri / nor)
     drive = float(np.mean(drive_units))
     # The interface's mean normal force N_f <f_z> (the load and the z springs balance it).
-    normal = float(np.mean(nor)) - n_f * K * (model.gap0 - g)
+    interface_normal = float(np.mean(nor)) - n_f * K * (model.gap0 - g)
     return {"kx_over_K": kx_over_K, "V_m_s": V, "gamma_dis_per_s": gamma,
             "gap_a_cg": g / a, "dt_s": dt, "transient_s": n_transient * dt,
             "passages": passages, "mean_cof": mean_cof, "mean_cof_ci95": ci, "blocks": blocks,
             "ratio_of_means_cof": float(fri.mean() / nor.mean()),
-            "drive_force_N": drive, "drive_cof": drive / normal,
+            "drive_force_N": drive, "drive_cof": drive / float(nor.mean()),
+            "interface_normal_N": interface_normal,
             "mean_F_fri_N": float(fri.mean()), "mean_F_nor_N": float(nor.mean()),
             "stick_fraction": stick / (passages * per_passage),
             "drive_work_per_a_cg_J": drive * a, "damping_loss_per_a_cg_J": damp / passages,

@@ -31,6 +31,15 @@ class ReducedModel(unittest.TestCase):
         ratio = r["ratio_of_means_cof"] / r["drive_cof"]
         self.assertLess(ratio, 0.0)
 
+    def test_drive_cof_shares_the_normal_force_of_eq_14(self):
+        # Momentum balance over a steady window: the interface takes the drive's mean force, so
+        # eq. (13) on the lowest layer is -(1 - N_f/N) of the drive's force; the drive CoF has
+        # the same <F_nor> of eq. (14) as eq. (15) (and as the SPH runs' drive CoF).
+        r = sse.reduced_run(self.model, 200.0, 0.316, 1e6, passages=100)
+        expected = -(1.0 - self.model.n_f / self.model.n)
+        self.assertAlmostEqual(r["ratio_of_means_cof"] / r["drive_cof"], expected, delta=0.01)
+        self.assertGreater(r["interface_normal_N"], r["mean_F_nor_N"])
+
     def test_below_the_pt_boundary_it_slides_smoothly(self):
         # k_x = 0.2 K: eta far below 1, no stick at 10 m/s.
         r = sse.reduced_run(self.model, 0.2, 10.0, 1e5, passages=50)
