@@ -128,8 +128,9 @@ MAP_COLUMNS = [
     ("steps", "steps", None),
     ("stick_fraction", "stick fraction", "{:.3f}"),
     ("mean_cof", "mean CoF", "{:.3g}"),
-    ("mean_cof_stderr", "stderr", "{:.2g}"),
-    ("mean_cof_periods", "periods", None),
+    ("mean_cof_ci95", "95 %", "{:.2g}"),
+    ("blocks", "blocks", None),
+    ("steady_energy", "steady", None),
     ("mean_abs_cof", "mean abs CoF", "{:.3g}"),
     ("bottom_vx_min_m_s", "vx min", "{:.3g}"),
     ("bottom_vx_max_m_s", "vx max", "{:.3g}"),
@@ -156,9 +157,20 @@ def g(x, fmt):
     return "–" if math.isnan(x) else fmt.format(x)
 
 
+def interval(row):
+    """'± the 95 % interval' of the mean CoF, or '(n blocks)' where the window has fewer than 10
+    (summary.json's mean_cof_ci95 is null there: no interval from a handful of block means)."""
+    ci = value(row, "mean_cof_ci95")
+    if not math.isnan(ci):
+        return f"± {ci:.2g}"
+    n = row.get("blocks", "–")
+    return f"({n} block{'' if n == '1' else 's'})"
+
+
 def stick_slip_map(results):
     """The stick-slip map: the estimates for its configuration, per start a velocity x stiffness
-    table of stick fraction and mean CoF (+- its standard error), every case's energy per a_CG,
+    table of stick fraction and mean CoF (+- its 95 % interval from batch means, or the block
+    count where the window holds fewer than 10 blocks), every case's energy per a_CG,
     and the summary numbers (where it sticks, the mean friction there, the paper's point)."""
     path = os.path.join(results, "stick-slip-map", "sweep.csv")
     if not os.path.isfile(path):
@@ -176,7 +188,8 @@ def stick_slip_map(results):
         print("Estimates (`scripts/stick_slip_estimates.py` on the cases' configuration):\n")
         stick_slip_estimates.print_table(stick_slip_estimates.load(config).summary(ks))
     for start in sorted({r.get(START_KEY, "") for r in rows}):
-        print(f"\nstart = {start}: stick fraction / mean CoF +- stderr (rows V in m/s, columns k_x/K)\n")
+        print(f"\nstart = {start}: stick fraction / mean CoF ± 95 % (or: n blocks, fewer than 10) "
+              "(rows V in m/s, columns k_x/K)\n")
         print("| V \\ k_x/K | " + " | ".join(f"{k:g}" for k in ks) + " |")
         print("|---|" + "---|" * len(ks))
         for v in vs:
@@ -189,8 +202,7 @@ def stick_slip_map(results):
                     continue
                 r = match[0]
                 cells.append(f"{g(value(r, 'stick_fraction'), '{:.2f}')} / "
-                             f"{g(value(r, 'mean_cof'), '{:.3g}')} ± "
-                             f"{g(value(r, 'mean_cof_stderr'), '{:.2g}')}")
+                             f"{g(value(r, 'mean_cof'), '{:.3g}')} {interval(r)}")
             print(f"| {v:g} | " + " | ".join(cells) + " |")
     print("\nEvery case (energies per a_CG of sliding over the window; drive W = interface + "
           "damping + viscous + stored):\n")
@@ -206,8 +218,8 @@ def stick_slip_map(results):
     print(f"\nCases with stick fraction >= 0.5: {len(sticking)} of {len(done)}")
     for r in sticking:
         print(f"  {r[START_KEY]}, V = {r[V_KEY]} m/s, k_x = {r[K_KEY]} K: stick fraction "
-              f"{value(r, 'stick_fraction'):.2f}, mean CoF {value(r, 'mean_cof'):.3g} ± "
-              f"{g(value(r, 'mean_cof_stderr'), '{:.2g}')}, mean |CoF| "
+              f"{value(r, 'stick_fraction'):.2f}, mean CoF {value(r, 'mean_cof'):.3g} "
+              f"{interval(r)}, mean |CoF| "
               f"{value(r, 'mean_abs_cof'):.3g}")
     errors = [value(r, "energy_balance_error") for r in done]
     errors = [e for e in errors if not math.isnan(e)]
@@ -216,8 +228,8 @@ def stick_slip_map(results):
     for r in done:
         if value(r, V_KEY) == 100.0 and value(r, K_KEY) == 0.2:
             print(f"The paper's point (V = 100 m/s, k_x = 0.2 K), {r[START_KEY]}: stick fraction "
-                  f"{value(r, 'stick_fraction'):.3f}, mean CoF {value(r, 'mean_cof'):.3g} ± "
-                  f"{g(value(r, 'mean_cof_stderr'), '{:.2g}')}, bottom layer {value(r, 'bottom_vx_min_m_s'):.4g}"
+                  f"{value(r, 'stick_fraction'):.3f}, mean CoF {value(r, 'mean_cof'):.3g} "
+                  f"{interval(r)}, bottom layer {value(r, 'bottom_vx_min_m_s'):.4g}"
                   f" … {value(r, 'bottom_vx_max_m_s'):.4g} m/s")
 
 
