@@ -101,6 +101,10 @@ void close_staggered_step(particles::ParticleState& s, particles::Rates& r,
         }
         if (evolve_fixed || !fixed) s.u[i] += dt * (r.du[i] - du_before[i]);
         if (fixed) continue;
+        // the next step's start bracket, completed with a^{n+1} (sph::RatePass::accelerations)
+        r.du_start[i] -=
+            2.0 * dt *
+            (r.ax[i] * d.ax_stress[i] + r.ay[i] * d.ay_stress[i] + r.az[i] * d.az_stress[i]);
         s.vx[i] += half * r.ax[i];
         s.vy[i] += half * r.ay[i];
         s.vz[i] += half * r.az[i];

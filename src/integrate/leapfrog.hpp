@@ -43,6 +43,8 @@ void kick_state_fields(particles::ParticleState& state, const particles::Rates& 
 ///   heat, exactly; fixed particles are not kicked);
 /// - u^{n+1} = u* + dt (du^n − du_before), for all particles or for free ones only when
 ///   `evolve_fixed` is false;
+/// - the next step's start bracket (rates.du_start) completed with a^{n+1}: −2 dt a^{n+1}·A for
+///   free particles, A the stress part of a^{n+1} (derived.ax_stress, ...; sph::RatePass);
 /// - v^{n+1} = v^{n+1/2} + dt/2 a^{n+1} for free particles.
 void close_staggered_step(particles::ParticleState& state, particles::Rates& rates,
                           const particles::ParticleTags& tags,

@@ -183,13 +183,13 @@ void Simulation::evaluate_rates(bool force_rebuild) {
     add_forces();
 }
 
-void Simulation::prepare_pair_pass(bool force_rebuild) {
+void Simulation::prepare_pair_pass(bool force_rebuild, bool derived_current) {
     {
         parallel::FieldSet current;
         particles::for_each_field(state_, [&](auto& v) { current.add(v); });
         decomposition_.update_ghosts(current);
     }
-    sph::update_derived_fields(sph_, state_, tags_, derived_);
+    if (!derived_current) sph::update_derived_fields(sph_, state_, tags_, derived_);
     const double kappa_h = kappa_h_max();
     if (force_rebuild || list_.needs_rebuild(state_, tags_, kappa_h, comm()))
         rebuild_neighbourhood(kappa_h);

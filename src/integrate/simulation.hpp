@@ -97,9 +97,10 @@ class Simulation {
     /// Brings the ghosts up to date, then evaluates the rates (rebuilding the neighbour list,
     /// and with it the decomposition, when needed or when `force_rebuild`).
     void evaluate_rates(bool force_rebuild = false);
-    /// What precedes a pass over the pairs: the ghosts updated, the derived fields, the
-    /// neighbour list checked (rebuilt when needed or when `force_rebuild`).
-    void prepare_pair_pass(bool force_rebuild);
+    /// What precedes a pass over the pairs: the ghosts updated, the derived fields (unless
+    /// `derived_current`: those the pass reads are those of the state), the neighbour list
+    /// checked (rebuilt when needed or when `force_rebuild`, the derived fields with it).
+    void prepare_pair_pass(bool force_rebuild, bool derived_current = false);
     /// Zeroes the state rates of the fixed particles that `pass` wrote, unless
     /// model.fixed_layers_evolve_state.
     void hold_fixed_layers_state(sph::RatePass pass);
@@ -142,6 +143,9 @@ class Simulation {
     double dt_ = 0, auto_dt_ = 0, skin_ = 0;
     long steps_done_ = 0;
     std::size_t contacts_ = 0;
+    /// rates_.du_start holds the next staggered step's start bracket (formed in the step
+    /// before); false before a run's first step and after a rewind: the state pass forms it
+    bool start_bracket_known_ = false;
     /// Positions (per particle) and κ h_max at the last Verlet-list build: the list (its pairs
     /// and their order), the decomposition and the rebuild criterion depend on these alone, so
     /// a checkpoint stores them.

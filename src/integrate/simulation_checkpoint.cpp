@@ -23,7 +23,8 @@ SimulationCheckpointView SimulationCheckpoint::view_in_place(const Simulation& s
             o.y,
             o.z,
             o.kappa_h_max,
-            sim.neighbour_rebuilds()};
+            sim.neighbour_rebuilds(),
+            sim.start_bracket_known_};
 }
 
 void SimulationCheckpoint::restore(Simulation& sim) const {
@@ -54,6 +55,7 @@ void SimulationCheckpoint::restore(Simulation& sim) const {
     sim.list_origin_.kappa_h_max = list_kappa_h_max;
     sim.steps_done_ = steps_done;
     sim.contacts_ = contacts;
+    sim.start_bracket_known_ = start_bracket_known;
     sim.decomposition_.redistribute(particles, list_kappa_h_max + sim.skin_);
     sim.adopt_local_particles();
 
@@ -73,6 +75,7 @@ void SimulationCheckpoint::restore(Simulation& sim) const {
 void SimulationCheckpoint::rewind_to_last_good(Simulation& sim) {
     sim.state_ = sim.last_good_;
     sim.steps_done_ -= 1;
+    sim.start_bracket_known_ = false;  // the failed step replaced it with its own next one
     // The failed step may have built the list from non-finite positions: rebuild it here.
     sim.evaluate_rates(true);
 }

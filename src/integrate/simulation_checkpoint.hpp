@@ -23,6 +23,7 @@ struct SimulationCheckpointView {
     const std::vector<double>& list_z;
     double list_kappa_h_max;
     std::size_t neighbour_builds;
+    bool start_bracket_known;
 };
 
 /// Everything a Simulation carries from one step to the next, so that a run continued from it
@@ -33,6 +34,8 @@ struct SimulationCheckpointView {
 ///   the final state would not reproduce; the observables read them too;
 /// - the Verlet list's origin (positions and κ h_max at its last build): rebuilding the list from
 ///   these gives the same pairs in the same order and the same rebuild decisions;
+/// - the staggered step's start bracket (in the rates, du_start), formed in the step before, and
+///   whether it is known (not before the first step, nor after a rewind);
 /// - the interface contact count and the number of list builds so far (reported only).
 /// The derived fields (h, p, c, σ/ρ²) are recomputed at the first rate evaluation and need not
 /// be stored. Whatever is added to Simulation that carries over steps must be added here too
@@ -46,6 +49,7 @@ struct SimulationCheckpoint {
     std::vector<double> list_x, list_y, list_z;  ///< positions at the last Verlet-list build
     double list_kappa_h_max = 0;                 ///< κ h_max at that build [m]
     std::size_t neighbour_builds = 0;
+    bool start_bracket_known = false;  ///< rates.du_start holds the next step's start bracket
 
     /// What `sim` carries over steps, in place: this rank's arrays (owned particles and ghosts,
     /// sorted by global id; io::write_checkpoint writes the owned ones).

@@ -21,9 +21,11 @@ namespace {
 constexpr const char* kFormat = "tribosph checkpoint";
 /// 2: the ledger holds the energies at t = 0; 3: the checksum of each dataset a RowChecksum
 /// (independent of the rank count; was FNV-1a of the whole array); 4: the ledger holds the energy
-/// guard's reference (largest budget term so far, residual at the first check). Older versions
-/// are refused by name (read_fields): they lack what a bit-identical continuation needs.
-constexpr std::int64_t kFormatVersion = 4;
+/// guard's reference (largest budget term so far, residual at the first check); 5: the staggered
+/// step's start bracket (rates/du_start, formed in the step before) and whether it is known
+/// (start_bracket_known). Older versions are refused by name (read_fields): they lack what a
+/// bit-identical continuation needs.
+constexpr std::int64_t kFormatVersion = 5;
 
 using State = particles::ParticleState;
 using Rates = particles::Rates;
@@ -37,11 +39,14 @@ constexpr std::pair<const char*, Field> kStateFields[] = {
     {"sxz", &State::sxz}, {"syz", &State::syz}};
 
 constexpr std::pair<const char*, RateField> kRateFields[] = {
-    {"drho", &Rates::drho},     {"du", &Rates::du},         {"du_visc", &Rates::du_visc},
-    {"ax", &Rates::ax},         {"ay", &Rates::ay},         {"az", &Rates::az},
-    {"dsxx", &Rates::dsxx},     {"dsyy", &Rates::dsyy},     {"dszz", &Rates::dszz},
-    {"dsxy", &Rates::dsxy},     {"dsxz", &Rates::dsxz},     {"dsyz", &Rates::dsyz},
-    {"fx_int", &Rates::fx_int}, {"fy_int", &Rates::fy_int}, {"fz_int", &Rates::fz_int}};
+    {"drho", &Rates::drho},       {"du", &Rates::du},
+    {"du_visc", &Rates::du_visc}, {"ax", &Rates::ax},
+    {"ay", &Rates::ay},           {"az", &Rates::az},
+    {"dsxx", &Rates::dsxx},       {"dsyy", &Rates::dsyy},
+    {"dszz", &Rates::dszz},       {"dsxy", &Rates::dsxy},
+    {"dsxz", &Rates::dsxz},       {"dsyz", &Rates::dsyz},
+    {"fx_int", &Rates::fx_int},   {"fy_int", &Rates::fy_int},
+    {"fz_int", &Rates::fz_int},   {"du_start", &Rates::du_start}};
 
 using Observed = double analysis::Observables::*;
 constexpr std::pair<const char*, Observed> kObservedFields[] = {
@@ -75,6 +80,7 @@ void visit_fields(C& c, F& f) {
     f.scalar("/", "contacts", s.contacts);
     f.scalar("/", "neighbour_builds", s.neighbour_builds);
     f.scalar("/", "list_kappa_h_max_m", s.list_kappa_h_max);
+    f.scalar("/", "start_bracket_known", s.start_bracket_known);
     for (const auto& [name, field] : kStateFields)
         f.array(std::string("/state/") + name, s.state.*field);
     for (const auto& [name, field] : kRateFields)

@@ -10,7 +10,7 @@ namespace tribosph::particles {
 
 /// The allocator of the per-particle arrays: each array starts on a 64-byte boundary (a listed
 /// cluster's 8 values are one cache line, never two) at a page offset of its own, k × 64 bytes
-/// with k cycling through the 64 lines of a page. The pair loop reads up to 17 fields of one
+/// with k cycling through the 64 lines of a page. The pair loop reads up to 20 fields of one
 /// cluster at the same index; arrays that all began at the same page offset (as large
 /// allocations do, each its own mapping) put those lines in one set of the 8-way L1 cache, and
 /// the 432k accelerations pass ran 1.6× slower. Addresses never enter a result.

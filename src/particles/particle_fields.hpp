@@ -37,7 +37,7 @@ template <class Derived, class F>
 requires std::is_same_v<std::remove_const_t<Derived>, DerivedFields>
 void for_each_field(Derived& d, F&& f) {
     f(d.h), f(d.p), f(d.c), f(d.vol), f(d.txx), f(d.tyy), f(d.tzz), f(d.txy), f(d.txz), f(d.tyz);
-    f(d.du_start);
+    f(d.ax_stress), f(d.ay_stress), f(d.az_stress);
     f(d.ax_visc), f(d.ay_visc), f(d.az_visc);
 }
 
@@ -47,6 +47,7 @@ void for_each_field(R& r, F&& f) {
     f(r.drho), f(r.du), f(r.du_visc), f(r.ax), f(r.ay), f(r.az);
     f(r.dsxx), f(r.dsyy), f(r.dszz), f(r.dsxy), f(r.dsxz), f(r.dsyz);
     f(r.fx_int), f(r.fy_int), f(r.fz_int);
+    f(r.du_start);
 }
 
 }  // namespace tribosph::particles

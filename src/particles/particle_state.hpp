@@ -54,10 +54,9 @@ struct DerivedFields {
     Field vol;  ///< particle volume m/ρ (eqs. 8–9)
     /// σ/ρ² = (−p δ + S)/ρ², the per-particle factor of eqs. (2)–(3)
     Field txx, tyy, tzz, txy, txz, tyz;
-    /// The first half of the staggered scheme's energy bracket (eq. 3): Σ_j m_j of σ/ρ² at the
-    /// step's start with the kernel gradient at the step's start geometry, times v_ij^{n+1/2}
-    /// (the state pass; the accelerations pass adds it to du)
-    Field du_start;
+    /// The stress part of a^{n+1} (eq. 2 without Π; accelerations pass): the per-particle
+    /// completion of the next step's start bracket (Rates::du_start) once a^{n+1} is known
+    Field ax_stress, ay_stress, az_stress;
     /// The artificial viscosity's part of a^{n+1} (eq. 2 with 5; accelerations pass): its heat
     /// is booked in the pass with v^{n+1/2}, and completed once a^{n+1} is known to the heat
     /// with v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}, the velocity its force acts with in the
@@ -74,6 +73,11 @@ struct Rates {
     Field ax, ay, az;  ///< total acceleration (SPH + external / m)
     Field dsxx, dsyy, dszz, dsxy, dsxz, dsyz;
     Field fx_int, fy_int, fz_int;  ///< interface force of eq. (12) per particle
+    /// The first half of the staggered scheme's energy bracket (eq. 3) of the next step: Σ_j m_j
+    /// of σ/ρ² with the kernel gradient of the step's start times v_ij^{n+1/2} (formed in the
+    /// accelerations pass of the step before, or in the state pass of a run's first step; the
+    /// accelerations pass adds it to du). Carried from step to step: checkpointed.
+    Field du_start;
 
     void resize(std::size_t n);
 };

@@ -19,25 +19,30 @@ namespace {
 struct PairInputs {
     const double *x, *y, *z, *vx, *vy, *vz, *rho, *mass;
     const double *h, *c, *vol, *txx, *tyy, *tzz, *txy, *txz, *tyz;
+    const double *ax, *ay, *az;  ///< the rates' a before the pass (the step's a^n)
 };
 
 /// Where a pass keeps its sums in the workspace: per cluster, `count` blocks of 8 lanes (one
 /// per member), in this order: dρ (1); the velocity gradient G^αβ of (8)–(9), row-major (xx,
 /// xy, xz, yx, yy, yz, zx, zy, zz); a (2); 2 du and 2 du_visc (3) (the ½ applied after the loop);
-/// in the state pass, the energy bracket of the step's first half-kick (2 du of σ/ρ²|ⁿ at the
-/// step's start geometry); in the accelerations pass, the artificial viscosity's part of a.
+/// in the state pass of a run's first step, the energy bracket of the step's first half-kick
+/// (2 du of σ/ρ²|ⁿ at the step's start geometry); in the accelerations pass, the artificial
+/// viscosity's part of a and the next step's first half-kick bracket.
 template <RatePass Pass>
 struct SumLayout {
     static constexpr bool state_rates = Pass != RatePass::accelerations;
-    static constexpr bool stresses = Pass != RatePass::state;
-    static constexpr bool start_bracket = Pass == RatePass::state;
+    static constexpr bool stresses = Pass == RatePass::all || Pass == RatePass::accelerations;
+    static constexpr bool start_bracket = Pass == RatePass::state_and_start_bracket;
     static constexpr bool viscous_acceleration = Pass == RatePass::accelerations;
+    static constexpr bool next_bracket = Pass == RatePass::accelerations;
     static constexpr std::size_t drho = 0, g = 1, du_start2 = 10;
     static constexpr std::size_t ax = state_rates ? 10 : 0, ay = ax + 1, az = ax + 2;
     static constexpr std::size_t du2 = ax + 3, du_visc2 = ax + 4;
     static constexpr std::size_t ax_visc = ax + 5, ay_visc = ax + 6, az_visc = ax + 7;
+    static constexpr std::size_t du_next2 = ax + 8;
     static constexpr std::size_t count = (state_rates ? 10 : 0) + (start_bracket ? 1 : 0) +
-                                         (stresses ? 5 : 0) + (viscous_acceleration ? 3 : 0);
+                                         (stresses ? 5 : 0) + (viscous_acceleration ? 3 : 0) +
+                                         (next_bracket ? 1 : 0);
     /// The 8 lanes of field k of cluster c.
     static double* at(double* sums, std::size_t c, std::size_t k) {
         return sums + (c * count + k) * lane_count;
@@ -56,7 +61,8 @@ struct PairConstants {
 /// stays unset.
 struct Particle {
     double x, y, z, vx, vy, vz, h, mass, vol, rho, c;
-    double t[6];  ///< σ/ρ² (in the state pass: of the step's start)
+    double t[6];        ///< σ/ρ² (in the state pass of a first step: of the step's start)
+    double ax, ay, az;  ///< a^n (accelerations pass)
 };
 
 template <RatePass Pass>
@@ -67,16 +73,18 @@ template <RatePass Pass>
     p.h = in.h[i], p.mass = in.mass[i], p.vol = in.vol[i];
     p.t[0] = in.txx[i], p.t[1] = in.tyy[i], p.t[2] = in.tzz[i];
     p.t[3] = in.txy[i], p.t[4] = in.txz[i], p.t[5] = in.tyz[i];
-    if constexpr (Pass == RatePass::state) return p;
+    if constexpr (Pass == RatePass::state || Pass == RatePass::state_and_start_bracket) return p;
     p.rho = in.rho[i], p.c = in.c[i];
+    if constexpr (Pass == RatePass::accelerations)
+        p.ax = in.ax[i], p.ay = in.ay[i], p.az = in.az[i];
     return p;
 }
 
 /// Particle i's sums over its list, one partial sum per lane (added up after the list).
 struct LaneSums {
     Lanes drho, g[9], ax, ay, az, du2, du_visc2;
-    Lanes du_start2;                  ///< state pass
-    Lanes ax_visc, ay_visc, az_visc;  ///< accelerations pass
+    Lanes du_start2;                            ///< state pass of a first step
+    Lanes ax_visc, ay_visc, az_visc, du_next2;  ///< accelerations pass
 };
 
 /// Eight doubles at any address aligned to a double (the fields of a listed cluster).
@@ -137,8 +145,8 @@ template <bool Periodic, class J>
 struct PairKernel {
     Lanes F;   ///< (dW/dr)/r of eq. (4) at h_ij, truncated at r = κ h: ∇_i W_ij = F r_ij
     Lanes pi;  ///< Π_ij of eq. (5) times viscosity_sign (stresses only)
-    /// The same F at the step's start, r^n = r − dt v_ij (state pass, whose h is h^n): the
-    /// kernel gradient of a^n, which the step's first half-kick applied
+    /// The same F at the step's start, r^n = r − dt v_ij (state pass of a first step, whose h
+    /// is h^n): the kernel gradient of a^n, which the step's first half-kick applied
     Lanes F_start;
 };
 
@@ -171,7 +179,7 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
     const Lanes hj = j(in.h);
     const Lanes hij = 0.5 * (I.h + hj);
     PairKernel K;
-    if constexpr (Pass == RatePass::state) {
+    if constexpr (Pass == RatePass::state_and_start_bracket) {
         // and at the positions of the step's start: x^{n+1} = x^n + dt v^{n+1/2}
         const Lanes dx0 = dx - k.step_dt * (I.vx - j(in.vx));
         const Lanes dy0 = dy - k.step_dt * (I.vy - j(in.vy));
@@ -184,7 +192,7 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
         K.F = kernel_factor<MeanKernel>(k, r2, I.h, hj);
     }
     if constexpr (Masked) K.F = where(valid, K.F, zero);
-    if constexpr (Pass != RatePass::state) {
+    if constexpr (SumLayout<Pass>::stresses) {
         // (5) artificial viscosity, entering (2)-(3) like a pressure
         const Lanes vr = (I.vx - j(in.vx)) * dx + (I.vy - j(in.vy)) * dy + (I.vz - j(in.vz)) * dz;
         K.pi = k.viscosity(vr, r2, hij, splat<Lanes>(I.c), j(in.c), splat<Lanes>(I.rho), j(in.rho));
@@ -243,10 +251,19 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
                 block(sums + L::az_visc * lane_count) += push * dz;
             }
             // F times the work of the bracket on v_ij (its half of the step's end)
-            const Lanes work_F =
-                0.5 * (F * (now.x * dvx + now.y * dvy + now.z * dvz)) - F * viscous;
+            const Lanes work_now = F * (now.x * dvx + now.y * dvy + now.z * dvz);
+            const Lanes work_F = 0.5 * work_now - F * viscous;
             S.du2 -= j(in.mass) * work_F;
             if constexpr (Pairs) block(sums + L::du2 * lane_count) -= I.mass * work_F;
+            // the next step's first half-kick bracket: this pass's σ/ρ² and kernel gradient
+            // (those of a^{n+1}) times v_ij^{n+3/2} = v_ij^{n+1/2} + dt a_ij^{n+1}, here with
+            // a^n for a^{n+1}, which this pass is making: rate_pass books the difference per
+            // particle (its sum over the particles exactly, rate_pass)
+            const Lanes now_a =
+                now.x * (I.ax - j(in.ax)) + now.y * (I.ay - j(in.ay)) + now.z * (I.az - j(in.az));
+            const Lanes work_next = work_now + k.step_dt * (F * now_a);
+            S.du_next2 -= j(in.mass) * work_next;
+            if constexpr (Pairs) block(sums + L::du_next2 * lane_count) -= I.mass * work_next;
         } else {
             const Lanes work = t.x * dvx + t.y * dvy + t.z * dvz;
             S.du2 -= mFj * work;
@@ -362,6 +379,7 @@ template <RatePass Pass, bool MeanKernel, bool Periodic>
         }
         if constexpr (L::viscous_acceleration)
             add(L::ax_visc, S.ax_visc), add(L::ay_visc, S.ay_visc), add(L::az_visc, S.az_visc);
+        if constexpr (L::next_bracket) add(L::du_next2, S.du_next2);
         if constexpr (L::state_rates) {
             add(L::drho, S.drho);
             for (std::size_t a = 0; a < 9; ++a) add(L::g + a, S.g[a]);
@@ -431,17 +449,32 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
             const std::size_t l = i - list.cluster(c).first;
             const bool owned = tags.owned[i] != 0;  // ghosts: no rates
             auto sum = [&](std::size_t field) { return owned ? L::at(sums, c, field)[l] : 0.0; };
+            if constexpr (L::next_bracket) {
+                // A_i, this pass's a without the viscosity: Σ_j m_j F (σ/ρ²)_ij r_ij
+                const double Ax = sum(L::ax) - sum(L::ax_visc), Ay = sum(L::ay) - sum(L::ay_visc),
+                             Az = sum(L::az) - sum(L::az_visc);
+                d.ax_stress[i] = Ax, d.ay_stress[i] = Ay, d.az_stress[i] = Az;
+                // The pairs took a^n for a^{n+1}: missing is −dt Σ_j m_j F (σ/ρ²)_ij r_ij·(Δa_i −
+                // Δa_j), Δa = a^{n+1} − a^n, whose sum over the particles weighted by m_i is
+                // −2 dt Σ_i m_i Δa_i·A_i (the pair terms are antisymmetric): booked on each
+                // particle, +2 dt a^n_i·A_i here and −2 dt a^{n+1}_i·A_i once a^{n+1} is complete
+                // (integrate::close_staggered_step). The total is exact; what moves between
+                // neighbours is of second order, dt Δa.
+                const double next =
+                    sum(L::du_next2) + 2.0 * step_dt * (r.ax[i] * Ax + r.ay[i] * Ay + r.az[i] * Az);
+                // du2 holds the end bracket's half, du_start (of the step before, or of the
+                // state pass of a first step) the whole start bracket, which enters with the
+                // same ½
+                r.du[i] = 0.5 * (sum(L::du2) + 0.5 * r.du_start[i]);
+                r.du_start[i] = next;
+            } else if constexpr (L::stresses) {
+                r.du[i] = 0.5 * sum(L::du2);
+            }
             if constexpr (L::stresses) {
                 r.ax[i] = sum(L::ax), r.ay[i] = sum(L::ay), r.az[i] = sum(L::az);
                 r.du_visc[i] = 0.5 * sum(L::du_visc2);
-                // the accelerations pass: du2 holds the end bracket's half, du_start (of the
-                // state pass) the whole start bracket, which enters with the same ½
-                if constexpr (Pass == RatePass::accelerations)
-                    r.du[i] = 0.5 * (sum(L::du2) + 0.5 * d.du_start[i]);
-                else
-                    r.du[i] = 0.5 * sum(L::du2);
             }
-            if constexpr (L::start_bracket) d.du_start[i] = sum(L::du_start2);
+            if constexpr (L::start_bracket) r.du_start[i] = sum(L::du_start2);
             if constexpr (L::viscous_acceleration) {
                 d.ax_visc[i] = sum(L::ax_visc), d.ay_visc[i] = sum(L::ay_visc);
                 d.az_visc[i] = sum(L::az_visc);
@@ -521,10 +554,13 @@ void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
     const PairInputs in{s.x.data(),   s.y.data(),   s.z.data(),       s.vx.data(),  s.vy.data(),
                         s.vz.data(),  s.rho.data(), tags.mass.data(), d.h.data(),   d.c.data(),
                         d.vol.data(), d.txx.data(), d.tyy.data(),     d.tzz.data(), d.txy.data(),
-                        d.txz.data(), d.tyz.data()};
+                        d.txz.data(), d.tyz.data(), r.ax.data(),      r.ay.data(),  r.az.data()};
     switch (pass) {
         case RatePass::state:
             return rate_pass<RatePass::state>(m, s, tags, in, list, r, ws.sums(), step_dt, d);
+        case RatePass::state_and_start_bracket:
+            return rate_pass<RatePass::state_and_start_bracket>(m, s, tags, in, list, r, ws.sums(),
+                                                                step_dt, d);
         case RatePass::accelerations:
             return rate_pass<RatePass::accelerations>(m, s, tags, in, list, r, ws.sums(), step_dt,
                                                       d);

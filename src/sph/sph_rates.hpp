@@ -15,12 +15,19 @@ void update_derived_fields(const SphModel& model, const particles::ParticleState
 /// Which rates a pass over the pairs evaluates (integrate::Integrator):
 /// - all: every rate below (the kick–drift–kick leapfrog, and the initial evaluation);
 /// - state: dρ (1) and dS (7)–(9) — the rates of the position-like fields of the staggered
-///   scheme, evaluated at the half-step velocity — and the first half of (3)'s bracket, σ/ρ² of
-///   the step's start (the pass's own) at the pair geometry of the step's start, r − dt v_ij,
-///   and h^n (the pass's own), into `derived.du_start`; the rest untouched;
+///   scheme, evaluated at the half-step velocity; the rest untouched;
+/// - state_and_start_bracket (a run's first staggered step, which no accelerations pass went
+///   before): the same and the first half of (3)'s bracket, σ/ρ² of the step's start (the
+///   pass's own) at the pair geometry of the step's start, r − dt v_ij, and h^n (the pass's
+///   own), into `rates.du_start`;
 /// - accelerations: a (2) with (5) at the updated ρ, S, and du, du_visc (3) with the bracket of
-///   both half-kicks (du_start of the state pass, σ/ρ² now at r); dρ and dS untouched.
-enum class RatePass { all, state, accelerations };
+///   both half-kicks (`rates.du_start`, σ/ρ² now at r); then, into `rates.du_start`, the next
+///   step's first half-kick bracket: σ/ρ² and the kernel gradient of this pass, those of the
+///   a^{n+1} that half-kick applies, times v^{n+1/2} + dt a^n (`rates.a` before the pass) for
+///   v^{n+3/2}, with a per-particle term 2 dt a^n·A (A: a without the viscosity, into
+///   `derived.ax_stress`, ...) of which integrate::close_staggered_step takes 2 dt a^{n+1}·A:
+///   the bracket's sum over the particles is then exact; dρ and dS untouched.
+enum class RatePass { all, state, state_and_start_bracket, accelerations };
 
 /// The sums of the pair loop, per cluster of the list and field, the 8 members' sums of a field
 /// side by side (64-byte aligned): dρ (1), the nine components of the velocity gradient of
@@ -28,7 +35,7 @@ enum class RatePass { all, state, accelerations };
 /// from call to call) and writes `rates` from it.
 class RateWorkspace {
   public:
-    static constexpr std::size_t fields = 15;
+    static constexpr std::size_t fields = 15;  // the most of any pass (all)
     /// Room for the sums of `clusters` clusters.
     void resize(std::size_t clusters);
     double* sums() { return sums_; }

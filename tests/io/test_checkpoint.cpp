@@ -301,20 +301,21 @@ TEST_F(CheckpointFile, TruncatedForeignOrMissingFilesAreRefused) {
 }
 
 TEST_F(CheckpointFile, AnOlderFormatVersionIsRefusedByName) {
-    // Version 3 lacks the energy guard's reference, version 2 the row checksums of version 3.
+    // Version 4 lacks the staggered step's start bracket, version 3 the energy guard's reference,
+    // version 2 the row checksums of version 3.
     {
         io::Hdf5File h5 = io::Hdf5File::create(file_);
         h5.write_attribute<std::string>("/", "format", "tribosph checkpoint");
-        h5.write_attribute("/", "format_version", std::int64_t{3});
+        h5.write_attribute("/", "format_version", std::int64_t{4});
         h5.close();
     }
     try {
         io::read_checkpoint(file_);
-        ADD_FAILURE() << "a version-3 checkpoint was accepted";
+        ADD_FAILURE() << "a version-4 checkpoint was accepted";
     } catch (const io::InputError& e) {
         EXPECT_NE(std::string(e.what()).find(file_.string() +
-                                             ": checkpoint format version 3, this tribosph "
-                                             "reads version 4 only"),
+                                             ": checkpoint format version 4, this tribosph "
+                                             "reads version 5 only"),
                   std::string::npos)
             << e.what();
     }

@@ -22,7 +22,7 @@ TEST(FieldAllocator, EveryArrayStartsOnACacheLine) {
     }
 }
 
-// The pair loop reads one cluster's 8 values of up to 17 fields at the same index: the arrays
+// The pair loop reads one cluster's 8 values of up to 20 fields at the same index: the arrays
 // must not all begin at one offset within a page, or those lines share one cache set.
 TEST(FieldAllocator, TheFieldsOfOneStructBeginAtDifferentPageOffsets) {
     DerivedFields d;
@@ -34,7 +34,7 @@ TEST(FieldAllocator, TheFieldsOfOneStructBeginAtDifferentPageOffsets) {
     const auto add = [&](const Field& f) { offsets.insert(address(f) % 4096), ++fields; };
     for_each_field(d, add);
     for_each_field(s, add);
-    EXPECT_EQ(fields, 28u);
+    EXPECT_EQ(fields, 30u);
     EXPECT_EQ(offsets.size(), fields);
 }
 
