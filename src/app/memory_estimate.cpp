@@ -24,7 +24,10 @@ constexpr double MiB = 1024.0 * 1024.0;
 // 3 456k from 2026-12-15, before them. Since the state pass books the first half-kick's energy
 // bracket itself (2026-12-22: one field, du_start, for σ/ρ² and h of the step's start, seven
 // fields) the model needs 48 B per particle less — 16k 30.6 MiB, 432k 343.0 MiB — and these
-// constants, not lowered until the larger cases are measured again, sit that much above it.)
+// constants, not lowered until the larger cases are measured again, sit that much above it.
+// Since the accelerations pass forms the next step's start bracket (2026-12-22, later: the
+// stress part of a, three fields, kept for the step's close) it needs 24 B per particle more:
+// 16k 32.0 MiB, 432k 353.7 MiB, still within the constants.)
 constexpr double kSerialFixed = 19.5 * MiB;
 constexpr double kSerialPerParticle = 840.0;
 
