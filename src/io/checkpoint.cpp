@@ -23,9 +23,13 @@ constexpr const char* kFormat = "tribosph checkpoint";
 /// (independent of the rank count; was FNV-1a of the whole array); 4: the ledger holds the energy
 /// guard's reference (largest budget term so far, residual at the first check); 5: the staggered
 /// step's start bracket (rates/du_start, formed in the step before) and whether it is known
-/// (start_bracket_known). Older versions are refused by name (read_fields): they lack what a
-/// bit-identical continuation needs.
+/// (start_bracket_known). Version 4 is read too (kOldestReadable): the run continues as after a
+/// rewind, the first step forming its start bracket itself; older versions are refused by name
+/// (read_fields): they lack what a continuation of the same physics needs.
 constexpr std::int64_t kFormatVersion = 5;
+constexpr std::int64_t kOldestReadable = 4;
+/// The first version that holds the staggered step's start bracket.
+constexpr std::int64_t kStartBracketVersion = 5;
 
 using State = particles::ParticleState;
 using Rates = particles::Rates;
@@ -67,11 +71,12 @@ constexpr std::pair<const char*, Observed> kObservedFields[] = {
     {"power_interface", &analysis::Observables::power_interface},
     {"power_viscosity", &analysis::Observables::power_viscosity}};
 
-/// Calls f.scalar / f.text / f.array for every field of a checkpoint, in one fixed order that
-/// the writer and the reader (and so the checksum) share. `C` is Checkpoint (read) or const
-/// CheckpointView (written).
+/// Calls f.scalar / f.text / f.array for every field of a checkpoint of format `version`, in one
+/// fixed order that the writer and the reader (and so the checksum) share. `C` is Checkpoint
+/// (read) or const CheckpointView (written).
 template <class C, class F>
-void visit_fields(C& c, F& f) {
+void visit_fields(C& c, F& f, std::int64_t version = kFormatVersion) {
+    const bool start_bracket = version >= kStartBracketVersion;
     auto& s = c.simulation;
     f.text("/", "config_toml", c.config_toml);
     f.scalar("/", "step", s.steps_done);
@@ -80,11 +85,12 @@ void visit_fields(C& c, F& f) {
     f.scalar("/", "contacts", s.contacts);
     f.scalar("/", "neighbour_builds", s.neighbour_builds);
     f.scalar("/", "list_kappa_h_max_m", s.list_kappa_h_max);
-    f.scalar("/", "start_bracket_known", s.start_bracket_known);
+    if (start_bracket) f.scalar("/", "start_bracket_known", s.start_bracket_known);
     for (const auto& [name, field] : kStateFields)
         f.array(std::string("/state/") + name, s.state.*field);
     for (const auto& [name, field] : kRateFields)
-        f.array(std::string("/rates/") + name, s.rates.*field);
+        if (start_bracket || field != &Rates::du_start)
+            f.array(std::string("/rates/") + name, s.rates.*field);
 
     auto& t = c.tags;
     f.array("/tags/mass", t.mass);
@@ -228,7 +234,6 @@ class Reader {
     const Hdf5File::RowSelection* rows_;
 };
 
-/// Opens a checkpoint and checks its format and version; `f(h5, n_particles)` reads the rest.
 /// The commit of the binary that wrote a checkpoint ("unknown" before checkpoints said it).
 std::string written_by(const Hdf5File& h5) {
     return h5.has_attribute("/", "tribosph_commit")
@@ -236,7 +241,8 @@ std::string written_by(const Hdf5File& h5) {
                : std::string("unknown");
 }
 
-/// Every failure becomes an io::InputError naming the file.
+/// Opens a checkpoint and checks its format and version; `f(h5, n_particles, version)` reads the
+/// rest. Every failure becomes an io::InputError naming the file.
 template <class F>
 void read_fields(const std::filesystem::path& file, F&& f) {
     std::error_code ec;
@@ -248,21 +254,30 @@ void read_fields(const std::filesystem::path& file, F&& f) {
         if (h5.read_attribute<std::string>("/", "format") != kFormat)
             throw std::runtime_error(fmt::format("{}: not a tribosph checkpoint", file.string()));
         const auto version = h5.read_attribute<std::int64_t>("/", "format_version");
-        if (version != kFormatVersion)  // not damage: said as it is
-            throw InputError(
-                fmt::format("{}: checkpoint format version {}, this tribosph reads version {} "
-                            "only: continue it with the tribosph that wrote it (its attribute "
-                            "tribosph_version), or start the run anew",
-                            file.string(), version, kFormatVersion));
+        if (version < kOldestReadable || version > kFormatVersion)  // not damage: said as it is
+            throw InputError(fmt::format(
+                "{}: checkpoint format version {}, this tribosph reads versions {} to {}: "
+                "continue it with the tribosph that wrote it (its attribute tribosph_version), "
+                "or start the run anew",
+                file.string(), version, kOldestReadable, kFormatVersion));
         const auto n =
             static_cast<std::size_t>(h5.read_attribute<std::uint64_t>("/", "n_particles"));
-        f(h5, n);
+        f(h5, n, version);
     } catch (const InputError&) {
         throw;
     } catch (const std::exception& e) {
         throw InputError(
             fmt::format("{} (the checkpoint is damaged or not a tribosph checkpoint)", e.what()));
     }
+}
+
+/// A checkpoint older than the start bracket: its run continues as after a rewind, the next step
+/// forming the bracket in its state pass (the bracket's array sized as the rates read).
+void without_start_bracket_before(std::int64_t version, Checkpoint& c) {
+    if (version >= kStartBracketVersion) return;
+    auto& s = c.simulation;
+    s.start_bracket_known = false;
+    s.rates.du_start.assign(s.rates.du.size(), 0.0);
 }
 
 }  // namespace
@@ -291,13 +306,13 @@ void write_checkpoint(const std::filesystem::path& file, const CheckpointView& c
 }
 
 void verify_checkpoint(const std::filesystem::path& file, std::size_t chunk_rows) {
-    read_fields(file, [&](const Hdf5File& h5, std::size_t n) {
+    read_fields(file, [&](const Hdf5File& h5, std::size_t n, std::int64_t version) {
         Fnv1aHash hash;
         Checkpoint fields;  // its arrays stay empty
         std::size_t stored_n = 0;
         Reader reader(h5, n, &hash, chunk_rows, nullptr);
         reader.scalar("/", "n_particles", stored_n);
-        visit_fields(fields, reader);
+        visit_fields(fields, reader, version);
         const auto stored = h5.read_attribute<std::uint64_t>("/", "checksum");
         if (stored != hash.value())
             throw InputError(
@@ -310,7 +325,7 @@ void verify_checkpoint(const std::filesystem::path& file, std::size_t chunk_rows
 Checkpoint read_checkpoint_rows(const std::filesystem::path& file,
                                 const std::vector<std::uint32_t>& rows) {
     Checkpoint c;
-    read_fields(file, [&](const Hdf5File& h5, std::size_t n) {
+    read_fields(file, [&](const Hdf5File& h5, std::size_t n, std::int64_t version) {
         c.n_particles = n;
         c.tribosph_commit = written_by(h5);
         for (std::size_t k = 0; k < rows.size(); ++k)
@@ -320,7 +335,8 @@ Checkpoint read_checkpoint_rows(const std::filesystem::path& file,
                                 file.string(), rows[k], n));
         const Hdf5File::RowSelection selection(n, rows);
         Reader reader(h5, n, nullptr, 0, &selection);
-        visit_fields(c, reader);
+        visit_fields(c, reader, version);
+        without_start_bracket_before(version, c);
     });
     return c;
 }
@@ -328,11 +344,12 @@ Checkpoint read_checkpoint_rows(const std::filesystem::path& file,
 Checkpoint read_checkpoint(const std::filesystem::path& file) {
     verify_checkpoint(file);
     Checkpoint c;
-    read_fields(file, [&](const Hdf5File& h5, std::size_t n) {
+    read_fields(file, [&](const Hdf5File& h5, std::size_t n, std::int64_t version) {
         c.n_particles = n;
         c.tribosph_commit = written_by(h5);
         Reader reader(h5, n, nullptr, 0, nullptr);
-        visit_fields(c, reader);
+        visit_fields(c, reader, version);
+        without_start_bracket_before(version, c);
     });
     return c;
 }

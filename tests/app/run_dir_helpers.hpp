@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -23,6 +24,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "io/csv_table.hpp"
 
 extern char** environ;
 
@@ -184,6 +187,25 @@ inline bool wait_for_rows(Child& child, const fs::path& series, long rows) {
 inline ::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
     if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
+}
+
+/// Every column of the time series `other` within `tolerance` of the largest magnitude of its
+/// column in `reference`, row by row; the columns named in `tolerances` within theirs.
+inline void expect_same_series(const fs::path& reference, const fs::path& other, double tolerance,
+                               const std::map<std::string, double>& tolerances = {}) {
+    const auto a = io::read_csv_table(reference), b = io::read_csv_table(other);
+    ASSERT_EQ(a.names, b.names);
+    for (const auto& name : a.names) {
+        const auto found = tolerances.find(name);
+        const double column_tolerance = found == tolerances.end() ? tolerance : found->second;
+        const auto &x = a.column(name), &y = b.column(name);
+        ASSERT_EQ(x.size(), y.size()) << name;
+        double scale = 0, worst = 0;
+        for (const double v : x) scale = std::max(scale, std::abs(v));
+        for (std::size_t k = 0; k < x.size(); ++k) worst = std::max(worst, std::abs(x[k] - y[k]));
+        EXPECT_LE(worst, column_tolerance * scale)
+            << other << ": " << name << " deviates by " << worst << " of scale " << scale;
+    }
 }
 
 /// Compares two time series as text, row by row (bit-identical numbers print identically).

@@ -63,20 +63,6 @@ pid_t rank_pid(pid_t launcher, int rank) {
     return -1;
 }
 
-void expect_same_series(const fs::path& reference, const fs::path& other, double tolerance) {
-    const auto a = io::read_csv_table(reference), b = io::read_csv_table(other);
-    ASSERT_EQ(a.names, b.names);
-    for (const auto& name : a.names) {
-        const auto &x = a.column(name), &y = b.column(name);
-        ASSERT_EQ(x.size(), y.size()) << name;
-        double scale = 0, worst = 0;
-        for (const double v : x) scale = std::max(scale, std::abs(v));
-        for (std::size_t k = 0; k < x.size(); ++k) worst = std::max(worst, std::abs(x[k] - y[k]));
-        EXPECT_LE(worst, tolerance * scale)
-            << other << ": " << name << " deviates by " << worst << " of scale " << scale;
-    }
-}
-
 std::string run_args(const fs::path& dir, long steps) {
     return "run " + quote(kReference16k) + " --out " + quote(dir) +
            " --quiet --set run.threads=1 --set run.steps=" + std::to_string(steps);

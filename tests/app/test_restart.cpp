@@ -283,6 +283,39 @@ TEST(RestartProvenance, ACheckpointOfAnUnnamedBinaryIsContinuedWithANote) {
     EXPECT_EQ(s["steps"], 8);
 }
 
+// A run directory of checkpoint format 4 (before the staggered step carried its start bracket),
+// written by the binary of commit 4917f18 (tests/data/checkpoint-format-4: the 16k reference at
+// N_l = 10 000, 432 particles, 10 steps): today's tribosph continues it, forming the start
+// bracket in its first step's state pass as after a rewind, and gives the series of a run of
+// today's binary that never stopped, to rounding: every column within 1e-9 of its scale
+// (measured: 1.9e-10 at most, in the sums that cancel, F_nor_spring_N and E_int_J), the viscous
+// heat, 5.9e-31 J here, within 1e-3 (measured 4.3e-4: the two binaries share its heat between
+// neighbours differently, and it is 4.5e-4 apart before the restart already). A bracket taken
+// as known, but zero, puts E_int_J off by 1.2e-2 of its scale.
+TEST(RestartFormat, AVersion4CheckpointIsContinuedWithItsStartBracketFormedAnew) {
+    TempDir dir("restart_v4_");
+    const fs::path fixture = fs::path(TRIBOSPH_SOURCE_DIR) / "tests/data/checkpoint-format-4";
+    const fs::path run = dir.root / "run", whole = dir.root / "whole", io = dir.root / "io";
+    fs::copy(fixture, run);
+    Result r = run_tribosph("run --restart " + quote(run) + " --set run.steps=20", io, "rest");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(Contains(r.err, "note: the checkpoint was written by tribosph 4917f187eb6d"));
+    const auto s = read_json(run / "summary.json");
+    EXPECT_EQ(s["steps"], 20);
+    EXPECT_EQ(s["state"], "completed");
+    EXPECT_EQ(s["checkpoint_commit"], "4917f187eb6d");
+    r = run_tribosph("run " + quote(fixture / "config.toml") + " --out " + quote(whole) +
+                         " --set run.steps=20 --quiet",
+                     io, "whole");
+    ASSERT_EQ(r.status, 0) << r.err;
+    expect_same_series(whole / "timeseries.csv", run / "timeseries.csv", 1e-9,
+                       {{"Q_viscosity_J", 1e-3}});
+    // The continuation's checkpoint is of today's format, with the bracket known.
+    const io::Checkpoint c = io::read_checkpoint(run / "checkpoint.h5");
+    EXPECT_EQ(c.simulation.steps_done, 20);
+    EXPECT_TRUE(c.simulation.start_bracket_known);
+}
+
 TEST(RestartUnstable, LastGoodStateIsCheckpointedAndCanBeContinued) {
     TempDir dir("restart_unstable_");
     const fs::path run = dir.root / "run";

@@ -300,26 +300,28 @@ TEST_F(CheckpointFile, TruncatedForeignOrMissingFilesAreRefused) {
     EXPECT_THROW(io::read_checkpoint(tmp_ / "no_such.h5"), io::InputError);
 }
 
-TEST_F(CheckpointFile, AnOlderFormatVersionIsRefusedByName) {
-    // Version 4 lacks the staggered step's start bracket, version 3 the energy guard's reference,
-    // version 2 the row checksums of version 3.
-    {
-        io::Hdf5File h5 = io::Hdf5File::create(file_);
-        h5.write_attribute<std::string>("/", "format", "tribosph checkpoint");
-        h5.write_attribute("/", "format_version", std::int64_t{4});
-        h5.close();
+TEST_F(CheckpointFile, AnOlderOrNewerFormatVersionIsRefusedByName) {
+    // Version 3 lacks the energy guard's reference, version 2 the row checksums of version 3;
+    // version 4 (without the staggered step's start bracket) is read: tests/app/test_restart.cpp.
+    for (const std::int64_t version : {3, 6}) {
+        {
+            io::Hdf5File h5 = io::Hdf5File::create(file_);
+            h5.write_attribute<std::string>("/", "format", "tribosph checkpoint");
+            h5.write_attribute("/", "format_version", version);
+            h5.close();
+        }
+        try {
+            io::read_checkpoint(file_);
+            ADD_FAILURE() << "a version-" << version << " checkpoint was accepted";
+        } catch (const io::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(file_.string() + ": checkpoint format version " +
+                                                 std::to_string(version) +
+                                                 ", this tribosph reads versions 4 to 5"),
+                      std::string::npos)
+                << e.what();
+        }
+        EXPECT_THROW(io::verify_checkpoint(file_), io::InputError);
     }
-    try {
-        io::read_checkpoint(file_);
-        ADD_FAILURE() << "a version-4 checkpoint was accepted";
-    } catch (const io::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find(file_.string() +
-                                             ": checkpoint format version 4, this tribosph "
-                                             "reads version 5 only"),
-                  std::string::npos)
-            << e.what();
-    }
-    EXPECT_THROW(io::verify_checkpoint(file_), io::InputError);
 }
 
 TEST_F(CheckpointFile, FailedWriteLeavesNoTemporary) {
