@@ -11,9 +11,9 @@ namespace {
 
 /// Counters: particles/s; pairs/s = distinct pairs within the cutoff per second, N n̄ / 2 per
 /// evaluation (n̄ = neighbours_in_cutoff of an interior particle, so at the surfaces it counts
-/// more than there are); lane_pairs/s = pairs the cluster loop computes (list entries × 8 lanes,
-/// both directions, beyond the cutoff and padding lanes included); list_per_particle = cluster
-/// list entries per particle; lanes_used = N n̄ / lane pairs.
+/// more than there are); lane_pairs/s = pairs the cluster loop computes (list vectors × 8 lanes,
+/// beyond the cutoff and padding lanes included); list_per_particle = list vectors per
+/// particle (a packed entry's two clusters one vector); lanes_used = N n̄ / 2 / lane pairs.
 template <sph::RatePass Pass>
 void sph_rates(benchmark::State& state, ReferenceCase& rc) {
     for (auto _ : state) {
@@ -29,13 +29,13 @@ void sph_rates(benchmark::State& state, ReferenceCase& rc) {
     const auto n = static_cast<double>(rc.size());
     const auto n_bar = static_cast<double>(rc.neighbours_in_cutoff);
     const auto lane_pairs =
-        static_cast<double>(rc.list.total_entries()) * neighbors::Cluster::capacity;
+        static_cast<double>(rc.list.vector_entries()) * neighbors::Cluster::capacity;
     constexpr auto rate = benchmark::Counter::kIsIterationInvariantRate;
     state.counters["particles/s"] = benchmark::Counter(n, rate);
     state.counters["pairs/s"] = benchmark::Counter(n * n_bar / 2, rate);
     state.counters["lane_pairs/s"] = benchmark::Counter(lane_pairs, rate);
-    state.counters["list_per_particle"] = static_cast<double>(rc.list.total_entries()) / n;
-    state.counters["lanes_used"] = n * n_bar / lane_pairs;
+    state.counters["list_per_particle"] = static_cast<double>(rc.list.vector_entries()) / n;
+    state.counters["lanes_used"] = n * n_bar / 2 / lane_pairs;
 }
 
 // SphRates: every rate (the kdk scheme's one pass); SphRatesState and SphRatesAccelerations:

@@ -1,6 +1,7 @@
 #include "neighbors/verlet_list.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -87,7 +88,8 @@ void VerletList::order_slabs_by_entries() {
     for (std::size_t slab = 0; slab < slab_count(); ++slab)
         for (const std::uint32_t* c = slab_begin(slab); c != slab_end(slab); ++c) {
             const Cluster cl = clusters_[*c];
-            entries[slab] += offsets_[2 * (cl.first + cl.count)] - offsets_[2 * cl.first];
+            entries[slab] += offsets_[2 * (cl.first + cl.count)] - offsets_[2 * cl.first] +
+                             packed_offsets_[cl.first + cl.count] - packed_offsets_[cl.first];
         }
     for (std::size_t parity = 0; parity < 2; ++parity) {
         std::vector<std::uint32_t>& order = slabs_by_work_[parity];
@@ -123,11 +125,14 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
     };
 
     // The clusters with a member within r_list of a member of owned cluster c, ascending, each
-    // with the mask of c's members (bit l: member l) it is within r_list of. The cells around
-    // the members (each cell once), every particle in them tested against all members.
+    // with the mask of c's members (bit l: member l) it is within r_list of, and which of its
+    // own members are within r_list of which of c's (bit 8 l + k: its member k of c's member l).
+    // The cells around the members (each cell once), every particle in them tested against all
+    // members.
     struct Near {
         std::uint32_t cluster;
         std::uint32_t members;
+        std::uint64_t lanes;
     };
     auto collect = [&](std::size_t c, std::vector<std::size_t>& cells, std::vector<Near>& near) {
         cells.clear();
@@ -173,23 +178,39 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
                     members |= static_cast<std::uint32_t>(dx * dx + dy * dy + dz * dz < r2_list)
                                << l;
                 }
-                if (members != 0) near.push_back({cluster_of_[j], members});
+                if (members == 0) continue;
+                const std::uint32_t d = cluster_of_[j], k = j - clusters_[d].first;
+                std::uint64_t lanes = 0;
+                for (std::uint32_t l = 0; l < cl.count; ++l)
+                    lanes |= static_cast<std::uint64_t>(members >> l & 1u)
+                             << (Cluster::capacity * l + k);
+                near.push_back({d, members, lanes});
             }
         std::sort(near.begin(), near.end(),
                   [](const Near& a, const Near& b) { return a.cluster < b.cluster; });
         std::size_t kept = 0;
         for (std::size_t k = 0; k < near.size(); ++k) {
             if (kept > 0 && near[kept - 1].cluster == near[k].cluster)
-                near[kept - 1].members |= near[k].members;
+                near[kept - 1].members |= near[k].members, near[kept - 1].lanes |= near[k].lanes;
             else
                 near[kept++] = near[k];
         }
         near.resize(kept);
     };
-    // Calls pair(l, cluster) and other(l, cluster) for the entries of member l of cluster c.
-    auto classify = [&](std::size_t c, const std::vector<Near>& near, auto&& pair, auto&& other) {
+    // Calls pair(l, cluster), packed(l, PackedPair) and other(l, cluster) for the entries of
+    // member l of cluster c. The pair entries with members beyond r_list of l (`partial`) are
+    // paired off, those with the most members within it first, each with the first one after
+    // it in that order whose members within r_list lie in the other lanes; the singles in
+    // ascending index, then the packed ones by first cluster.
+    struct Partial {
+        std::uint32_t cluster, lanes;
+    };
+    auto classify = [&](std::size_t c, const std::vector<Near>& near, std::vector<Partial>& partial,
+                        auto&& pair, auto&& packed, auto&& other) {
         const Cluster cl = clusters_[c];
-        for (std::uint32_t l = 0; l < cl.count; ++l)
+        constexpr std::uint32_t all_lanes = (1u << Cluster::capacity) - 1;
+        for (std::uint32_t l = 0; l < cl.count; ++l) {
+            partial.clear();
             for (const Near& e : near) {
                 if (!(e.members >> l & 1u)) continue;
                 const Cluster d = clusters_[e.cluster];
@@ -200,22 +221,50 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
                     if (slab_of_[e.cluster] != slab_of_[c] &&
                         slab_of_[e.cluster] != next_slab(slab_of_[c]))
                         throw std::logic_error("VerletList: a listed cluster beyond the next slab");
-                    if (d.full())
+                    const auto lanes =
+                        static_cast<std::uint32_t>(e.lanes >> (Cluster::capacity * l) & all_lanes);
+                    if (!d.full())
+                        other(l, e.cluster);
+                    else if (lanes == all_lanes)
                         pair(l, e.cluster);
                     else
-                        other(l, e.cluster);
+                        partial.push_back({e.cluster, lanes});
                 }
             }
+            std::stable_sort(partial.begin(), partial.end(), [](Partial a, Partial b) {
+                return std::popcount(a.lanes) > std::popcount(b.lanes);
+            });
+            // paired: lanes = 0 (its own lanes are never empty)
+            for (std::size_t a = 0; a < partial.size(); ++a) {
+                if (partial[a].lanes == 0) continue;
+                for (std::size_t b = a + 1; b < partial.size(); ++b) {
+                    if (partial[b].lanes == 0 || (partial[a].lanes & partial[b].lanes) != 0)
+                        continue;
+                    const bool a_first = partial[a].cluster < partial[b].cluster;
+                    const Partial one = a_first ? partial[a] : partial[b];
+                    const Partial two = a_first ? partial[b] : partial[a];
+                    packed(l, PackedPair{one.cluster, two.cluster, one.lanes});
+                    partial[a].lanes = partial[b].lanes = 0;
+                    break;
+                }
+            }
+            for (const Partial& e : partial)
+                if (e.lanes != 0) pair(l, e.cluster);
+        }
     };
     // Two passes, so that the lists are written in place (no second copy of them at the peak):
-    // count, then fill, each particle's pair entries first and then its others.
+    // count, then fill, each particle's pair entries first and then its others. The pair
+    // entries are sorted after the fill (the partial ones left single come after the full).
     offsets_.assign(2 * n + 1, 0);
+    packed_offsets_.assign(n + 1, 0);
     entries_.clear();
+    packed_.clear();
     for (int pass = 0; pass < 2; ++pass) {
 #pragma omp parallel if (n >= particles::parallel_threshold)
         {
             std::vector<std::size_t> cells;
             std::vector<Near> near;
+            std::vector<Partial> partial;
 #pragma omp for schedule(dynamic, 64)
             for (std::size_t c = 0; c < clusters; ++c) {
                 if (!clusters_[c].owned) continue;
@@ -223,23 +272,38 @@ void VerletList::build(const particles::ParticleState& s, const particles::Parti
                 const std::size_t first = clusters_[c].first;
                 if (pass == 0) {
                     classify(
-                        c, near,
+                        c, near, partial,
                         [&](std::uint32_t l, std::uint32_t) { ++offsets_[2 * (first + l) + 1]; },
+                        [&](std::uint32_t l, PackedPair) { ++packed_offsets_[first + l + 1]; },
                         [&](std::uint32_t l, std::uint32_t) { ++offsets_[2 * (first + l) + 2]; });
                     continue;
                 }
-                std::size_t pairs_at[Cluster::capacity], others_at[Cluster::capacity];
+                std::size_t pairs_at[Cluster::capacity], packed_at[Cluster::capacity],
+                    others_at[Cluster::capacity];
                 for (std::uint32_t l = 0; l < clusters_[c].count; ++l)
                     pairs_at[l] = offsets_[2 * (first + l)],
+                    packed_at[l] = packed_offsets_[first + l],
                     others_at[l] = offsets_[2 * (first + l) + 1];
                 classify(
-                    c, near, [&](std::uint32_t l, std::uint32_t e) { entries_[pairs_at[l]++] = e; },
+                    c, near, partial,
+                    [&](std::uint32_t l, std::uint32_t e) { entries_[pairs_at[l]++] = e; },
+                    [&](std::uint32_t l, PackedPair e) { packed_[packed_at[l]++] = e; },
                     [&](std::uint32_t l, std::uint32_t e) { entries_[others_at[l]++] = e; });
+                for (std::uint32_t l = 0; l < clusters_[c].count; ++l) {
+                    const std::size_t i = first + l;
+                    std::sort(entries_.begin() + static_cast<std::ptrdiff_t>(offsets_[2 * i]),
+                              entries_.begin() + static_cast<std::ptrdiff_t>(offsets_[2 * i + 1]));
+                    std::sort(packed_.begin() + static_cast<std::ptrdiff_t>(packed_offsets_[i]),
+                              packed_.begin() + static_cast<std::ptrdiff_t>(packed_offsets_[i + 1]),
+                              [](PackedPair a, PackedPair b) { return a.first < b.first; });
+                }
             }
         }
         if (pass == 0) {
             for (std::size_t k = 0; k < 2 * n; ++k) offsets_[k + 1] += offsets_[k];
+            for (std::size_t k = 0; k < n; ++k) packed_offsets_[k + 1] += packed_offsets_[k];
             entries_.resize(offsets_[2 * n]);
+            packed_.resize(packed_offsets_[n]);
         }
     }
     pair_entries_ = 0;

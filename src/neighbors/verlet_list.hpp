@@ -21,6 +21,15 @@ struct Cluster {
     bool full() const { return count == capacity; }
 };
 
+/// Two owned full clusters computed in one vector against one particle i: lane l takes member l
+/// of `first` where bit l of `first_lanes` is set, else member l of `second`. The lanes of each
+/// that the other takes hold members beyond r_list of i at the build (its other lanes may too),
+/// so no pair within the cutoff is left out until the next build.
+struct PackedPair {
+    std::uint32_t first = 0, second = 0;
+    std::uint32_t first_lanes = 0;
+};
+
 /// Half Verlet list of clusters, built from a cell grid with radius r_list = κ h_max + skin, for
 /// a pair loop that visits each pair of owned particles once (Newton's third law).
 ///
@@ -30,7 +39,9 @@ struct Cluster {
 /// D with a member within r_list of i (of i's body, or of any body if `cross_body`), in two
 /// parts:
 /// - pair entries: owned full clusters D after C in the order (slab, index) below; the loop
-///   adds each pair to both i and the members of D;
+///   adds each pair to both i and the members of D. Of those with members beyond r_list of i,
+///   two whose members within it lie in different lanes share one vector (PackedPair: lane use
+///   0.67 → 0.81 on the lattice, ~20 % fewer vectors per pass); the rest have one each;
 /// - other entries, each a cluster index: C itself (its members after i, as pairs, if any),
 ///   owned clusters after C that are not full (as pairs), and ghost clusters (i's side only:
 ///   the ghost's own rank computes the pair from the other side, so that no sum has to be sent
@@ -80,7 +91,7 @@ class VerletList {
     const std::uint32_t* slab_end(std::size_t s) const {
         return slab_order_.data() + slab_start_[s + 1];
     }
-    /// The slabs of one parity (0: even, 1: odd), the most list entries first: the order in
+    /// The slabs of one parity (0: even, 1: odd), the most list vectors first: the order in
     /// which threads take them, so that the last one taken is a small one (slabs of one parity
     /// never add to the same sums, so the order does not change a result).
     const std::vector<std::uint32_t>& slabs_by_work(std::size_t parity) const {
@@ -101,16 +112,28 @@ class VerletList {
     const std::uint32_t* pairs_end(std::size_t i) const {
         return entries_.data() + offsets_[2 * i + 1];
     }
+    /// Particle i's packed pair entries, by first cluster.
+    const PackedPair* packed_begin(std::size_t i) const {
+        return packed_.data() + packed_offsets_[i];
+    }
+    const PackedPair* packed_end(std::size_t i) const {
+        return packed_.data() + packed_offsets_[i + 1];
+    }
     /// Particle i's other entries: cluster indices (itself, partial owned clusters, ghosts).
     const std::uint32_t* others_begin(std::size_t i) const { return pairs_end(i); }
     const std::uint32_t* others_end(std::size_t i) const {
         return entries_.data() + offsets_[2 * i + 2];
     }
 
-    /// Entries of all lists; the pair loop computes capacity × this many lane pairs.
-    std::size_t total_entries() const { return entries_.size(); }
-    /// Pair entries of all lists (each lane pair counts for both of its particles).
-    std::size_t pair_entries() const { return pair_entries_; }
+    /// Clusters on all lists, each of a packed entry counted.
+    std::size_t total_entries() const { return entries_.size() + 2 * packed_.size(); }
+    /// Vectors of all lists: the pair loop computes capacity × this many lane pairs.
+    std::size_t vector_entries() const { return entries_.size() + packed_.size(); }
+    /// Pair entries of all lists, each cluster of a packed entry counted (each lane pair counts
+    /// for both of its particles).
+    std::size_t pair_entries() const { return pair_entries_ + 2 * packed_.size(); }
+    /// Packed pair entries of all lists.
+    std::size_t packed_entries() const { return packed_.size(); }
     std::size_t builds() const { return builds_; }
 
   private:
@@ -128,6 +151,8 @@ class VerletList {
     bool wrapped_slabs_ = false;  ///< slabs tile a periodic x: the first follows the last
     std::vector<std::size_t> offsets_{0};
     std::vector<std::uint32_t> entries_;
+    std::vector<std::size_t> packed_offsets_{0};
+    std::vector<PackedPair> packed_;
     std::size_t pair_entries_ = 0;
     std::vector<double> x_build_, y_build_, z_build_;
     double kappa_h_max_build_ = 0;

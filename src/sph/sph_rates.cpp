@@ -26,8 +26,9 @@ struct PairInputs {
 /// per member), in this order: dρ (1); the velocity gradient G^αβ of (8)–(9), row-major (xx,
 /// xy, xz, yx, yy, yz, zx, zy, zz); a (2); 2 du and 2 du_visc (3) (the ½ applied after the loop);
 /// in the state pass of a run's first step, the energy bracket of the step's first half-kick
-/// (2 du of σ/ρ²|ⁿ at the step's start geometry); in the accelerations pass, the artificial
-/// viscosity's part of a and the next step's first half-kick bracket.
+/// (2 du of σ/ρ²|ⁿ at the step's start geometry); in the accelerations pass, a's two parts,
+/// the stresses' (in a's place) and the artificial viscosity's, and the next step's first
+/// half-kick bracket.
 template <RatePass Pass>
 struct SumLayout {
     static constexpr bool state_rates = Pass != RatePass::accelerations;
@@ -39,7 +40,10 @@ struct SumLayout {
     static constexpr std::size_t ax = state_rates ? 10 : 0, ay = ax + 1, az = ax + 2;
     static constexpr std::size_t du2 = ax + 3, du_visc2 = ax + 4;
     static constexpr std::size_t ax_visc = ax + 5, ay_visc = ax + 6, az_visc = ax + 7;
-    static constexpr std::size_t du_next2 = ax + 8;
+    /// In the accelerations pass the energy sums are the bracket's work on v_ij, in du2's
+    /// place, and on a_ij^n: Σ m F (T·r_ij)·v_ij and Σ m F (T·r_ij)·a_ij^n (du and the next
+    /// step's bracket are formed from them and du_visc2 after the loop).
+    static constexpr std::size_t work = du2, kick_work = ax + 8;
     static constexpr std::size_t count = (state_rates ? 10 : 0) + (start_bracket ? 1 : 0) +
                                          (stresses ? 5 : 0) + (viscous_acceleration ? 3 : 0) +
                                          (next_bracket ? 1 : 0);
@@ -83,8 +87,8 @@ template <RatePass Pass>
 /// Particle i's sums over its list, one partial sum per lane (added up after the list).
 struct LaneSums {
     Lanes drho, g[9], ax, ay, az, du2, du_visc2;
-    Lanes du_start2;                            ///< state pass of a first step
-    Lanes ax_visc, ay_visc, az_visc, du_next2;  ///< accelerations pass
+    Lanes du_start2;                                   ///< state pass of a first step
+    Lanes ax_visc, ay_visc, az_visc, work, kick_work;  ///< accelerations pass (SumLayout::work)
 };
 
 /// Eight doubles at any address aligned to a double (the fields of a listed cluster).
@@ -111,6 +115,59 @@ struct PartialCluster {
         Lanes v;
         for (std::uint32_t l = 0; l < lane_count; ++l) v[l] = field[first + (l < count ? l : 0)];
         return v;
+    }
+};
+
+/// Which lanes of a packed entry take its first cluster (a mask of `PackedPair::first_lanes`).
+using LaneMask = decltype(Lanes{} < Lanes{});
+[[gnu::always_inline]] inline LaneMask first_lanes_mask(std::uint32_t first_lanes) {
+    const LaneBits bit = {1, 2, 4, 8, 16, 32, 64, 128};
+    return ((LaneBits{} + first_lanes) & bit) != 0;
+}
+
+/// Two listed full clusters in one vector (neighbors::PackedPair): lane l from the first
+/// where `from_first`, else from the second.
+struct PackedClusters {
+    std::uint32_t first, second;
+    LaneMask from_first;
+    [[gnu::always_inline]] Lanes operator()(const double* field) const {
+        return where(from_first, *reinterpret_cast<const UnalignedLanes*>(field + first),
+                     *reinterpret_cast<const UnalignedLanes*>(field + second));
+    }
+};
+
+/// Where the j side of a pair's terms goes: nowhere (i's side only), the sums of one listed
+/// cluster, or those of the two of a packed entry, each lane to its own cluster's.
+struct NoJSums {
+    static constexpr bool adds = false;
+    void add(std::size_t, Lanes) const {}
+    void subtract(std::size_t, Lanes) const {}
+};
+struct ClusterJSums {
+    static constexpr bool adds = true;
+    double* to;  ///< the listed cluster's sums (SumLayout::at(sums, cluster, 0))
+    [[gnu::always_inline]] void add(std::size_t field, Lanes v) const {
+        block(to + field * lane_count) += v;
+    }
+    [[gnu::always_inline]] void subtract(std::size_t field, Lanes v) const {
+        block(to + field * lane_count) -= v;
+    }
+};
+struct PackedJSums {
+    static constexpr bool adds = true;
+    double *first, *second;
+    LaneMask from_first;
+    [[gnu::always_inline]] void add(std::size_t field, Lanes v) const {
+        Lanes& a = block(first + field * lane_count);
+        Lanes& b = block(second + field * lane_count);
+        a = where(from_first, a + v, a);
+        b = where(from_first, b, b + v);
+    }
+    [[gnu::always_inline]] void subtract(std::size_t field, Lanes v) const {
+        Lanes& a = block(first + field * lane_count);
+        Lanes& b = block(second + field * lane_count);
+        a = where(from_first, a - v, a);
+        b = where(from_first, b, b - v);
     }
 };
 
@@ -201,16 +258,16 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
 }
 
 /// The terms of the pairs of particle i with the members j of one listed cluster, given their
-/// kernel: i's side added to its lane sums `S`, and with `Pairs` j's side to the cluster's sums
-/// `sums` (the same terms with m_i, V_i for m_j, V_j, and −∇W for a). By `Pass` (RatePass):
+/// kernel: i's side added to its lane sums `S`, and j's side to `js` (the same terms with m_i,
+/// V_i for m_j, V_j, and −∇W for a; or nowhere). By `Pass` (RatePass):
 /// - all: (1), (2), (3) with (5), and the velocity gradient of (8)–(9);
 /// - state: (1) and the velocity gradient — no stress, no viscosity;
 /// - accelerations: (2) with (5) at the present σ/ρ², and (3) with the bracket of both
 ///   half-kicks: ½ (σ/ρ²|ⁿ ∇Wⁿ + σ/ρ²|ⁿ⁺¹ ∇Wⁿ⁺¹), each with its own pair geometry, and Π ∇Wⁿ⁺¹.
-template <RatePass Pass, bool Periodic, bool Pairs, class J>
+template <RatePass Pass, bool Periodic, class J, class JSums>
 [[gnu::always_inline]] inline void pair_terms(const PairConstants& k, const PairInputs& in,
                                               const Particle& I, const J& j, PairKernel K,
-                                              LaneSums& S, double* sums) {
+                                              LaneSums& S, const JSums& js) {
     using L = SumLayout<Pass>;
     const auto [dx, dy, dz] = separation<Periodic>(k, in, I, j);
     const Lanes F = K.F;
@@ -222,12 +279,6 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
     [[maybe_unused]] const Lanes mFi = I.mass * F;
     if constexpr (L::stresses) {
         const Lanes pi_ij = K.pi;
-        // bracket of (2)-(3): σ_i/ρ_i² + σ_j/ρ_j² − Π δ, applied to r_ij
-        const TimesR t = times_r(I.t[0] + j(in.txx) - pi_ij, I.t[1] + j(in.tyy) - pi_ij,
-                                 I.t[2] + j(in.tzz) - pi_ij, I.t[3] + j(in.txy), I.t[4] + j(in.txz),
-                                 I.t[5] + j(in.tyz), dx, dy, dz);
-        // (2) momentum: a_i^α += m_j T^αβ ∇_i^β W, a_j^α −= m_i T^αβ ∇_i^β W
-        S.ax += mFj * t.x, S.ay += mFj * t.y, S.az += mFj * t.z;
         // (3) energy: du_i += ½ m_j T^αβ (v_j − v_i)^α ∇_i^β W (the same for j with m_i), and
         // its viscous part ½ m_j Π v_ij·∇W. The staggered scheme's step kicks the velocities
         // with aⁿ and aⁿ⁺¹, so the energy the bodies gain is that of both brackets, each with
@@ -236,46 +287,56 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
         // leave an error of first order in dt, proportional to the strain made in the step).
         const Lanes viscous = pi_ij * vr;  // Π_ij v_ij·r_ij
         if constexpr (Pass == RatePass::accelerations) {
+            // (2) momentum in its two parts, a = a^σ + a^Π: the bracket σ_i/ρ_i² + σ_j/ρ_j²
+            // applied to r_ij, a_i^σα += m_j T^αβ ∇_i^β W, a_j^σα −= m_i T^αβ ∇_i^β W, and
+            // the viscosity's −Π_ij δ^αβ (the sum of the two after the loop)
             const TimesR now =
                 times_r(I.t[0] + j(in.txx), I.t[1] + j(in.tyy), I.t[2] + j(in.tzz),
                         I.t[3] + j(in.txy), I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx, dy, dz);
+            S.ax += mFj * now.x, S.ay += mFj * now.y, S.az += mFj * now.z;
             // Π's force, at (x^{n+1}, v^{n+1/2}), acts in the half-kicks on either side of
             // t^{n+1}, i.e. with v^{n+1}: its heat here with v_ij^{n+1/2}, the rest
             // (dt/2 a^{n+1}) after the step's forces are known, from its part of a
             const Lanes pull = mFj * pi_ij;
             S.ax_visc -= pull * dx, S.ay_visc -= pull * dy, S.az_visc -= pull * dz;
-            if constexpr (Pairs) {
+            if constexpr (JSums::adds) {
+                js.subtract(L::ax, mFi * now.x);
+                js.subtract(L::ay, mFi * now.y);
+                js.subtract(L::az, mFi * now.z);
                 const Lanes push = mFi * pi_ij;
-                block(sums + L::ax_visc * lane_count) += push * dx;
-                block(sums + L::ay_visc * lane_count) += push * dy;
-                block(sums + L::az_visc * lane_count) += push * dz;
+                js.add(L::ax_visc, push * dx);
+                js.add(L::ay_visc, push * dy);
+                js.add(L::az_visc, push * dz);
             }
-            // F times the work of the bracket on v_ij (its half of the step's end)
-            const Lanes work_now = F * (now.x * dvx + now.y * dvy + now.z * dvz);
-            const Lanes work_F = 0.5 * work_now - F * viscous;
-            S.du2 -= j(in.mass) * work_F;
-            if constexpr (Pairs) block(sums + L::du2 * lane_count) -= I.mass * work_F;
-            // the next step's first half-kick bracket: this pass's σ/ρ² and kernel gradient
-            // (those of a^{n+1}) times v_ij^{n+3/2} = v_ij^{n+1/2} + dt a_ij^{n+1}, here with
-            // a^n for a^{n+1}, which this pass is making: rate_pass books the difference per
-            // particle (its sum over the particles exactly, rate_pass)
+            // The work of the bracket on v_ij: its half of the step's end is du; with the work
+            // on dt a_ij it is the next step's first half-kick bracket — this pass's σ/ρ² and
+            // kernel gradient (those of a^{n+1}) times v_ij^{n+3/2} = v_ij^{n+1/2} + dt
+            // a_ij^{n+1}, here with a^n for a^{n+1}, which this pass is making: rate_pass books
+            // the difference per particle (its sum over the particles exactly)
+            const Lanes now_v = now.x * dvx + now.y * dvy + now.z * dvz;
             const Lanes now_a =
                 now.x * (I.ax - j(in.ax)) + now.y * (I.ay - j(in.ay)) + now.z * (I.az - j(in.az));
-            const Lanes work_next = work_now + k.step_dt * (F * now_a);
-            S.du_next2 -= j(in.mass) * work_next;
-            if constexpr (Pairs) block(sums + L::du_next2 * lane_count) -= I.mass * work_next;
+            S.work += mFj * now_v, S.kick_work += mFj * now_a;
+            if constexpr (JSums::adds)
+                js.add(L::work, mFi * now_v), js.add(L::kick_work, mFi * now_a);
         } else {
+            // (2) momentum with the bracket of (2)-(3), σ_i/ρ_i² + σ_j/ρ_j² − Π δ, applied to
+            // r_ij: a_i^α += m_j T^αβ ∇_i^β W, a_j^α −= m_i T^αβ ∇_i^β W
+            const TimesR t = times_r(I.t[0] + j(in.txx) - pi_ij, I.t[1] + j(in.tyy) - pi_ij,
+                                     I.t[2] + j(in.tzz) - pi_ij, I.t[3] + j(in.txy),
+                                     I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx, dy, dz);
+            S.ax += mFj * t.x, S.ay += mFj * t.y, S.az += mFj * t.z;
             const Lanes work = t.x * dvx + t.y * dvy + t.z * dvz;
             S.du2 -= mFj * work;
-            if constexpr (Pairs) block(sums + L::du2 * lane_count) -= mFi * work;
+            if constexpr (JSums::adds) {
+                js.subtract(L::ax, mFi * t.x);
+                js.subtract(L::ay, mFi * t.y);
+                js.subtract(L::az, mFi * t.z);
+                js.subtract(L::du2, mFi * work);
+            }
         }
         S.du_visc2 += mFj * viscous;
-        if constexpr (Pairs) {
-            block(sums + L::ax * lane_count) -= mFi * t.x;
-            block(sums + L::ay * lane_count) -= mFi * t.y;
-            block(sums + L::az * lane_count) -= mFi * t.z;
-            block(sums + L::du_visc2 * lane_count) += mFi * viscous;
-        }
+        if constexpr (JSums::adds) js.add(L::du_visc2, mFi * viscous);
     }
     if constexpr (L::start_bracket) {
         // (3)'s bracket of the step's first half-kick: σ/ρ²|ⁿ (this pass's, of the step's
@@ -287,7 +348,7 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
                     I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx0, dy0, dz0);
         const Lanes work_F0 = K.F_start * (start.x * dvx + start.y * dvy + start.z * dvz);
         S.du_start2 -= j(in.mass) * work_F0;
-        if constexpr (Pairs) block(sums + L::du_start2 * lane_count) -= I.mass * work_F0;
+        if constexpr (JSums::adds) js.subtract(L::du_start2, I.mass * work_F0);
     }
     if constexpr (L::state_rates) {
         // (1) continuity: dρ_i/dt += m_j v_ij·∇_i W (the sign applied after the loop)
@@ -300,26 +361,25 @@ template <RatePass Pass, bool Periodic, bool Pairs, class J>
             const Lanes g = fv * d[b];
             for (int a = 0; a < 3; ++a) S.g[3 * a + b] -= dv[a] * g;
         }
-        if constexpr (Pairs) {
-            block(sums + L::drho * lane_count) += mFi * vr;
+        if constexpr (JSums::adds) {
+            js.add(L::drho, mFi * vr);
             const Lanes fvi = I.vol * F;
             for (int b = 0; b < 3; ++b) {
                 const Lanes g = fvi * d[b];
-                for (int a = 0; a < 3; ++a)
-                    block(sums + (L::g + 3 * a + b) * lane_count) -= dv[a] * g;
+                for (int a = 0; a < 3; ++a) js.subtract(L::g + 3 * a + b, dv[a] * g);
             }
         }
     }
 }
 
 /// Both stages for one listed cluster.
-template <RatePass Pass, bool MeanKernel, bool Periodic, bool Pairs, bool Masked, class J,
-          class Mask>
+template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, class Mask,
+          class JSums>
 [[gnu::always_inline]] inline void add_pairs(const PairConstants& k, const PairInputs& in,
                                              const Particle& I, const J& j, Mask valid, LaneSums& S,
-                                             double* sums) {
+                                             const JSums& js) {
     const PairKernel K = pair_kernel<Pass, MeanKernel, Periodic, Masked>(k, in, I, j, valid);
-    pair_terms<Pass, Periodic, Pairs>(k, in, I, j, K, S, sums);
+    pair_terms<Pass, Periodic>(k, in, I, j, K, S, js);
 }
 
 /// The eight lanes' partial sums added up, in a fixed order.
@@ -333,8 +393,9 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Pairs, bool Masked
 }
 
 /// The members of owned cluster c against their lists: each member against its own cluster
-/// (its side only), its pair entries (full clusters, both sides) and its other entries (partial
-/// owned clusters, both sides; ghost clusters, its side only), then its sums.
+/// (its side only), its pair entries (full clusters, both sides; packed ones two to a vector)
+/// and its other entries (partial owned clusters, both sides; ghost clusters, its side only),
+/// then its sums.
 template <RatePass Pass, bool MeanKernel, bool Periodic>
 [[gnu::always_inline]] inline void cluster_rates(const PairConstants& constants,
                                                  const PairInputs& inputs,
@@ -353,33 +414,43 @@ template <RatePass Pass, bool MeanKernel, bool Periodic>
         const auto none = lane < 0.0;  // unmasked
         // its own cluster, its side only (the pair with a member is added from both sides)
         if (C.full())
-            add_pairs<Pass, MeanKernel, Periodic, false, false>(k, in, I, FullCluster{C.first},
-                                                                none, S, nullptr);
+            add_pairs<Pass, MeanKernel, Periodic, false>(k, in, I, FullCluster{C.first}, none, S,
+                                                         NoJSums{});
         else
-            add_pairs<Pass, MeanKernel, Periodic, false, true>(
-                k, in, I, PartialCluster{C.first, C.count}, lane < static_cast<double>(C.count), S,
-                nullptr);
+            add_pairs<Pass, MeanKernel, Periodic, true>(k, in, I, PartialCluster{C.first, C.count},
+                                                        lane < static_cast<double>(C.count), S,
+                                                        NoJSums{});
         for (const std::uint32_t* e = list.pairs_begin(i); e != list.pairs_end(i); ++e)
-            add_pairs<Pass, MeanKernel, Periodic, true, false>(
-                k, in, I, FullCluster{list.cluster(*e).first}, none, S, L::at(sums, *e, 0));
+            add_pairs<Pass, MeanKernel, Periodic, false>(k, in, I,
+                                                         FullCluster{list.cluster(*e).first}, none,
+                                                         S, ClusterJSums{L::at(sums, *e, 0)});
+        for (const neighbors::PackedPair* e = list.packed_begin(i); e != list.packed_end(i); ++e) {
+            const LaneMask from_first = first_lanes_mask(e->first_lanes);
+            const PackedClusters J{list.cluster(e->first).first, list.cluster(e->second).first,
+                                   from_first};
+            const PackedJSums to{L::at(sums, e->first, 0), L::at(sums, e->second, 0), from_first};
+            add_pairs<Pass, MeanKernel, Periodic, false>(k, in, I, J, none, S, to);
+        }
         for (const std::uint32_t* e = list.others_begin(i); e != list.others_end(i); ++e) {
             const neighbors::Cluster D = list.cluster(*e);
-            double* const to = L::at(sums, *e, 0);
             const auto valid = lane < static_cast<double>(D.count);
             const PartialCluster J{D.first, D.count};
             if (D.owned)
-                add_pairs<Pass, MeanKernel, Periodic, true, true>(k, in, I, J, valid, S, to);
+                add_pairs<Pass, MeanKernel, Periodic, true>(k, in, I, J, valid, S,
+                                                            ClusterJSums{L::at(sums, *e, 0)});
             else
-                add_pairs<Pass, MeanKernel, Periodic, false, true>(k, in, I, J, valid, S, to);
+                add_pairs<Pass, MeanKernel, Periodic, true>(k, in, I, J, valid, S, NoJSums{});
         }
         auto add = [&](std::size_t field, Lanes v) { L::at(sums, c, field)[l] += lane_sum(v); };
         if constexpr (L::stresses) {
-            add(L::ax, S.ax), add(L::ay, S.ay), add(L::az, S.az);
-            add(L::du2, S.du2), add(L::du_visc2, S.du_visc2);
+            add(L::ax, S.ax), add(L::ay, S.ay), add(L::az, S.az), add(L::du_visc2, S.du_visc2);
+            if constexpr (L::next_bracket)
+                add(L::work, S.work), add(L::kick_work, S.kick_work);
+            else
+                add(L::du2, S.du2);
         }
         if constexpr (L::viscous_acceleration)
             add(L::ax_visc, S.ax_visc), add(L::ay_visc, S.ay_visc), add(L::az_visc, S.az_visc);
-        if constexpr (L::next_bracket) add(L::du_next2, S.du_next2);
         if constexpr (L::state_rates) {
             add(L::drho, S.drho);
             for (std::size_t a = 0; a < 9; ++a) add(L::g + a, S.g[a]);
@@ -451,8 +522,7 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
             auto sum = [&](std::size_t field) { return owned ? L::at(sums, c, field)[l] : 0.0; };
             if constexpr (L::next_bracket) {
                 // A_i, this pass's a without the viscosity: Σ_j m_j F (σ/ρ²)_ij r_ij
-                const double Ax = sum(L::ax) - sum(L::ax_visc), Ay = sum(L::ay) - sum(L::ay_visc),
-                             Az = sum(L::az) - sum(L::az_visc);
+                const double Ax = sum(L::ax), Ay = sum(L::ay), Az = sum(L::az);
                 d.ax_stress[i] = Ax, d.ay_stress[i] = Ay, d.az_stress[i] = Az;
                 // The pairs took a^n for a^{n+1}: missing is −dt Σ_j m_j F (σ/ρ²)_ij r_ij·(Δa_i −
                 // Δa_j), Δa = a^{n+1} − a^n, whose sum over the particles weighted by m_i is
@@ -460,20 +530,24 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
                 // particle, +2 dt a^n_i·A_i here and −2 dt a^{n+1}_i·A_i once a^{n+1} is complete
                 // (integrate::close_staggered_step). The total is exact; what moves between
                 // neighbours is of second order, dt Δa.
-                const double next =
-                    sum(L::du_next2) + 2.0 * step_dt * (r.ax[i] * Ax + r.ay[i] * Ay + r.az[i] * Az);
-                // du2 holds the end bracket's half, du_start (of the step before, or of the
-                // state pass of a first step) the whole start bracket, which enters with the
-                // same ½
-                r.du[i] = 0.5 * (sum(L::du2) + 0.5 * r.du_start[i]);
+                const double work = sum(L::work), viscous = sum(L::du_visc2);
+                const double next = 2.0 * step_dt * (r.ax[i] * Ax + r.ay[i] * Ay + r.az[i] * Az) -
+                                    (work + step_dt * sum(L::kick_work));
+                // the end bracket's half (2 du: −½ work + Π's heat), du_start (of the step
+                // before, or of the state pass of a first step) the whole start bracket, which
+                // enters with the same ½
+                r.du[i] = 0.5 * ((viscous - 0.5 * work) + 0.5 * r.du_start[i]);
                 r.du_start[i] = next;
             } else if constexpr (L::stresses) {
                 r.du[i] = 0.5 * sum(L::du2);
             }
-            if constexpr (L::stresses) {
+            if constexpr (L::viscous_acceleration) {
+                r.ax[i] = sum(L::ax) + sum(L::ax_visc), r.ay[i] = sum(L::ay) + sum(L::ay_visc);
+                r.az[i] = sum(L::az) + sum(L::az_visc);
+            } else if constexpr (L::stresses) {
                 r.ax[i] = sum(L::ax), r.ay[i] = sum(L::ay), r.az[i] = sum(L::az);
-                r.du_visc[i] = 0.5 * sum(L::du_visc2);
             }
+            if constexpr (L::stresses) r.du_visc[i] = 0.5 * sum(L::du_visc2);
             if constexpr (L::start_bracket) r.du_start[i] = sum(L::du_start2);
             if constexpr (L::viscous_acceleration) {
                 d.ax_visc[i] = sum(L::ax_visc), d.ay_visc[i] = sum(L::ay_visc);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -58,24 +59,40 @@ inline ExpectedEntries brute_force_entries(const particles::ParticleState& s,
     return out;
 }
 
-/// The list's entries of owned particle i.
+/// The list's entries of owned particle i, the clusters of its packed entries among the pair
+/// entries (in ascending index).
 inline ExpectedEntries listed_entries(const neighbors::VerletList& list, std::size_t i) {
-    return {{list.pairs_begin(i), list.pairs_end(i)}, {list.others_begin(i), list.others_end(i)}};
+    ExpectedEntries out{{list.pairs_begin(i), list.pairs_end(i)},
+                        {list.others_begin(i), list.others_end(i)}};
+    for (auto e = list.packed_begin(i); e != list.packed_end(i); ++e)
+        out.pairs.push_back(e->first), out.pairs.push_back(e->second);
+    std::sort(out.pairs.begin(), out.pairs.end());
+    return out;
+}
+
+/// How many times particle i's list computes member `lane` of cluster d: once for each entry of
+/// d, a packed entry only where that lane takes d.
+inline int times_listed(const neighbors::VerletList& list, std::size_t i, std::uint32_t d,
+                        std::uint32_t lane) {
+    int found = 0;
+    for (auto e = list.pairs_begin(i); e != list.pairs_end(i); ++e) found += *e == d;
+    for (auto e = list.others_begin(i); e != list.others_end(i); ++e) found += *e == d;
+    for (auto e = list.packed_begin(i); e != list.packed_end(i); ++e) {
+        const bool from_first = (e->first_lanes >> lane & 1u) != 0;
+        found += from_first ? e->first == d : e->second == d;
+    }
+    return found;
 }
 
 /// Every ordered pair (i, j) within `radius`, i owned, is computed exactly once from i's side:
-/// j in i's own cluster (the pair loop's own), or j's cluster on i's list, or, for an owned j,
-/// i's cluster on j's list — never both. Pair entries lie in i's slab or the next one.
+/// j in i's own cluster (the pair loop's own), or j's cluster on i's list (of a packed entry,
+/// in the lane that takes it), or, for an owned j, i's cluster on j's list — never both. Pair
+/// entries lie in i's slab or the next one; a packed entry's clusters are full, distinct, and
+/// each takes lanes.
 inline void expect_each_pair_once(const particles::ParticleState& s,
                                   const particles::ParticleTags& t,
                                   const neighbors::VerletList& list, double radius, bool cross_body,
                                   particles::PeriodicBox periodic = {}) {
-    auto lists = [&](std::size_t i, std::uint32_t d) {
-        int found = 0;
-        for (auto e = list.pairs_begin(i); e != list.pairs_end(i); ++e) found += *e == d;
-        for (auto e = list.others_begin(i); e != list.others_end(i); ++e) found += *e == d;
-        return found;
-    };
     std::size_t pairs = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
         if (!t.owned[i]) continue;
@@ -84,11 +101,18 @@ inline void expect_each_pair_once(const particles::ParticleState& s,
             EXPECT_TRUE(list.slab_of(*e) == list.slab_of(c) ||
                         list.slab_of(*e) == list.next_slab(list.slab_of(c)))
                 << i;
+        for (auto e = list.packed_begin(i); e != list.packed_end(i); ++e) {
+            EXPECT_NE(e->first, e->second) << i;
+            EXPECT_TRUE(list.cluster(e->first).full() && list.cluster(e->second).full()) << i;
+            EXPECT_TRUE(e->first_lanes != 0 && e->first_lanes < 255u) << i;
+        }
         for (std::size_t j = 0; j < s.size(); ++j) {
             if (j == i || !within(s, t, i, j, radius, cross_body, periodic)) continue;
             const std::uint32_t d = list.cluster_of(j);
-            const int from_i = d == c ? 1 : lists(i, d);
-            const int from_j = d == c || !t.owned[j] ? 0 : lists(j, c);
+            const auto lane_j = static_cast<std::uint32_t>(j - list.cluster(d).first);
+            const auto lane_i = static_cast<std::uint32_t>(i - list.cluster(c).first);
+            const int from_i = d == c ? 1 : times_listed(list, i, d, lane_j);
+            const int from_j = d == c || !t.owned[j] ? 0 : times_listed(list, j, c, lane_i);
             if (t.owned[j])
                 EXPECT_EQ(from_i + from_j, 1) << "pair " << i << ", " << j;
             else

@@ -133,7 +133,8 @@ TEST(VerletList, ThreadsTakeTheSlabsOfEachParityMostEntriesFirst) {
         for (auto c = list.slab_begin(slab); c != list.slab_end(slab); ++c) {
             const neighbors::Cluster cl = list.cluster(*c);
             for (std::uint32_t i = cl.first; i < cl.first + cl.count; ++i)
-                e += list.others_end(i) - list.pairs_begin(i);
+                e += (list.others_end(i) - list.pairs_begin(i)) +
+                     (list.packed_end(i) - list.packed_begin(i));
         }
         return e;
     };
@@ -179,6 +180,7 @@ TEST(VerletList, HalfListsEqualBruteForceAndHoldEachPairOnceWithGhostsForOneAndT
         EXPECT_EQ(entries, list.total_entries());
         EXPECT_EQ(pair_entries, list.pair_entries());
         EXPECT_GT(pair_entries, 0u);
+        EXPECT_GT(list.packed_entries(), 0u);
         EXPECT_GT(ghosts_listed, 0u);
         EXPECT_GT(partial_listed, 0u);
         test::expect_each_pair_once(p.state, p.tags, list, kappa_h + skin, cross_body);

@@ -230,6 +230,23 @@ static std::array<const particles::Field*, 6> dS_fields(const particles::Rates& 
     return {&r.dsxx, &r.dsyy, &r.dszz, &r.dsxy, &r.dsxz, &r.dsyz};
 }
 
+/// The largest difference of field `f` of x and y over the largest |value| of y's.
+static double field_difference(const particles::Field& x, const particles::Field& y) {
+    return max_abs_diff(x, y) / max_abs(y);
+}
+
+/// The largest field_difference of the rates of the continuity, momentum, energy and stress
+/// equations.
+static double worst_relative_difference(const particles::Rates& x, const particles::Rates& y) {
+    double worst = 0;
+    for (auto f : {&particles::Rates::drho, &particles::Rates::ax, &particles::Rates::ay,
+                   &particles::Rates::az, &particles::Rates::du, &particles::Rates::du_visc,
+                   &particles::Rates::dsxx, &particles::Rates::dsyy, &particles::Rates::dszz,
+                   &particles::Rates::dsxy, &particles::Rates::dsxz, &particles::Rates::dsyz})
+        worst = std::max(worst, field_difference(x.*f, y.*f));
+    return worst;
+}
+
 /// Largest relative difference (field-wise, max-norm) between the list path and brute force.
 static double compare_with_brute_force(const System& sys, const BruteRates& b) {
     const auto& r = sys.r;
@@ -367,7 +384,40 @@ TEST(SphRates, VerletListPathEqualsBruteForceOnPerturbedLattice) {
         std::printf("[ rates ] %s: list vs brute force, worst relative difference %.3e\n", v.name,
                     worst);
         EXPECT_GT(max_abs(b.du_visc), 0.0) << v.name;
+        EXPECT_GT(sys.list.packed_entries(), 0u) << v.name;  // the packed vectors are checked
     }
+}
+
+TEST(SphRates, TheStaggeredPassesGiveTheRatesOfTheFullPassAtOneState) {
+    // The state pass's dρ and dS, and the accelerations pass's a (its stress and viscous parts
+    // summed apart) and du_visc, are those of the full pass at the same state; so is the
+    // accelerations pass's du with step_dt = 0 once its own next bracket (then its end bracket's
+    // work) stands for the start bracket: ½ (Π's heat − the bracket's work), the full pass's.
+    System sys = perturbed_block(31, default_model());
+    sys.evaluate();
+    ASSERT_GT(sys.list.packed_entries(), 0u);
+    particles::Rates state = sys.r, accelerations = sys.r;
+    sph::RateWorkspace ws;
+    sph::compute_sph_rates(sys.m, sys.s, sys.t, sys.d, sys.list, state, sph::RatePass::state, ws,
+                           0.0);
+    for (int pass = 0; pass < 2; ++pass)
+        sph::compute_sph_rates(sys.m, sys.s, sys.t, sys.d, sys.list, accelerations,
+                               sph::RatePass::accelerations, ws, 0.0);
+    double worst = 0;
+    for (auto f : {&particles::Rates::drho, &particles::Rates::dsxx, &particles::Rates::dsyy,
+                   &particles::Rates::dszz, &particles::Rates::dsxy, &particles::Rates::dsxz,
+                   &particles::Rates::dsyz})
+        worst = std::max(worst, field_difference(state.*f, sys.r.*f));
+    for (auto f : {&particles::Rates::ax, &particles::Rates::ay, &particles::Rates::az,
+                   &particles::Rates::du, &particles::Rates::du_visc})
+        worst = std::max(worst, field_difference(accelerations.*f, sys.r.*f));
+    std::printf(
+        "[ rates ] staggered passes against the full pass: worst relative difference %.3e\n",
+        worst);
+    EXPECT_LT(worst, 1e-13);
+    // the viscous part of a is a part: not zero, and not all of it
+    EXPECT_GT(max_abs(sys.d.ax_visc), 0.0);
+    EXPECT_GT(field_difference(sys.d.ax_stress, accelerations.ax), 1e-6);
 }
 
 TEST(SphRates, VerletListPathEqualsBruteForceForTwoBodies) {
@@ -510,9 +560,11 @@ TEST(SphRates, InvariantUnderReorderingAndThreadCount) {
 #endif
 }
 
-TEST(SphRates, TheSkinChangesTheListButNotOneBitOfTheRates) {
-    // Pairs beyond the cutoff add exact zeros, so a longer list (a larger skin) leaves every sum
-    // as it was: the skin only decides how often the list is rebuilt.
+TEST(SphRates, TheSkinChangesTheListAndTheRatesByRoundingOnly) {
+    // Pairs beyond the cutoff add exact zeros, and every pair within it is computed once on any
+    // list, so a longer list (a larger skin) gives the same sums up to their order: the packed
+    // entries (two clusters to a vector, VerletList) depend on which members lie within the
+    // list radius, and a particle's own sums take their terms in the order of its entries.
     System tight = perturbed_block(53, default_model());
     System wide = tight;
     tight.skin_over_h = 0.01;
@@ -520,14 +572,11 @@ TEST(SphRates, TheSkinChangesTheListButNotOneBitOfTheRates) {
     tight.evaluate();
     wide.evaluate();
     EXPECT_GT(wide.list.total_entries(), tight.list.total_entries() * 5 / 4);
-    EXPECT_EQ(tight.r.drho, wide.r.drho);
-    EXPECT_EQ(tight.r.ax, wide.r.ax);
-    EXPECT_EQ(tight.r.ay, wide.r.ay);
-    EXPECT_EQ(tight.r.az, wide.r.az);
-    EXPECT_EQ(tight.r.du, wide.r.du);
-    EXPECT_EQ(tight.r.du_visc, wide.r.du_visc);
-    EXPECT_EQ(tight.r.dsxx, wide.r.dsxx);
-    EXPECT_EQ(tight.r.dsyz, wide.r.dsyz);
+    EXPECT_GT(tight.list.packed_entries(), 0u);
+    EXPECT_GT(wide.list.packed_entries(), 0u);
+    const double worst = worst_relative_difference(tight.r, wide.r);
+    std::printf("[ rates ] skin 0.01 h against 0.5 h: worst relative difference %.3e\n", worst);
+    EXPECT_LT(worst, 1e-13);
 }
 
 // ---------------------------------------------------------------------------------------------
