@@ -1,5 +1,6 @@
-// sph::fast_exp_nonpositive against std::exp, each in a SIMD loop over an L1-resident array of
-// arguments in [−κ², 0] (the range of −q² inside the cutoff). Reports the time per exp.
+// sph::fast_exp_nonpositive, sph::fast_exp_unclamped (the pair loop's) and std::exp, each in a SIMD
+// loop over an L1-resident array of arguments in [−κ², 0] (the range of −q² inside the cutoff).
+// Reports the time per exp.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -19,6 +20,11 @@ constexpr double kappa2 = 9.0;          // sph.cutoff_h²
 TRIBOSPH_TARGET_CLONES void fast_exp_loop(const double* x, double* out, std::size_t n) {
 #pragma omp simd
     for (std::size_t k = 0; k < n; ++k) out[k] = sph::fast_exp_nonpositive(x[k]);
+}
+
+TRIBOSPH_TARGET_CLONES void fast_exp_unclamped_loop(const double* x, double* out, std::size_t n) {
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k) out[k] = sph::fast_exp_unclamped(x[k]);
 }
 
 TRIBOSPH_TARGET_CLONES void std_exp_loop(const double* x, double* out, std::size_t n) {
@@ -45,11 +51,15 @@ void run_loop(benchmark::State& state) {
 void BM_FastExpNonpositive(benchmark::State& state) {
     run_loop<fast_exp_loop>(state);
 }
+void BM_FastExpUnclamped(benchmark::State& state) {
+    run_loop<fast_exp_unclamped_loop>(state);
+}
 void BM_StdExp(benchmark::State& state) {
     run_loop<std_exp_loop>(state);
 }
 
 BENCHMARK(BM_FastExpNonpositive);
+BENCHMARK(BM_FastExpUnclamped);
 BENCHMARK(BM_StdExp);
 
 }  // namespace

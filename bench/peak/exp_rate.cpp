@@ -29,7 +29,7 @@ double sweep_exps(const double* x) {
     for (long s = 0; s < sweeps; ++s) {
         __asm__ volatile("" : "+r"(x) : : "memory");
 #pragma omp simd reduction(+ : sum)
-        for (std::size_t k = 0; k < per_thread; ++k) sum += sph::fast_exp_nonpositive(x[k]);
+        for (std::size_t k = 0; k < per_thread; ++k) sum += sph::fast_exp_unclamped(x[k]);
     }
     return sum;
 }

@@ -1,6 +1,7 @@
 // tribosph_peak: this machine's FP64 FMA peak, STREAM-triad bandwidth and time per vectorised
-// exp (sph::fast_exp_nonpositive), with 1 thread and with all threads (OMP_NUM_THREADS or all
-// cores). Prints a Markdown table and one machine-readable line for bench/run.sh.
+// exp (sph::fast_exp_unclamped, the pair loop's), with 1 thread and with all threads
+// (OMP_NUM_THREADS or all cores). Prints a Markdown table and one machine-readable line for
+// bench/run.sh.
 #include <omp.h>
 
 #include <cstddef>
@@ -26,10 +27,10 @@ int main() {
     std::printf("| measure | 1 thread | %d threads |\n|---|---:|---:|\n", all);
     std::printf("| FP64 FMA peak [GFLOP/s, FMA = 2 flops] | %.1f | %.1f |\n", fma_1, fma_all);
     std::printf("| triad bandwidth, 3 x 256 MiB [GB/s] | %.1f | %.1f |\n", bw_1, bw_all);
-    std::printf("| fast_exp_nonpositive, each thread [ns per exp] | %.3f | %.3f |\n", exp_1,
+    std::printf("| fast_exp_unclamped, each thread [ns per exp] | %.3f | %.3f |\n", exp_1,
                 exp_all * all);
     std::printf(
-        "| fast_exp_nonpositive, throughput [ns = wall / exps of all threads] "
+        "| fast_exp_unclamped, throughput [ns = wall / exps of all threads] "
         "| %.3f | %.3f |\n\n",
         exp_1, exp_all);
     std::printf(

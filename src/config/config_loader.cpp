@@ -238,6 +238,13 @@ Config parse_config(std::string_view toml_text, const std::string& source_name,
             throw ConfigError(fmt::format("{}: unknown section '{}'; did you mean '{}'?",
                                           where(node), name, nearest(name, sections)));
     }
+    if (config.sph.cutoff_h > sph::SphParams::max_cutoff_h) {
+        const toml::node* at = root.at_path("sph.cutoff_h").node();
+        throw ConfigError(fmt::format(
+            "{}: sph.cutoff_h = {}: must be at most {} (the kernel beyond is below 1e-290 of its "
+            "value at r = 0, and the pair loop's exponential is valid to q^2 = 708)",
+            at ? where(*at) : source_name, config.sph.cutoff_h, sph::SphParams::max_cutoff_h));
+    }
     if (auto err = model::geometry_error(config.material, config.model)) {
         // Point at the key named by the error, else at whichever geometry key the user set.
         const toml::node* at = root.at_path(err->key).node();

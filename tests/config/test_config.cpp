@@ -385,6 +385,16 @@ TEST(ConfigErrors, GeometryErrorNamesTheOffendingKey) {
     EXPECT_TRUE(Contains(set, "--set model.slider_um="));
 }
 
+TEST(ConfigErrors, KernelCutoffAbove26IsRefusedWithItsLine) {
+    // The pair loop's exponential holds for q² ≤ 708: κ is bounded (26² = 676).
+    const std::string msg = error_of("[sph]\ncutoff_h = 27.0\n");
+    EXPECT_TRUE(Contains(msg, "case.toml:2")) << msg;
+    EXPECT_TRUE(Contains(msg, "sph.cutoff_h = 27")) << msg;
+    EXPECT_TRUE(Contains(msg, "at most 26")) << msg;
+    EXPECT_TRUE(Contains(error_of("", {"sph.cutoff_h=30"}), "at most 26"));
+    EXPECT_EQ(error_of("[sph]\ncutoff_h = 26.0\n"), "");
+}
+
 TEST(ConfigErrors, SetOfUnknownSectionNamesTheSet) {
     const std::string msg = error_of("[sph]\neta = 1.2\n", {"foo.bar=1"});
     ASSERT_FALSE(msg.empty());
