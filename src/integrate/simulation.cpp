@@ -165,8 +165,10 @@ double Simulation::min_smoothing_length() const {
 }
 
 double Simulation::kappa_h_max() const {
-    double h = 0;
-    for (std::size_t i = 0; i < derived_.h.size(); ++i)
+    double h = 0;  // a maximum: the same for any number of threads
+    const std::size_t n = derived_.h.size();
+#pragma omp parallel for schedule(static) reduction(max : h) if (n >= particles::parallel_threshold)
+    for (std::size_t i = 0; i < n; ++i)
         if (tags_.owned[i]) h = std::max(h, derived_.h[i]);
     return sph_.kappa * comm().max(h);
 }

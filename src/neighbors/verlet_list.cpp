@@ -325,16 +325,27 @@ bool VerletList::needs_rebuild(const particles::ParticleState& s,
     if (comm.max(x_build_.size() != n ? 1 : 0) != 0) return true;
     // Mean displacement of each body since the build (zero shift if pairs cross bodies):
     // Σ dx, Σ dy, Σ dz and the count per body over the owned particles of every rank.
+    // Summed in blocks of a fixed size, the blocks in order: the same for any number of threads.
     std::vector<double> shift(8, 0.0);
     if (!cross_body_) {
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!tags.owned[i]) continue;
-            double* d = shift.data() + 4 * static_cast<std::size_t>(tags.body[i]);
-            d[0] += s.x[i] - x_build_[i];
-            d[1] += s.y[i] - y_build_[i];
-            d[2] += s.z[i] - z_build_[i];
-            d[3] += 1.0;
+        constexpr std::size_t block = 4096;
+        const std::size_t blocks = (n + block - 1) / block;
+        std::vector<double> partial(shift.size() * blocks, 0.0);
+#pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
+        for (std::size_t b = 0; b < blocks; ++b) {
+            double* sums = partial.data() + shift.size() * b;
+            for (std::size_t i = b * block; i < std::min(n, (b + 1) * block); ++i) {
+                if (!tags.owned[i]) continue;
+                double* d = sums + 4 * static_cast<std::size_t>(tags.body[i]);
+                d[0] += s.x[i] - x_build_[i];
+                d[1] += s.y[i] - y_build_[i];
+                d[2] += s.z[i] - z_build_[i];
+                d[3] += 1.0;
+            }
         }
+        for (std::size_t b = 0; b < blocks; ++b)
+            for (std::size_t k = 0; k < shift.size(); ++k)
+                shift[k] += partial[shift.size() * b + k];
         comm.sum(shift);
         for (std::size_t b = 0; b < 2; ++b)
             for (std::size_t k = 0; k < 3; ++k) shift[4 * b + k] /= std::max(shift[4 * b + 3], 1.0);

@@ -29,17 +29,22 @@ struct SuperGaussianKernel {
                inv_h;
     }
 
-    /// dW/dr / r, the factor that multiplies r_ij in ∇_i W_ij (finite at r → 0), for q² ≤ 708
-    /// (beyond, a meaningless value: the pair loop discards it beyond the cutoff, q² > κ²);
-    /// T = double or Lanes. The factor of the exponential is formed beside it, so that in the
-    /// pair loop one product, not four, waits for the exp.
+    /// dW/dr / r, the factor that multiplies r_ij in ∇_i W_ij (finite at r → 0), at q² = r²/h²
+    /// ≤ 708 and 1/h (beyond, a meaningless value: the pair loop discards it beyond the cutoff,
+    /// q² ≥ κ²); T = double or Lanes. The factor of the exponential is formed beside it, so
+    /// that in the pair loop one product, not four, waits for the exp.
+    template <class T>
+    [[gnu::always_inline]] static T derivative_over_r_at(T q2, T inv_h) {
+        const T inv_h2 = inv_h * inv_h;
+        const T factor = (2.0 * norm * q2 - 7.0 * norm) * (inv_h2 * inv_h2 * inv_h);
+        return factor * fast_exp_unclamped(-q2);
+    }
+
+    /// The same at r² and h.
     template <class T>
     [[gnu::always_inline]] static T derivative_over_r(T r2, T h) {
         const T inv_h = 1.0 / h;
-        const T inv_h2 = inv_h * inv_h;
-        const T q2 = r2 * inv_h2;
-        const T factor = (2.0 * norm * q2 - 7.0 * norm) * (inv_h2 * inv_h2 * inv_h);
-        return factor * fast_exp_unclamped(-q2);
+        return derivative_over_r_at(r2 * (inv_h * inv_h), inv_h);
     }
 };
 

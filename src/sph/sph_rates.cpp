@@ -156,18 +156,18 @@ struct ClusterJSums {
 struct PackedJSums {
     static constexpr bool adds = true;
     double *first, *second;
-    LaneMask from_first;
+    LaneMask from_first, from_second;  ///< the second: the complement (each one masked update)
     [[gnu::always_inline]] void add(std::size_t field, Lanes v) const {
         Lanes& a = block(first + field * lane_count);
         Lanes& b = block(second + field * lane_count);
         a = where(from_first, a + v, a);
-        b = where(from_first, b, b + v);
+        b = where(from_second, b + v, b);
     }
     [[gnu::always_inline]] void subtract(std::size_t field, Lanes v) const {
         Lanes& a = block(first + field * lane_count);
         Lanes& b = block(second + field * lane_count);
         a = where(from_first, a - v, a);
-        b = where(from_first, b, b - v);
+        b = where(from_second, b - v, b);
     }
 };
 
@@ -213,16 +213,15 @@ template <bool MeanKernel>
 [[gnu::always_inline]] inline Lanes kernel_factor(const PairConstants& k, Lanes r2, double hi,
                                                   Lanes hj) {
     const Lanes zero{};
-    if constexpr (MeanKernel) {
-        const Lanes Fi = SuperGaussianKernel::derivative_over_r(r2, splat<Lanes>(hi));
-        const Lanes Fj = SuperGaussianKernel::derivative_over_r(r2, hj);
-        return 0.5 * (where(r2 < k.kappa2 * hi * hi, Fi, zero) +
-                      where(r2 < k.kappa2 * hj * hj, Fj, zero));
-    } else {
-        const Lanes hij = 0.5 * (hi + hj);
-        return where(r2 < k.kappa2 * hij * hij, SuperGaussianKernel::derivative_over_r(r2, hij),
-                     zero);
-    }
+    // F at 1/h, truncated at q² = r²/h² ≥ κ²
+    auto truncated = [&](Lanes inv_h) {
+        const Lanes q2 = r2 * (inv_h * inv_h);
+        return where(q2 < k.kappa2, SuperGaussianKernel::derivative_over_r_at(q2, inv_h), zero);
+    };
+    if constexpr (MeanKernel)
+        return 0.5 * (truncated(splat<Lanes>(1.0 / hi)) + truncated(1.0 / hj));
+    else
+        return truncated(1.0 / (0.5 * (hi + hj)));
 }
 
 /// The kernel of particle i with the members j of one listed cluster, one per lane; zero
@@ -428,7 +427,8 @@ template <RatePass Pass, bool MeanKernel, bool Periodic>
             const LaneMask from_first = first_lanes_mask(e->first_lanes);
             const PackedClusters J{list.cluster(e->first).first, list.cluster(e->second).first,
                                    from_first};
-            const PackedJSums to{L::at(sums, e->first, 0), L::at(sums, e->second, 0), from_first};
+            const PackedJSums to{L::at(sums, e->first, 0), L::at(sums, e->second, 0), from_first,
+                                 ~from_first};
             add_pairs<Pass, MeanKernel, Periodic, false>(k, in, I, J, none, S, to);
         }
         for (const std::uint32_t* e = list.others_begin(i); e != list.others_end(i); ++e) {
