@@ -278,31 +278,36 @@ std::optional<std::string> Simulation::check_stability() const {
         bool finite;
         double speed, disp, ratio;
     };
+    // Without branches, so that the loop below vectorises: a field is finite where f − f = 0,
+    // and a sum of such differences is 0 where all are.
+    const double v_slider = forces_.drive_velocity(s.time);
+    const double* mean_of = mean.data();
     auto measure = [&](std::size_t i) {
-        const double fields[] = {s.x[i],   s.y[i],   s.z[i],   s.vx[i],  s.vy[i],
-                                 s.vz[i],  s.rho[i], s.u[i],   s.sxx[i], s.syy[i],
-                                 s.szz[i], s.sxy[i], s.sxz[i], s.syz[i]};
-        const double v_drive = tags_.is_slider(i) ? forces_.drive_velocity(s.time) : 0.0;
-        const double dvx = s.vx[i] - v_drive;
-        const double* d = mean.data() + 4 * static_cast<std::size_t>(tags_.body[i]);
+        const double finite = (s.x[i] - s.x[i]) + (s.y[i] - s.y[i]) + (s.z[i] - s.z[i]) +
+                              (s.vx[i] - s.vx[i]) + (s.vy[i] - s.vy[i]) + (s.vz[i] - s.vz[i]) +
+                              (s.rho[i] - s.rho[i]) + (s.u[i] - s.u[i]) + (s.sxx[i] - s.sxx[i]) +
+                              (s.syy[i] - s.syy[i]) + (s.szz[i] - s.szz[i]) +
+                              (s.sxy[i] - s.sxy[i]) + (s.sxz[i] - s.sxz[i]) + (s.syz[i] - s.syz[i]);
+        const bool slider = tags_.body[i] == particles::Body::slider;
+        const double dvx = s.vx[i] - (slider ? v_slider : 0.0);
+        const double* d = mean_of + (slider ? 4 : 0);
         const double dx = s.x[i] - tags_.x0[i] - d[0], dy = s.y[i] - tags_.y0[i] - d[1],
                      dz = s.z[i] - tags_.z0[i] - d[2];
-        return Measures{std::all_of(std::begin(fields), std::end(fields),
-                                    [](double f) { return std::isfinite(f); }),
-                        std::sqrt(dvx * dvx + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]),
+        return Measures{finite == 0.0, std::sqrt(dvx * dvx + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]),
                         std::sqrt(dx * dx + dy * dy + dz * dz), s.rho[i] / cg_.rho0};
     };
+    const double ratio_max = run.max_density_ratio, ratio_min = 1.0 / run.max_density_ratio;
     auto at_fault_by = [&](const Measures& m) {
-        return !m.finite || m.speed > run.max_speed_m_s || m.disp > max_disp ||
-               m.ratio > run.max_density_ratio || m.ratio < 1.0 / run.max_density_ratio;
+        return !m.finite | (m.speed > run.max_speed_m_s) | (m.disp > max_disp) |
+               (m.ratio > ratio_max) | (m.ratio < ratio_min);
     };
     // The first owned particle at fault here (particles are in ascending global id).
     std::size_t first_here = n;
-#pragma omp parallel for schedule(static) \
-    reduction(min                         \
+#pragma omp parallel for simd schedule(static) \
+    reduction(min                              \
               : first_here) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
-        if (i < first_here && tags_.owned[i] && at_fault_by(measure(i))) first_here = i;
+        if ((tags_.owned[i] != 0) & at_fault_by(measure(i))) first_here = std::min(first_here, i);
     std::string problem;
     std::uint64_t at_fault = std::numeric_limits<std::uint64_t>::max();
     if (first_here < n) {
