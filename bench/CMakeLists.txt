@@ -16,7 +16,8 @@ if(benchmark_FOUND)
   target_link_libraries(tribosph_bench PRIVATE tribosph_core benchmark::benchmark_main)
   target_compile_definitions(tribosph_bench PRIVATE TRIBOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # -fopenmp-simd: the `omp simd` loops vectorise even with TRIBOSPH_ENABLE_OPENMP=OFF.
-  target_compile_options(tribosph_bench PRIVATE -Wall -Wextra -Wpedantic -fopenmp-simd)
+  # -Wno-psabi: exp_bench passes sph::Lanes between inlined functions (as tribosph_core).
+  target_compile_options(tribosph_bench PRIVATE -Wall -Wextra -Wpedantic -Wno-psabi -fopenmp-simd)
 else()
   message(WARNING "Google Benchmark (Debian: libbenchmark-dev) not found: no tribosph_bench")
 endif()

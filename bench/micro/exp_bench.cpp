@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "sph/fast_exp.hpp"
@@ -22,9 +23,15 @@ TRIBOSPH_TARGET_CLONES void fast_exp_loop(const double* x, double* out, std::siz
     for (std::size_t k = 0; k < n; ++k) out[k] = sph::fast_exp_nonpositive(x[k]);
 }
 
+/// In the pair loop's vectors (sph::Lanes), as the pair loop calls it: its table of 2^(j/16)
+/// is one permute there, where a loop of scalar calls would gather.
 TRIBOSPH_TARGET_CLONES void fast_exp_unclamped_loop(const double* x, double* out, std::size_t n) {
-#pragma omp simd
-    for (std::size_t k = 0; k < n; ++k) out[k] = sph::fast_exp_unclamped(x[k]);
+    for (std::size_t k = 0; k + sph::lane_count <= n; k += sph::lane_count) {
+        sph::Lanes v;
+        std::memcpy(&v, x + k, sizeof v);
+        v = sph::fast_exp_unclamped(v);
+        std::memcpy(out + k, &v, sizeof v);
+    }
 }
 
 TRIBOSPH_TARGET_CLONES void std_exp_loop(const double* x, double* out, std::size_t n) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -22,15 +23,26 @@ std::vector<double> arguments(double offset) {
     return x;
 }
 
-/// Sums exp over x[0, per_thread) `sweeps` times. The empty asm hides from the compiler that
-/// x stays the same, so that every sweep rereads the array and none is folded into another.
+/// Sums exp over x[0, per_thread) `sweeps` times, 8 arguments at a time in the pair loop's
+/// vectors (sph::Lanes: its table of 2^(j/16) is one permute there, where a loop of scalar
+/// calls would gather), into two sums so that no addition waits for the one before. The empty
+/// asm hides from the compiler that x stays the same, so that every sweep rereads the array
+/// and none is folded into another.
 double sweep_exps(const double* x) {
-    double sum = 0;
+    static_assert(per_thread % (2 * sph::lane_count) == 0);
+    sph::Lanes even{}, odd{};
     for (long s = 0; s < sweeps; ++s) {
         __asm__ volatile("" : "+r"(x) : : "memory");
-#pragma omp simd reduction(+ : sum)
-        for (std::size_t k = 0; k < per_thread; ++k) sum += sph::fast_exp_unclamped(x[k]);
+        for (std::size_t k = 0; k < per_thread; k += 2 * sph::lane_count) {
+            sph::Lanes a, b;
+            std::memcpy(&a, x + k, sizeof a);
+            std::memcpy(&b, x + k + sph::lane_count, sizeof b);
+            even += sph::fast_exp_unclamped(a);
+            odd += sph::fast_exp_unclamped(b);
+        }
     }
+    double sum = 0;
+    for (std::size_t l = 0; l < sph::lane_count; ++l) sum += even[l] + odd[l];
     return sum;
 }
 
