@@ -1,7 +1,9 @@
 // The memory estimate (app/memory_estimate.cpp) against the peaks it was calibrated on: the
 // measured peak RSS of `tribosph run` (docs/mpi.md: Memory) on 1, 2, 3, 4 and 8 ranks; the estimate
 // must be at or above each measurement and at most 7 % above it on one rank, 15 % on several
-// (14 % for the smallest model on 2 ranks; it adds the largest block of each body with its halo).
+// (14 % for the smallest model on 2 ranks; it adds the largest block of each body with its halo);
+// a restart's at most 7 % on one rank and 10 % on several (what a restart adds per owned
+// particle is 657 B on 3 ranks and 705 B on 8: 2026-12-23).
 #include <gtest/gtest.h>
 
 #include "app/memory_estimate.hpp"
@@ -30,10 +32,10 @@ struct Measured {
 
 TEST(MemoryEstimate, IsAtOrJustAboveTheMeasuredPeaks) {
     for (const Measured m :
-         {Measured{3000, 1, 32.1}, Measured{1000, 1, 363.7}, Measured{500, 1, 2676.7},
-          Measured{3000, 2, 36.0} /* 2026-12-22, whole MiB */, Measured{3000, 3, 34.6},
-          Measured{1000, 2, 202.9}, Measured{1000, 3, 161.3}, Measured{1000, 8, 90.3},
-          Measured{500, 4, 763.6}, Measured{500, 8, 435.5}}) {
+         {Measured{3000, 1, 31.2}, Measured{1000, 1, 362.5}, Measured{500, 1, 2781.5},
+          Measured{3000, 2, 35.6}, Measured{3000, 3, 34.9}, Measured{1000, 2, 210.3},
+          Measured{1000, 3, 167.1}, Measured{1000, 8, 95.6}, Measured{500, 4, 790.3},
+          Measured{500, 8, 457.6}}) {
         const double e = estimate(m.n_l, m.ranks).bytes_per_rank / MiB;
         const double above = m.ranks == 1 ? 1.07 : 1.15;
         EXPECT_GE(e, m.peak_mib) << "n_l " << m.n_l << ", " << m.ranks << " ranks";
@@ -42,15 +44,15 @@ TEST(MemoryEstimate, IsAtOrJustAboveTheMeasuredPeaks) {
     // Restarts (432k, 1, 3 and 8 ranks), and a run with a snapshot every step (432k, one rank:
     // the writer's buffers only).
     for (const Measured m :
-         {Measured{1000, 1, 487.6}, Measured{1000, 3, 257.1}, Measured{1000, 8, 122.5}}) {
+         {Measured{1000, 1, 503.8}, Measured{1000, 3, 257.4}, Measured{1000, 8, 131.9}}) {
         const double restart = estimate(m.n_l, m.ranks, true).bytes_per_rank / MiB;
         EXPECT_GE(restart, m.peak_mib) << m.ranks << " ranks";
-        EXPECT_LE(restart, 1.07 * m.peak_mib) << m.ranks << " ranks";
+        EXPECT_LE(restart, (m.ranks == 1 ? 1.07 : 1.10) * m.peak_mib) << m.ranks << " ranks";
     }
     const double snapshots =
         estimate(1000, 1, false, {"run.snapshot_every=1"}).bytes_per_rank / MiB;
-    EXPECT_GE(snapshots, 352.3);
-    EXPECT_LE(snapshots, 1.07 * 352.3);
+    EXPECT_GE(snapshots, 364.8);
+    EXPECT_LE(snapshots, 1.07 * 364.8);
 }
 
 TEST(MemoryEstimate, CountsTheLargestBlockOfEachBodyWithItsHalo) {
