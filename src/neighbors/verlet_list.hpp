@@ -36,12 +36,13 @@ struct PackedPair {
 /// All local particles, owned and ghosts, are grouped into clusters of up to 8 that share a
 /// body, a block of 8 global ids and their ownership (the lattice is built in Morton order, so
 /// a full cluster is a 2 × 2 × 2 cube). Each owned particle i, in cluster C, lists the clusters
-/// D with a member within r_list of i (of i's body, or of any body if `cross_body`), in two
+/// D with a member within r_list of i (of i's body, or of any body if `cross_body`), in three
 /// parts:
 /// - pair entries: owned full clusters D after C in the order (slab, index) below; the loop
 ///   adds each pair to both i and the members of D. Of those with members beyond r_list of i,
-///   two whose members within it lie in different lanes share one vector (PackedPair: lane use
-///   0.67 → 0.81 on the lattice, ~20 % fewer vectors per pass); the rest have one each;
+///   two whose members within it lie in different lanes share one vector (PackedPair: at 432k
+///   19.95 → 16.38 vectors per particle, each distinct pair in 1.30 lanes); the rest have one
+///   each;
 /// - other entries, each a cluster index: C itself (its members after i, as pairs, if any),
 ///   owned clusters after C that are not full (as pairs), and ghost clusters (i's side only:
 ///   the ghost's own rank computes the pair from the other side, so that no sum has to be sent
