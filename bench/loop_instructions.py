@@ -2,11 +2,13 @@
 """Instruction count of the pair loop as compiled (BENCHMARKS.md, roofline note).
 
 Disassembles one clone of the cluster pair loop in the tribosph binary (objdump), takes its
-innermost loop with the most vector floating-point instructions (the body between a backward
-branch and its target) and counts its instructions by kind.
+innermost loops (a body between a backward branch and its target that holds no other loop)
+with a division — one per kind of list entry: the single vectors, the packed ones, the
+partial clusters — and counts their instructions by kind, the largest `--loops` of them.
 
-  bench/loop_instructions.py                      # build/tribosph, AVX-512 clone, no options
-  bench/loop_instructions.py --clone avx2 --function 'cluster_rates_of<true, false>'
+  bench/loop_instructions.py                      # build/tribosph, AVX-512 clone, accelerations pass
+  bench/loop_instructions.py --pass state --clone avx2
+  bench/loop_instructions.py --function 'cluster_rates_of<(tribosph::sph::RatePass)0, true, false>'
 """
 import argparse
 import collections
@@ -64,32 +66,45 @@ def kind(mnemonic, operands):
     return "FP: other (logic, integer, scalar)"
 
 
+PASSES = {"all": 0, "state": 1, "state_and_start_bracket": 2, "accelerations": 3}
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--bin", default="build/tribosph")
-    p.add_argument("--function", default="cluster_rates_of<false, false>")
+    p.add_argument("--pass", dest="rate_pass", default="accelerations", choices=PASSES,
+                   help="the sph::RatePass whose loop to count (default accelerations)")
+    p.add_argument("--function", help="the symbol instead (its demangled name, without the clone)")
     p.add_argument("--clone", default="avx512f", help="default, avx2 or avx512f")
+    p.add_argument("--loops", type=int, default=2, help="how many loops to print (default 2)")
     a = p.parse_args()
-    code = disassemble(a.bin, *symbol_range(a.bin, a.function, a.clone))
+    function = a.function or \
+        f"cluster_rates_of<(tribosph::sph::RatePass){PASSES[a.rate_pass]}, false, false>"
+    code = disassemble(a.bin, *symbol_range(a.bin, function, a.clone))
     loops = []
     for i, (address, mnemonic, operands) in enumerate(code):
         target = re.match(r"^([0-9a-f]+)\b", operands)
         if mnemonic.startswith("j") and target and int(target.group(1), 16) < address:
             first = next(k for k, c in enumerate(code) if c[0] == int(target.group(1), 16))
-            loops.append(code[first:i + 1])
-    if not loops:
-        sys.exit("loop_instructions: no loop found")
-    body = max(loops, key=lambda b: sum(kind(m, o).startswith("FP") for _, m, o in b))
-    kinds = collections.Counter(kind(m, o) for _, m, o in body)
-    fp = sum(n for k, n in kinds.items() if k.startswith("FP"))
-    print(f"{a.function} [clone .{a.clone}]: loop {body[0][0]:#x}-{body[-1][0]:#x}, "
-          f"{len(body)} instructions, {fp} floating-point, "
-          f"{sum('1to8' in o for _, _, o in body)} with a broadcast memory operand")
-    for k, n in sorted(kinds.items()):
-        print(f"  {n:4d}  {k}")
-    flops = 2 * kinds["FP: FMA"] + kinds["FP: multiply"] + kinds["FP: add/subtract"] + \
-        kinds["FP: divide"]
-    print(f"flops per lane (an FMA as 2): {flops}")
+            loops.append((first, i))
+    innermost = [(f, l) for f, l in loops
+                 if not any(f <= g and m <= l and (g, m) != (f, l) for g, m in loops)]
+    bodies = [code[f:l + 1] for f, l in innermost]
+    bodies = [b for b in bodies if any(kind(m, o) == "FP: divide" for _, m, o in b)]
+    if not bodies:
+        sys.exit("loop_instructions: no innermost loop with a division found")
+    bodies.sort(key=len)
+    for body in bodies[:a.loops]:
+        kinds = collections.Counter(kind(m, o) for _, m, o in body)
+        fp = sum(n for k, n in kinds.items() if k.startswith("FP"))
+        print(f"{function} [clone .{a.clone}]: loop {body[0][0]:#x}-{body[-1][0]:#x}, "
+              f"{len(body)} instructions, {fp} floating-point, "
+              f"{sum('1to8' in o for _, _, o in body)} with a broadcast memory operand")
+        for k, n in sorted(kinds.items()):
+            print(f"  {n:4d}  {k}")
+        flops = 2 * kinds["FP: FMA"] + kinds["FP: multiply"] + kinds["FP: add/subtract"] + \
+            kinds["FP: divide"]
+        print(f"flops per lane (an FMA as 2): {flops}")
 
 
 if __name__ == "__main__":
