@@ -6,11 +6,14 @@ a vector. This counts, for an interior cluster, the lane-pairs each layout compu
 pairs the physics needs (n̄ neighbours within the cutoff kappa h0 per particle); a cluster of 4
 (--cluster 2x2x1) fills the 8 lanes with two listed particles at a time:
 
-  i-cluster lists (tribosph's): one list per cluster, every particle within r_list of a member;
-      each pair is computed from both sides: lane use = n̄ / (list entries per cluster).
+  i-cluster lists (tribosph's until 2026-12-13): one list per cluster, every particle within
+      r_list of a member; each pair is computed from both sides: lane use = n̄ / (list entries
+      per cluster).
   cluster-pair lists with Newton's third law: every J cluster with a member pair within r_list,
       each unordered cluster pair once (64 lane-pairs), each particle pair once:
       lane use = (8 n̄ / 2) / (64 · J clusters / 2).
+  half lists (tribosph's, 2 x 2 x 2 only): each particle against the clusters after its own,
+      each pair once, with and without packed entries (two clusters to a vector).
 
 Defaults are those of the reference cases (`tribosph model`: h0 / a_CG = 1.2077, kappa = 3,
 neighbors.skin_h = 0.05).
@@ -66,6 +69,60 @@ def main():
     per_distinct = size * j_clusters / n_bar
     print(f"cluster pairs, Newton 3: {j_clusters} J clusters per cluster, lane use "
           f"{1 / per_distinct:.3f} ({per_distinct:.2f} lane-pairs per distinct pair)")
+    if size == 8:
+        half_list(members, shape, r_list, n_bar)
+
+
+def morton(c):
+    """Morton index of non-negative block coordinates (the lattice's cluster order)."""
+    return sum(((int(c[k]) >> b) & 1) << (3 * b + k) for b in range(10) for k in range(3))
+
+
+def half_list(members, shape, r_list, n_bar):
+    """tribosph's lists (neighbors::VerletList): each particle against the clusters after its
+    own in (x slab, index) order, slabs r_list + a cluster's extent wide, each pair once; the
+    partial ones (members beyond r_list) two to a vector where their members within it lie in
+    different lanes, paired as the list pairs them (most members within first, each with the
+    first later one in that order that fits). Averages over the members of 3 x 3 x 3 interior
+    clusters."""
+    width = r_list + max(shape) - 1
+    key = lambda c: (int(c[0] * shape[0] // width), morton(c))
+    entries = full = vectors = 0
+    count = 0
+    for home in itertools.product(range(8, 11), repeat=3):
+        for m in members:
+            p = m + np.array(home) * shape
+            lanes = []
+            span = [range(home[k] - 3, home[k] + 4) for k in range(3)]
+            for c in itertools.product(*span):
+                if key(c) <= key(home):
+                    continue
+                d = np.linalg.norm(members + np.array(c) * shape - p, axis=1)
+                mask = sum(1 << k for k, near in enumerate(d < r_list) if near)
+                if mask:
+                    lanes.append(mask)
+            partial = sorted((x for x in lanes if x != 255), key=lambda x: -bin(x).count("1"))
+            paired = [False] * len(partial)
+            packs = 0
+            for a in range(len(partial)):
+                if paired[a]:
+                    continue
+                for b in range(a + 1, len(partial)):
+                    if not paired[b] and partial[a] & partial[b] == 0:
+                        paired[a] = paired[b] = True
+                        packs += 1
+                        break
+            entries += len(lanes)
+            full += len(lanes) - len(partial)
+            vectors += len(lanes) - packs
+            count += 1
+    # the distinct pairs of a particle: half its neighbours, less its own cluster's (computed
+    # in a vector of their own)
+    own = (len(members) - 1) / 2
+    print(f"half lists: {entries / count:.1f} clusters per particle, {full / count:.1f} of them "
+          f"with all 8 members within r_list; packed {vectors / count:.1f} vectors "
+          f"({8 * vectors / count / (n_bar / 2 - own):.2f} lane-pairs per distinct pair "
+          f"outside the own cluster, {8 * entries / count / (n_bar / 2 - own):.2f} unpacked)")
 
 
 if __name__ == "__main__":
