@@ -8,16 +8,16 @@ namespace tribosph::sph {
 
 /// [sph]: smoothed-particle hydrodynamics of the solid (SPEC §3, paper eqs. 1–9).
 struct SphParams {
-    double eta = 1.2;       ///< η of h_i = η (m_i/ρ_i)^{1/3}
-    double cutoff_h = 3.0;  ///< κ: kernel truncated at r = κ h
     /// The largest κ: the pair loop's exp is valid down to −708 (κ² ≤ 708), and the kernel
     /// beyond 26 h is below 1e-290 of its value at r = 0.
     static constexpr double max_cutoff_h = 26.0;
-    double av_A = 0.1;     ///< A of eq. (5)
-    double av_B = 0.1;     ///< B of eq. (5)
-    double av_eps = 0.01;  ///< ε of eq. (5)
-    double h_cr = 1.4;     ///< EOS exponent
-    double u0_J_kg = 0.0;  ///< initial specific internal energy
+    double eta = 1.2;       ///< η of h_i = η (m_i/ρ_i)^{1/3}
+    double cutoff_h = 3.0;  ///< κ: kernel truncated at r = κ h
+    double av_A = 0.1;      ///< A of eq. (5)
+    double av_B = 0.1;      ///< B of eq. (5)
+    double av_eps = 0.01;   ///< ε of eq. (5)
+    double h_cr = 1.4;      ///< EOS exponent
+    double u0_J_kg = 0.0;   ///< initial specific internal energy
     std::string eos = "ideal_gas";
     double bulk_modulus_GPa = 170.0;
     std::string continuity_form = "standard";
