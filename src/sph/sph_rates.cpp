@@ -381,6 +381,37 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
     pair_terms<Pass, Periodic>(k, in, I, j, K, S, js);
 }
 
+/// The listed full clusters [first, last) of particle i, unmasked: `cluster(e)` the cluster
+/// of entry e (FullCluster or PackedClusters), `sums(e)` where its j side goes. The state pass
+/// computes them in blocks of 16, the kernels of a block first (their chains, a division and
+/// the exp, independent of each other), then its terms — the same operations in the same order
+/// of summation, so the same bits; the 432k state pass 81.4–81.8 → 74.9–75.1 ms (two threads,
+/// alternating). The accelerations pass, whose loop is longer, takes its entries one at a time:
+/// in blocks its terms would load j's fields again and it was 9 % slower.
+template <RatePass Pass, bool MeanKernel, bool Periodic, class Entry, class ClusterOf, class SumsOf>
+[[gnu::always_inline]] inline void add_listed(const PairConstants& k, const PairInputs& in,
+                                              const Particle& I, const Entry* first,
+                                              const Entry* last, LaneSums& S,
+                                              const ClusterOf& cluster, const SumsOf& sums) {
+    const auto none = Lanes{} < 0.0;  // unmasked
+    if constexpr (Pass == RatePass::state) {
+        constexpr std::ptrdiff_t block = 16;
+        PairKernel K[block];
+        for (const Entry* e = first; e != last;) {
+            const std::ptrdiff_t n = std::min(block, last - e);
+            for (std::ptrdiff_t b = 0; b < n; ++b)
+                K[b] =
+                    pair_kernel<Pass, MeanKernel, Periodic, false>(k, in, I, cluster(e[b]), none);
+            for (std::ptrdiff_t b = 0; b < n; ++b)
+                pair_terms<Pass, Periodic>(k, in, I, cluster(e[b]), K[b], S, sums(e[b]));
+            e += n;
+        }
+    } else {
+        for (const Entry* e = first; e != last; ++e)
+            add_pairs<Pass, MeanKernel, Periodic, false>(k, in, I, cluster(*e), none, S, sums(*e));
+    }
+}
+
 /// The eight lanes' partial sums added up, in a fixed order.
 [[gnu::always_inline]] inline double lane_sum(Lanes v) {
     using Half = double __attribute__((vector_size(lane_count / 2 * sizeof(double))));
@@ -419,18 +450,21 @@ template <RatePass Pass, bool MeanKernel, bool Periodic>
             add_pairs<Pass, MeanKernel, Periodic, true>(k, in, I, PartialCluster{C.first, C.count},
                                                         lane < static_cast<double>(C.count), S,
                                                         NoJSums{});
-        for (const std::uint32_t* e = list.pairs_begin(i); e != list.pairs_end(i); ++e)
-            add_pairs<Pass, MeanKernel, Periodic, false>(k, in, I,
-                                                         FullCluster{list.cluster(*e).first}, none,
-                                                         S, ClusterJSums{L::at(sums, *e, 0)});
-        for (const neighbors::PackedPair* e = list.packed_begin(i); e != list.packed_end(i); ++e) {
-            const LaneMask from_first = first_lanes_mask(e->first_lanes);
-            const PackedClusters J{list.cluster(e->first).first, list.cluster(e->second).first,
-                                   from_first};
-            const PackedJSums to{L::at(sums, e->first, 0), L::at(sums, e->second, 0), from_first,
-                                 ~from_first};
-            add_pairs<Pass, MeanKernel, Periodic, false>(k, in, I, J, none, S, to);
-        }
+        add_listed<Pass, MeanKernel, Periodic>(
+            k, in, I, list.pairs_begin(i), list.pairs_end(i), S,
+            [&](std::uint32_t e) { return FullCluster{list.cluster(e).first}; },
+            [&](std::uint32_t e) { return ClusterJSums{L::at(sums, e, 0)}; });
+        add_listed<Pass, MeanKernel, Periodic>(
+            k, in, I, list.packed_begin(i), list.packed_end(i), S,
+            [&](const neighbors::PackedPair& e) {
+                return PackedClusters{list.cluster(e.first).first, list.cluster(e.second).first,
+                                      first_lanes_mask(e.first_lanes)};
+            },
+            [&](const neighbors::PackedPair& e) {
+                const LaneMask from_first = first_lanes_mask(e.first_lanes);
+                return PackedJSums{L::at(sums, e.first, 0), L::at(sums, e.second, 0), from_first,
+                                   ~from_first};
+            });
         for (const std::uint32_t* e = list.others_begin(i); e != list.others_end(i); ++e) {
             const neighbors::Cluster D = list.cluster(*e);
             const auto valid = lane < static_cast<double>(D.count);
