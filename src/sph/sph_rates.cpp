@@ -385,9 +385,9 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
 /// of entry e (FullCluster or PackedClusters), `sums(e)` where its j side goes. The state pass
 /// computes them in blocks of 16, the kernels of a block first (their chains, a division and
 /// the exp, independent of each other), then its terms — the same operations in the same order
-/// of summation, so the same bits; the 432k state pass 81.4–81.8 → 74.9–75.1 ms (two threads,
-/// alternating). The accelerations pass, whose loop is longer, takes its entries one at a time:
-/// in blocks its terms would load j's fields again and it was 9 % slower.
+/// of summation, so the same bits; the 432k state pass 84–86 → 79–83 ms (two threads,
+/// alternating; BENCHMARKS.md). The accelerations pass, whose loop is longer, takes its entries
+/// one at a time: in blocks its terms would load j's fields again and it was 9 % slower.
 template <RatePass Pass, bool MeanKernel, bool Periodic, class Entry, class ClusterOf, class SumsOf>
 [[gnu::always_inline]] inline void add_listed(const PairConstants& k, const PairInputs& in,
                                               const Particle& I, const Entry* first,
