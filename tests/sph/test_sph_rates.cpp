@@ -396,6 +396,11 @@ TEST(SphRates, TheStaggeredPassesGiveTheRatesOfTheFullPassAtOneState) {
     System sys = perturbed_block(31, default_model());
     sys.evaluate();
     ASSERT_GT(sys.list.packed_entries(), 0u);
+    // the state pass takes a particle's listed clusters in blocks of 16: some list has more
+    std::ptrdiff_t longest = 0;
+    for (std::size_t i = 0; i < sys.size(); ++i)
+        longest = std::max(longest, sys.list.pairs_end(i) - sys.list.pairs_begin(i));
+    ASSERT_GT(longest, 16);
     particles::Rates state = sys.r, accelerations = sys.r;
     sph::RateWorkspace ws;
     sph::compute_sph_rates(sys.m, sys.s, sys.t, sys.d, sys.list, state, sph::RatePass::state, ws,
