@@ -3,8 +3,10 @@
 
 Disassembles one clone of the cluster pair loop in the tribosph binary (objdump), takes its
 innermost loops (a body between a backward branch and its target that holds no other loop)
-with a division — one per kind of list entry: the single vectors, the packed ones, the
-partial clusters — and counts their instructions by kind, the largest `--loops` of them.
+with a vector FMA — one per kind of list entry: the single vectors, the packed ones, the
+partial clusters; the state pass, which takes its entries in blocks, has two per kind, the
+kernels of a block (the loop with the division) and their terms, which together are one
+vector — and counts their instructions by kind, the smallest `--loops` of them.
 
   bench/loop_instructions.py                      # build/tribosph, AVX-512 clone, accelerations pass
   bench/loop_instructions.py --pass state --clone avx2
@@ -90,9 +92,9 @@ def main():
     innermost = [(f, l) for f, l in loops
                  if not any(f <= g and m <= l and (g, m) != (f, l) for g, m in loops)]
     bodies = [code[f:l + 1] for f, l in innermost]
-    bodies = [b for b in bodies if any(kind(m, o) == "FP: divide" for _, m, o in b)]
+    bodies = [b for b in bodies if any(kind(m, o) == "FP: FMA" for _, m, o in b)]
     if not bodies:
-        sys.exit("loop_instructions: no innermost loop with a division found")
+        sys.exit("loop_instructions: no innermost loop with an FMA found")
     bodies.sort(key=len)
     for body in bodies[:a.loops]:
         kinds = collections.Counter(kind(m, o) for _, m, o in body)
