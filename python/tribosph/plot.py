@@ -24,8 +24,10 @@ def title(summary):
         parts.append(f"N = {summary['n_particles']}")
     if summary.get("a_cg_m") is not None:
         parts.append(f"a_CG = {summary['a_cg_m'] * 1e6:.4g} µm")
-    if summary.get("mean_cof") is not None:
-        parts.append(f"mean CoF = {summary['mean_cof']:.3g}")
+    for key, name in (("ratio_of_means_cof", "<F_fri>/<F_nor>"), ("drive_cof", "drive CoF")):
+        if summary.get(key) is not None:
+            ci = summary.get(key + "_ci95")
+            parts.append(f"{name} = {summary[key]:.3g}" + (f" ± {ci:.2g}" if ci is not None else ""))
     return ", ".join(parts)
 
 

@@ -15,6 +15,7 @@ struct AnalysisOptions {
     long min_blocks = 10;
     double block_correlation_times = 8.0;
     double steady_energy_tolerance = 0.05;
+    double near_zero_F_nor_fraction = 0.1;
 
     template <class Visitor>
     void visit(Visitor& v) {
@@ -30,13 +31,19 @@ struct AnalysisOptions {
                   "fewest batch-mean blocks for an error bar: below it every interval and standard "
                   "error is null");
         v.number("block_correlation_times", block_correlation_times, Range::positive, "1",
-                 "k: a block holds 1 + ceil(k (tau - 1/2)) periods, tau the integrated "
-                 "autocorrelation time of the period means of the CoF (1/2 when independent); "
+                 "k: a block holds 1 + ceil(k (tau - 1/2)) periods, tau the longest integrated "
+                 "autocorrelation time of the period means the intervals are formed from (the "
+                 "CoF's, and the residuals of the two ratio estimators; 1/2 when independent); "
                  "k = 8 gives 94 % coverage of the 95 % interval on AR(1) signals (6: 92 %, 2: "
                  "87 %)");
         v.number("steady_energy_tolerance", steady_energy_tolerance, Range::positive, "1",
                  "steady_energy holds when what stays stored per a_CG over the window is at most "
                  "this fraction of the energy that flows through it per a_CG");
+        v.number("near_zero_F_nor_fraction", near_zero_F_nor_fraction, Range::non_negative, "1",
+                 "F_nor_near_zero holds where F_nor's minimum over the window falls below this "
+                 "fraction of its mean: the CoF signal (15) then passes near a pole, its mean is "
+                 "carried by a few spikes and mean_cof gets no interval (quote ratio_of_means_cof "
+                 "or drive_cof)");
     }
 };
 

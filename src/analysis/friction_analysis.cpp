@@ -183,6 +183,28 @@ double mser_start(const FrictionSeries& series, const EnergySeries& energy, doub
     return earliest + static_cast<double>(d) * unit;
 }
 
+/// The integrated autocorrelation time of `units` (see integrated_autocorrelation_time), ½ where
+/// they are constant up to rounding of `scale` (or missing: they then set no block length).
+double correlation_time(const std::vector<double>& units, double scale) {
+    if (units.empty()) return 0.5;
+    const ValueRange r = value_range(units);
+    if (r.max - r.min <= 1e-12 * scale) return 0.5;
+    return integrated_autocorrelation_time(units);
+}
+
+/// y_u − ratio x_u per unit and the largest magnitude of the two terms (the linearised ratio
+/// estimator's residual, whose correlation sets the block length); empty when either is missing.
+std::pair<std::vector<double>, double> residuals(const std::vector<double>& y,
+                                                 const std::vector<double>& x, double ratio) {
+    std::pair<std::vector<double>, double> out{{}, 0.0};
+    if (y.size() != x.size() || !std::isfinite(ratio)) return out;
+    for (std::size_t u = 0; u < y.size(); ++u) {
+        out.first.push_back(y[u] - ratio * x[u]);
+        out.second = std::max({out.second, std::abs(y[u]), std::abs(ratio * x[u])});
+    }
+    return out;
+}
+
 /// Fills the batch-means error bars over the cut window [start, end) (see FrictionSummary).
 void error_bars(const FrictionSeries& series, const EnergySeries& energy,
                 const AnalysisParams& params, double unit, double tol, FrictionSummary& s) {
@@ -192,9 +214,25 @@ void error_bars(const FrictionSeries& series, const EnergySeries& energy,
         unit_rows(sliding, s.window_start_m, s.window_end_m, unit, tol);
     if (bounds.empty()) return;
     const std::vector<double> cof = unit_means(series.cof, n, bounds);
+    const std::vector<double> fri = unit_means(series.F_fri_N, n, bounds);
+    const std::vector<double> nor = unit_means(series.F_nor_N, n, bounds);
+    const std::vector<double> drive =
+        unit_rates(energy.work_drive_J, sliding, bounds, params.a_cg_m);
+    std::vector<double> nor_travel(nor.size());  // a_CG F_nor: the drive CoF's denominator
+    std::transform(nor.begin(), nor.end(), nor_travel.begin(),
+                   [&](double f) { return params.a_cg_m * f; });
     s.mean_cof_periods = bounds.size() - 1;
-    // A constant signal (a perfect periodic modulation) has independent unit means.
-    const double tau = is_constant(cof) ? 0.5 : integrated_autocorrelation_time(cof);
+
+    // The longest correlation of the series whose batch means give the intervals; a perfect
+    // periodic modulation has independent unit means.
+    const auto [fri_residual, fri_scale] = residuals(fri, nor, s.ratio_of_means_cof);
+    const auto [drive_residual, drive_scale] = residuals(drive, nor_travel, s.drive_cof);
+    const double cof_tau =
+        s.F_nor_near_zero || is_constant(cof) ? 0.5 : integrated_autocorrelation_time(cof);
+    double tau = cof_tau;
+    for (const double t :
+         {correlation_time(fri_residual, fri_scale), correlation_time(drive_residual, drive_scale)})
+        tau = std::isnan(tau) || std::isnan(t) ? kNaN : std::max(tau, t);
     s.correlation_length_m = tau * unit;
     const std::size_t units = s.mean_cof_periods;
     // Independent units (τ = ½) need blocks of one; correlated ones k (τ − ½) more.
@@ -209,9 +247,14 @@ void error_bars(const FrictionSeries& series, const EnergySeries& energy,
     };
     const BatchMeans c = bars(cof);
     s.blocks = c.batches;
-    s.mean_cof_stderr = c.stderr_;
-    s.mean_cof_ci95 = c.ci95;
-    s.mean_F_fri_ci95_N = bars(unit_means(series.F_fri_N, n, bounds)).ci95;
+    if (!s.F_nor_near_zero) {
+        s.mean_cof_stderr = c.stderr_;
+        s.mean_cof_ci95 = c.ci95;
+    }
+    s.ratio_of_means_cof_ci95 = ratio_of_batch_means(fri, nor, block, params.min_blocks).ci95;
+    if (!drive.empty())
+        s.drive_cof_ci95 = ratio_of_batch_means(drive, nor_travel, block, params.min_blocks).ci95;
+    s.mean_F_fri_ci95_N = bars(fri).ci95;
     const auto rate_bars = [&](const std::vector<double>& column) {
         return bars(unit_rates(column, sliding, bounds, params.a_cg_m)).ci95;
     };
@@ -234,8 +277,8 @@ void steady_energy_check(const AnalysisParams& params, FrictionSummary& s) {
 }
 
 /// JSON number, or null for NaN and ±inf.
-nlohmann::json number(double v) {
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+nlohmann::ordered_json number(double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
 }  // namespace
@@ -295,6 +338,10 @@ FrictionSummary analyze_friction(const FrictionSeries& series, const EnergySerie
     s.mean_F_fri_N = mean(cut(series.F_fri_N));
     s.mean_F_nor_N = mean(cut(series.F_nor_N));
     s.ratio_of_means_cof = ratio(s.mean_F_fri_N, s.mean_F_nor_N);
+    s.F_nor_min_N = value_range(cut(series.F_nor_N)).min;
+    s.F_nor_near_zero = std::isfinite(s.mean_F_nor_N) &&
+                        (!(s.mean_F_nor_N > 0.0) ||
+                         s.F_nor_min_N < params.near_zero_F_nor_fraction * s.mean_F_nor_N);
     s.F_fri_amplitude_N = amplitude(cut(series.F_fri_N));
 
     const std::span<const double> cof = cut(series.cof);
@@ -315,8 +362,9 @@ FrictionSummary analyze_friction(const FrictionSeries& series, const EnergySerie
                                [&](double v) { return v < 0.5 * drive_velocity_m_s; })) /
                            static_cast<double>(bottom_vx.size());
 
-    error_bars(series, energy, params, period > 0.0 ? period : params.a_cg_m, tol, s);
     energy_per_a_cg(energy, sliding, window.begin, std::min(window.end, n - 1), params.a_cg_m, s);
+    s.drive_cof = ratio(s.drive_work_per_a_cg_J, params.a_cg_m * s.mean_F_nor_N);
+    error_bars(series, energy, params, period > 0.0 ? period : params.a_cg_m, tol, s);
     steady_energy_check(params, s);
 
     // Autocorrelation needs uniform samples: leave out an irregular last row.
@@ -327,13 +375,18 @@ FrictionSummary analyze_friction(const FrictionSeries& series, const EnergySerie
     return s;
 }
 
-nlohmann::json to_json(const FrictionSummary& s) {
+nlohmann::ordered_json to_json(const FrictionSummary& s) {
     return {
+        {"ratio_of_means_cof", number(s.ratio_of_means_cof)},
+        {"ratio_of_means_cof_ci95", number(s.ratio_of_means_cof_ci95)},
+        {"drive_cof", number(s.drive_cof)},
+        {"drive_cof_ci95", number(s.drive_cof_ci95)},
+        {"F_nor_near_zero", s.F_nor_near_zero},
+        {"F_nor_min_N", number(s.F_nor_min_N)},
         {"window_start_m", number(s.window_start_m)},
         {"window_end_m", number(s.window_end_m)},
         {"window_samples", s.window_samples},
         {"mean_cof", number(s.mean_cof)},
-        {"ratio_of_means_cof", number(s.ratio_of_means_cof)},
         {"mean_abs_cof", number(s.mean_abs_cof)},
         {"mean_F_fri_N", number(s.mean_F_fri_N)},
         {"mean_F_nor_N", number(s.mean_F_nor_N)},
@@ -367,8 +420,8 @@ nlohmann::json to_json(const FrictionSummary& s) {
         {"viscous_heat_per_a_cg_J", number(s.viscous_heat_per_a_cg_J)},
         {"stored_per_a_cg_J", number(s.stored_per_a_cg_J)},
         {"stored_fraction", number(s.stored_fraction)},
-        {"steady_energy",
-         s.steady_energy_known ? nlohmann::json(s.steady_energy) : nlohmann::json(nullptr)},
+        {"steady_energy", s.steady_energy_known ? nlohmann::ordered_json(s.steady_energy)
+                                                : nlohmann::ordered_json(nullptr)},
         {"delta_kinetic_J", number(s.delta_kinetic_J)},
         {"delta_internal_J", number(s.delta_internal_J)},
         {"delta_spring_J", number(s.delta_spring_J)},

@@ -45,6 +45,9 @@ struct AnalysisParams {
     double steady_energy_tolerance = 0.05;
     double min_prominence = 0.25;  ///< a peak must stand out by this fraction of the window's
                                    ///< peak-to-peak range of F_fri
+    /// The CoF signal (15) counts as carried by spikes (F_nor_near_zero) where F_nor's minimum
+    /// over the window falls below this fraction of its mean.
+    double near_zero_F_nor_fraction = 0.1;
 };
 
 struct FrictionSummary {
@@ -54,8 +57,20 @@ struct FrictionSummary {
     /// its end (exclusive when cut to whole periods, else the last row; NaN if empty), rows.
     double window_start_m = kNaN, window_end_m = kNaN;
     std::size_t window_samples = 0;
-    /// Means over the window; ratio_of_means_cof = ⟨F_fri⟩/⟨F_nor⟩; amplitudes are half the
-    /// peak-to-peak range in the window.
+    /// The headline friction coefficients, each with the half-width of its 95 % interval (the
+    /// ratio estimator over the batch-means blocks below, steady_state.hpp; NaN with fewer than
+    /// min_blocks blocks or where the denominator's own interval holds zero):
+    /// ratio_of_means_cof = ⟨F_fri⟩/⟨F_nor⟩ of eqs. (13)–(14) over the window, and drive_cof =
+    /// the drive's work per a_CG over a_CG ⟨F_nor⟩ (the mean force the anchors of (11) pull
+    /// with, over the normal force).
+    double ratio_of_means_cof_ci95 = kNaN, drive_cof = kNaN, drive_cof_ci95 = kNaN;
+    /// F_nor's minimum over the window, and whether it falls below near_zero_F_nor_fraction of
+    /// its mean (or the mean is not positive): then the CoF signal (15) passes through a pole, its
+    /// mean is carried by a few spikes, and mean_cof has no interval (mean_cof_stderr and
+    /// mean_cof_ci95 NaN).
+    double F_nor_min_N = kNaN;
+    bool F_nor_near_zero = false;
+    /// Means over the window; amplitudes are half the peak-to-peak range in the window.
     double mean_cof = kNaN, ratio_of_means_cof = kNaN, mean_abs_cof = kNaN, mean_F_fri_N = kNaN,
            mean_F_nor_N = kNaN, cof_amplitude = kNaN;
     double F_fri_amplitude_N = kNaN;
@@ -76,9 +91,12 @@ struct FrictionSummary {
     double stick_fraction = kNaN;
     /// Error bars from batch means (docs/outputs.md "Steady window and error bars"). The window is
     /// cut into mean_cof_periods units of one period (stick_slip_period_m, or a_CG when none was
-    /// found); the units' means of the CoF are correlated over correlation_length_m (their
-    /// integrated autocorrelation time, Sokal's window, times the unit; NaN when longer than
-    /// a twentieth of the window); blocks of block_length_m (1 + ceil(k (τ − ½)) units, k =
+    /// found); the units are correlated over correlation_length_m (the longest integrated
+    /// autocorrelation time, Sokal's window, of the series the intervals are formed from: the
+    /// unit means of the CoF unless F_nor_near_zero, and the residuals of the two ratio
+    /// estimators, F_fri − R F_nor and the drive's work per a_CG − R_drive a_CG F_nor; times the
+    /// unit; NaN when longer than a twentieth of the window); blocks of block_length_m
+    /// (1 + ceil(k (τ − ½)) units, k =
     /// block_correlation_times: one unit when the units are independent, τ = ½, and k times
     /// the excess correlation time more when not) give `blocks` batch means, and each
     /// *_ci95 is the half-width of the 95 % interval t_{0.975, blocks−1} s / sqrt(blocks) of
@@ -131,7 +149,7 @@ FrictionSummary analyze_friction(const FrictionSeries& series, const EnergySerie
                                  const AnalysisParams& params, double drive_velocity_m_s);
 
 /// JSON object with exactly the field names of FrictionSummary (NaN and ±inf written as null),
-/// for summary.json.
-nlohmann::json to_json(const FrictionSummary& summary);
+/// for summary.json, the headline friction coefficients and their intervals first.
+nlohmann::ordered_json to_json(const FrictionSummary& summary);
 
 }  // namespace tribosph::analysis

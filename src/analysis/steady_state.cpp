@@ -77,4 +77,24 @@ BatchMeans batch_means(std::span<const double> y, std::size_t batch, std::size_t
     return b;
 }
 
+RatioOfBatchMeans ratio_of_batch_means(std::span<const double> y, std::span<const double> x,
+                                       std::size_t batch, std::size_t min_batches) {
+    RatioOfBatchMeans r;
+    r.ratio = r.stderr_ = r.ci95 = kNaN;
+    if (y.size() != x.size()) return r;
+    const BatchMeans bx = batch_means(x, batch, min_batches);
+    r.batches = bx.batches;
+    if (r.batches == 0 || bx.mean == 0.0) return r;
+    const std::vector<double> ys = block_average(y, batch), xs = block_average(x, batch);
+    r.ratio = mean(ys) / bx.mean;
+    if (!std::isfinite(bx.ci95) || std::abs(bx.mean) <= bx.ci95) return r;
+    std::vector<double> residual(ys.size());
+    for (std::size_t b = 0; b < ys.size(); ++b) residual[b] = ys[b] - r.ratio * xs[b];
+    const double k = static_cast<double>(r.batches);
+    const double sample_sd = standard_deviation(residual) * std::sqrt(k / (k - 1.0));
+    r.stderr_ = sample_sd / (std::sqrt(k) * std::abs(bx.mean));
+    r.ci95 = student_t_975(r.batches - 1) * r.stderr_;
+    return r;
+}
+
 }  // namespace tribosph::analysis

@@ -38,4 +38,22 @@ struct BatchMeans {
 /// `min_batches` batches (never an error bar from 2 numbers).
 BatchMeans batch_means(std::span<const double> y, std::size_t batch, std::size_t min_batches);
 
+/// The ratio estimator of ȳ / x̄ over batch means (Cochran, "Sampling Techniques", §6.3): the
+/// batch means y_b, x_b of consecutive batches of `batch` samples of y and x, R = Σ y_b / Σ x_b,
+/// and from the residuals d_b = y_b − R x_b (the linearised ratio) the standard error
+/// s_d / (sqrt(B) |x̄_b|), s_d their sample standard deviation; ci95 = t_{0.975, B−1} stderr_.
+struct RatioOfBatchMeans {
+    std::size_t batches = 0;
+    double ratio = 0.0;    ///< Σ y_b / Σ x_b (NaN with no batch or Σ x_b = 0)
+    double stderr_ = 0.0;  ///< NaN: see ratio_of_batch_means()
+    double ci95 = 0.0;
+};
+
+/// The ratio estimator of y and x (of equal length) in batches of `batch` samples; stderr_ and
+/// ci95 are NaN with fewer than `min_batches` batches, and where the denominator's own 95 %
+/// interval holds zero (|x̄_b| ≤ t s_x / sqrt(B)): there the ratio is unbounded (Fieller's
+/// interval is the whole line) and no linearised error bar is honest.
+RatioOfBatchMeans ratio_of_batch_means(std::span<const double> y, std::span<const double> x,
+                                       std::size_t batch, std::size_t min_batches);
+
 }  // namespace tribosph::analysis

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,8 @@ int analyze_command(const std::filesystem::path& dir, const std::vector<std::str
             throw config::ConfigError(fmt::format(
                 "--set {}: analyze takes [analysis] keys only (analysis.window_start, "
                 "analysis.window_start_um, analysis.min_blocks, analysis.block_correlation_times, "
-                "analysis.steady_energy_tolerance); the run's other keys are in {}",
+                "analysis.steady_energy_tolerance, analysis.near_zero_F_nor_fraction); the run's "
+                "other keys are in {}",
                 o, (dir / "config.toml").string()));
     // The run's [analysis] options (its effective configuration), the defaults without one.
     analysis::AnalysisOptions options;
@@ -41,7 +43,11 @@ int analyze_command(const std::filesystem::path& dir, const std::vector<std::str
     else if (!overrides.empty())
         options = config::parse_config("", "(defaults)", overrides).analysis;
     const auto summary = io::write_summary(dir, io::RunInfo::from_json(old), options);
-    fmt::print("{}\n", summary.dump(2));
+    std::ifstream written(summary_file);
+    fmt::print("{}", std::string(std::istreambuf_iterator<char>(written), {}));
+    fmt::print(stderr, "{}\n", io::friction_headline(summary));
+    if (const std::string note = io::near_zero_note(summary); !note.empty())
+        fmt::print(stderr, "{}\n", note);
     return exit_completed;
 }
 

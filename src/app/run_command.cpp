@@ -240,15 +240,17 @@ int run_command(const RunOptions& options) {
                    (setup.dir / "checkpoint.h5").string());
         return 128 + end.signal;
     }
-    if (!quiet)
+    if (!quiet) {
         fmt::print(
             stderr,
             "done: {} steps in {:.1f} s ({:.3g} particle-steps/s), {} neighbour-list builds\n"
-            "mean CoF {:.4g}, ratio of means {:.4g}, stick-slip period {:.4g} um (a_CG {:.4g} "
-            "um)\n",
+            "{}; stick-slip period {:.4g} um (a_CG {:.4g} um)\n",
             info.steps, info.wall_s, info.particle_steps_per_s, info.neighbour_rebuilds,
-            number_or_nan(summary, "mean_cof"), number_or_nan(summary, "ratio_of_means_cof"),
-            number_or_nan(summary, "stick_slip_period_m") * 1e6, info.a_cg_m * 1e6);
+            io::friction_headline(summary), number_or_nan(summary, "stick_slip_period_m") * 1e6,
+            info.a_cg_m * 1e6);
+        if (const std::string note = io::near_zero_note(summary); !note.empty())
+            fmt::print(stderr, "{}\n", note);
+    }
     return exit_completed;
 }
 

@@ -19,6 +19,7 @@
 #include "app/sweep_progress.hpp"
 #include "io/file_output.hpp"
 #include "io/output_error.hpp"
+#include "io/run_summary.hpp"
 
 extern char** environ;
 
@@ -132,17 +133,17 @@ std::string summary_state(const nlohmann::json& summary) {
     return summary["state"].get<std::string>();
 }
 
-/// One line about a finished case: the instability message, or the mean CoF and wall time.
+/// One line about a finished case: the instability message, or the headline friction and the
+/// wall time.
 std::string describe(const nlohmann::json& summary) {
     if (summary_state(summary) == "unstable" && summary.contains("message") &&
         summary["message"].is_string())
         return summary["message"].get<std::string>();
-    const auto number = [&](const char* key) {
-        return summary.contains(key) && summary[key].is_number()
-                   ? fmt::format("{:.4g}", summary[key].get<double>())
-                   : std::string("n/a");
-    };
-    return fmt::format("mean CoF {}, {} s", number("mean_cof"), number("wall_s"));
+    const std::string wall = summary.contains("wall_s") && summary["wall_s"].is_number()
+                                 ? fmt::format("{:.4g}", summary["wall_s"].get<double>())
+                                 : std::string("n/a");
+    return fmt::format("{}{}, {} s", io::friction_headline(summary),
+                       summary.value("F_nor_near_zero", false) ? " (F_nor near zero)" : "", wall);
 }
 
 CaseOutcome finished_outcome(const nlohmann::json& summary, bool skipped) {

@@ -36,6 +36,12 @@ void append_row(std::string& out, const std::vector<std::string>& cells) {
     out += '\n';
 }
 
+/// The headline friction measures (summary.json's first fields), the columns after the swept
+/// keys; the other measures follow in name order.
+constexpr const char* kHeadline[] = {
+    "ratio_of_means_cof", "ratio_of_means_cof_ci95", "drive_cof", "drive_cof_ci95", "blocks",
+    "F_nor_near_zero"};
+
 }  // namespace
 
 std::string sweep_table_csv(const SweepSpec& spec, const std::vector<nlohmann::json>& summaries) {
@@ -45,9 +51,14 @@ std::string sweep_table_csv(const SweepSpec& spec, const std::vector<nlohmann::j
             for (const auto& [key, value] : summary.items())
                 if (is_scalar(value)) measures.insert(key);
 
+    std::vector<std::string> columns;
+    for (const char* key : kHeadline)
+        if (measures.erase(key) > 0) columns.emplace_back(key);
+    columns.insert(columns.end(), measures.begin(), measures.end());
+
     std::vector<std::string> header = {"case", "dir"};
     header.insert(header.end(), spec.swept_keys.begin(), spec.swept_keys.end());
-    header.insert(header.end(), measures.begin(), measures.end());
+    header.insert(header.end(), columns.begin(), columns.end());
     std::string out;
     append_row(out, header);
     for (std::size_t k = 0; k < spec.cases.size(); ++k) {
@@ -58,7 +69,7 @@ std::string sweep_table_csv(const SweepSpec& spec, const std::vector<nlohmann::j
                                          [&](const auto& v) { return v.key == key; });
             row.push_back(it == c.values.end() ? "" : it->label);
         }
-        for (const auto& key : measures)
+        for (const auto& key : columns)
             row.push_back(k < summaries.size() ? cell(summaries[k], key) : "");
         append_row(out, row);
     }

@@ -1,5 +1,7 @@
 #include "io/run_summary.hpp"
 
+#include <fmt/format.h>
+
 #include "analysis/friction_analysis.hpp"
 #include "io/csv_table.hpp"
 #include "io/file_output.hpp"
@@ -82,11 +84,44 @@ nlohmann::json write_summary(const std::filesystem::path& dir, const RunInfo& in
     params.min_blocks = static_cast<std::size_t>(options.min_blocks);
     params.block_correlation_times = options.block_correlation_times;
     params.steady_energy_tolerance = options.steady_energy_tolerance;
+    params.near_zero_F_nor_fraction = options.near_zero_F_nor_fraction;
     const auto result = analysis::analyze_friction(f, e, params, info.velocity_m_s);
-    nlohmann::json summary = info.to_json();
-    summary.update(analysis::to_json(result));
-    write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
-    return summary;
+    // The friction measures first, the headline leading; then what ran.
+    nlohmann::ordered_json summary = analysis::to_json(result);
+    const nlohmann::json run = info.to_json();
+    for (const auto& [key, value] : run.items()) summary[key] = value;
+    const std::string text = summary.dump(2);
+    write_file_atomically(dir / "summary.json", text + "\n");
+    return nlohmann::json::parse(text);
+}
+
+namespace {
+
+/// The number at `key` in fmt's {:.4g}, or "n/a".
+std::string value_text(const nlohmann::json& summary, const char* key) {
+    return summary.contains(key) && summary[key].is_number()
+               ? fmt::format("{:.4g}", summary[key].get<double>())
+               : std::string("n/a");
+}
+
+}  // namespace
+
+std::string friction_headline(const nlohmann::json& summary) {
+    return fmt::format("ratio of means {} ± {}, drive CoF {} ± {} ({} blocks)",
+                       value_text(summary, "ratio_of_means_cof"),
+                       value_text(summary, "ratio_of_means_cof_ci95"),
+                       value_text(summary, "drive_cof"), value_text(summary, "drive_cof_ci95"),
+                       summary.value("blocks", 0));
+}
+
+std::string near_zero_note(const nlohmann::json& summary) {
+    if (!summary.value("F_nor_near_zero", false)) return "";
+    return fmt::format(
+        "note: F_nor falls to {} N in the window (its mean {} N): the CoF signal (15) passes near "
+        "its pole there and its mean, mean_cof = {}, is carried by a few spikes; it has no "
+        "interval. Quote the ratio of means or the drive CoF.",
+        value_text(summary, "F_nor_min_N"), value_text(summary, "mean_F_nor_N"),
+        value_text(summary, "mean_cof"));
 }
 
 }  // namespace tribosph::io

@@ -43,4 +43,12 @@ struct RunInfo {
 nlohmann::json write_summary(const std::filesystem::path& dir, const RunInfo& info,
                              const analysis::AnalysisOptions& options);
 
+/// The headline of a summary in one line: "ratio of means R ± r, drive CoF D ± d (B blocks)",
+/// "± n/a" for an interval that is null.
+std::string friction_headline(const nlohmann::json& summary);
+
+/// Where the summary's F_nor_near_zero is set, the line that says what it means for mean_cof;
+/// empty otherwise.
+std::string near_zero_note(const nlohmann::json& summary);
+
 }  // namespace tribosph::io

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
@@ -410,6 +411,12 @@ TEST(FrictionAnalysis, EnergyPerACgSplitsTheDrivesWorkOverTheWindow) {
     EXPECT_NEAR(r.damping_loss_per_a_cg_J, 1e-15, tol);
     EXPECT_NEAR(r.viscous_heat_per_a_cg_J, 0.5e-15, tol);
     EXPECT_NEAR(r.stored_per_a_cg_J, 1.6e-15, tol);
+    // The drive CoF: the drive's work per a_CG over a_CG <F_nor>, 5e-15 J / (1e-6 m 1e-6 N). Its
+    // work per period is the same in every period: a zero-width interval from 9 blocks is none.
+    EXPECT_NEAR(r.drive_cof, 5e-15 / (kACg * kFNor), 1e-12);
+    EXPECT_TRUE(std::isnan(r.drive_cof_ci95));
+    EXPECT_FALSE(r.F_nor_near_zero);
+    EXPECT_DOUBLE_EQ(r.F_nor_min_N, kFNor);
     EXPECT_NEAR(r.drive_work_per_a_cg_J + r.load_work_per_a_cg_J,
                 r.interface_loss_per_a_cg_J + r.damping_loss_per_a_cg_J +
                     r.viscous_heat_per_a_cg_J + r.stored_per_a_cg_J,
@@ -422,12 +429,17 @@ TEST(FrictionAnalysis, EnergyPerACgSplitsTheDrivesWorkOverTheWindow) {
 
 TEST(FrictionAnalysis, JsonHasExactlyTheSummaryFieldsWithNullForNaN) {
     const FrictionSummary r = analyze_friction(stick_slip_series(1051), {}, params(), kV);
-    const nlohmann::json j = to_json(r);
-    const std::set<std::string> expected{"window_start_m",
+    const nlohmann::ordered_json j = to_json(r);
+    const std::set<std::string> expected{"ratio_of_means_cof",
+                                         "ratio_of_means_cof_ci95",
+                                         "drive_cof",
+                                         "drive_cof_ci95",
+                                         "F_nor_near_zero",
+                                         "F_nor_min_N",
+                                         "window_start_m",
                                          "window_end_m",
                                          "window_samples",
                                          "mean_cof",
-                                         "ratio_of_means_cof",
                                          "mean_abs_cof",
                                          "mean_F_fri_N",
                                          "mean_F_nor_N",
@@ -475,6 +487,9 @@ TEST(FrictionAnalysis, JsonHasExactlyTheSummaryFieldsWithNullForNaN) {
     std::set<std::string> keys;
     for (const auto& [key, value] : j.items()) keys.insert(key);
     EXPECT_EQ(keys, expected);
+    // The headline leads: the ratio of means and the drive CoF with their intervals.
+    EXPECT_EQ(j.begin().key(), "ratio_of_means_cof");
+    EXPECT_EQ(std::next(j.begin(), 2).key(), "drive_cof");
 
     EXPECT_EQ(j["window_samples"].get<std::size_t>(), 900u);
     EXPECT_EQ(j["n_peaks"].get<std::size_t>(), 9u);
@@ -482,7 +497,7 @@ TEST(FrictionAnalysis, JsonHasExactlyTheSummaryFieldsWithNullForNaN) {
     EXPECT_DOUBLE_EQ(j["mean_cof"].get<double>(), r.mean_cof);
     EXPECT_TRUE(j["energy_balance_error"].is_null());  // no energy series given: NaN
     EXPECT_TRUE(j["delta_kinetic_J"].is_null());
-    EXPECT_EQ(nlohmann::json::parse(j.dump()), j);  // valid JSON text
+    EXPECT_EQ(nlohmann::ordered_json::parse(j.dump()), j);  // valid JSON text
 }
 
 }  // namespace

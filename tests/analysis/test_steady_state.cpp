@@ -95,5 +95,76 @@ TEST(SteadyState, NoErrorBarBelowTheFewestBlocks) {
     EXPECT_TRUE(std::isnan(batch_means(x, 10, 1).mean));
 }
 
+TEST(SteadyState, RatioOfBatchMeansOfProportionalSignalsIsExact) {
+    // y = 0.3 x: every residual y_b − R x_b is zero, so the interval has no width; the batches
+    // are those of batch_means (an incomplete last one dropped).
+    std::vector<double> x(95), y(95);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        x[i] = 2.0 + std::sin(0.37 * double(i));
+        y[i] = 0.3 * x[i];
+    }
+    const RatioOfBatchMeans r = ratio_of_batch_means(y, x, 9, 10);
+    EXPECT_EQ(r.batches, 10u);
+    EXPECT_NEAR(r.ratio, 0.3, 1e-15);
+    EXPECT_NEAR(r.ci95, 0.0, 1e-15);
+    // y = 0.3 x + d_b with d_b = ±e alternating per batch, x̄ = 2 (x constant here): the residuals'
+    // sample standard deviation is e sqrt(10/9), so ci95 = t_{0.975, 9} e sqrt(10/9) / (sqrt(10)
+    // 2).
+    const double e = 0.01;
+    std::vector<double> xc(90, 2.0), yc(90);
+    for (std::size_t i = 0; i < yc.size(); ++i) yc[i] = 0.6 + ((i / 9) % 2 ? -e : e);
+    const RatioOfBatchMeans c = ratio_of_batch_means(yc, xc, 9, 10);
+    EXPECT_NEAR(c.ratio, 0.3, 1e-15);
+    EXPECT_NEAR(c.ci95, 2.262157163 * e * std::sqrt(10.0 / 9.0) / (std::sqrt(10.0) * 2.0), 1e-7);
+    // Fewer batches than asked for: a ratio, no interval.
+    const RatioOfBatchMeans few = ratio_of_batch_means(yc, xc, 10, 10);
+    EXPECT_EQ(few.batches, 9u);
+    EXPECT_NEAR(few.ratio, 0.3, 1e-3);
+    EXPECT_TRUE(std::isnan(few.ci95));
+    // Mismatched lengths or a zero denominator: NaN, no error.
+    EXPECT_TRUE(std::isnan(ratio_of_batch_means(yc, x, 9, 10).ratio));
+    EXPECT_TRUE(std::isnan(ratio_of_batch_means(yc, std::vector<double>(90, 0.0), 9, 10).ratio));
+}
+
+TEST(SteadyState, RatioOfBatchMeansHasNoIntervalWhereTheDenominatorMayBeZero) {
+    // x's batch means scatter about 0.05 with a standard error far above it: the ratio is
+    // unbounded within the interval of x̄ (Fieller), so no linearised interval is given.
+    std::mt19937_64 rng(31);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    std::vector<double> x(400), y(400);
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = 0.05 + noise(rng), y[i] = 1.0 + noise(rng);
+    const RatioOfBatchMeans r = ratio_of_batch_means(y, x, 20, 10);
+    EXPECT_EQ(r.batches, 20u);
+    EXPECT_TRUE(std::isfinite(r.ratio));
+    EXPECT_TRUE(std::isnan(r.ci95));
+    // The same numerator over a denominator well resolved from zero: an interval.
+    for (auto& xi : x) xi += 10.0;
+    EXPECT_TRUE(std::isfinite(ratio_of_batch_means(y, x, 20, 10).ci95));
+}
+
+TEST(SteadyState, RatioOfBatchMeansCoversTheRatioOfCorrelatedMeans) {
+    // y = 0.4 x + AR(1) and x = 5 + AR(1) (φ = 0.8, τ = 4.5, the two processes correlated):
+    // the true ratio E[y]/E[x] = 0.4. Batches of 33 (the analysis' rule for τ = 4.5) cover it
+    // in about 95 % of 400 records.
+    std::mt19937_64 rng(41);
+    int covered = 0;
+    constexpr int records = 400;
+    for (int r = 0; r < records; ++r) {
+        const std::vector<double> a = ar1(4000, 0.8, rng), b = ar1(4000, 0.8, rng);
+        std::vector<double> x(a.size()), y(a.size());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            x[i] = 5.0 + a[i];
+            y[i] = 0.4 * x[i] + 0.5 * (a[i] + b[i]);
+        }
+        const RatioOfBatchMeans q = ratio_of_batch_means(y, x, 33, 10);
+        ASSERT_EQ(q.batches, 121u);
+        covered += std::abs(q.ratio - 0.4) <= q.ci95;
+    }
+    const double coverage = double(covered) / records;
+    std::printf("[ steady ] ratio estimator: 95%% interval coverage %.3f\n", coverage);
+    EXPECT_GT(coverage, 0.91);
+    EXPECT_LT(coverage, 0.985);
+}
+
 }  // namespace
 }  // namespace tribosph::analysis
