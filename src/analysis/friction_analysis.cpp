@@ -35,10 +35,10 @@ std::span<const double> rows_of(const std::vector<double>& column, std::size_t n
     return std::span<const double>(column).subspan(rows.begin, rows.size());
 }
 
-/// First row at or after sliding distance `start` (up to `tol`), or sliding.size().
+/// First row at or after sliding distance `start` (up to `tol`), or sliding.size(); the sliding
+/// distance never decreases, so a binary search finds it.
 std::size_t first_row_at(std::span<const double> sliding, double start, double tol) {
-    const auto it =
-        std::find_if(sliding.begin(), sliding.end(), [&](double s) { return s >= start - tol; });
+    const auto it = std::lower_bound(sliding.begin(), sliding.end(), start - tol);
     return static_cast<std::size_t>(it - sliding.begin());
 }
 
@@ -154,6 +154,27 @@ std::vector<double> stored_energy(const EnergySeries& e, std::size_t n) {
     return stored;
 }
 
+/// What the system holds, the stored energy less the load's work (the load's potential energy:
+/// the load is a constant force), per row; empty when a column is missing.
+std::vector<double> held_energy(const EnergySeries& e, std::size_t n) {
+    std::vector<double> held = stored_energy(e, n);
+    if (held.empty() || e.work_load_J.size() != n) return {};
+    for (std::size_t i = 0; i < n; ++i) held[i] -= e.work_load_J[i];
+    return held;
+}
+
+/// What the losses have taken, −W_interface − W_dissipation + Q_visc (cumulative), per row;
+/// empty when a column is missing.
+std::vector<double> lost_energy(const EnergySeries& e, std::size_t n) {
+    std::vector<double> lost;
+    if (e.work_interface_J.size() != n || e.work_dissipation_J.size() != n ||
+        e.heat_viscosity_J.size() != n)
+        return lost;
+    for (std::size_t i = 0; i < n; ++i)
+        lost.push_back(-e.work_interface_J[i] - e.work_dissipation_J[i] + e.heat_viscosity_J[i]);
+    return lost;
+}
+
 /// The change per a_CG of `column` over each unit of `bounds` (from a unit's first row to the
 /// next unit's first row); empty when the column is missing.
 std::vector<double> unit_rates(const std::vector<double>& column, std::span<const double> sliding,
@@ -205,6 +226,28 @@ std::pair<std::vector<double>, double> residuals(const std::vector<double>& y,
     return out;
 }
 
+/// The half-width of the drive CoF's 95 % interval (see FrictionSummary): the drive's work over
+/// the units of `bounds` is what the losses took in them plus the change of what the system
+/// holds between their ends. The losses per a_CG of each unit (`losses`) give the ratio
+/// estimator's interval over a_CG F_nor (`nor_travel`); the change of the held energy, one
+/// difference of two values far apart, adds t sqrt(2) σ over the travel in a_CG (σ the held
+/// energy's spread over the units' rows), in quadrature. Without the energy ledger, NaN.
+double drive_cof_interval(const std::vector<double>& losses, const std::vector<double>& nor_travel,
+                          const std::vector<double>& held, std::span<const double> sliding,
+                          const std::vector<std::size_t>& bounds, std::size_t block,
+                          const AnalysisParams& params) {
+    if (losses.empty() || held.empty()) return kNaN;
+    const RatioOfBatchMeans bulk =
+        ratio_of_batch_means(losses, nor_travel, block, params.min_blocks);
+    if (!std::isfinite(bulk.ci95)) return kNaN;
+    const std::size_t b = bounds.front(), e = bounds.back();
+    const double travel = (sliding[e] - sliding[b]) / params.a_cg_m;
+    const double spread = standard_deviation(std::span<const double>(held).subspan(b, e - b));
+    const double ends = student_t_975(bulk.batches - 1) * std::sqrt(2.0) * spread /
+                        (travel * std::abs(mean(nor_travel)));
+    return std::hypot(bulk.ci95, ends);
+}
+
 /// Fills the batch-means error bars over the cut window [start, end) (see FrictionSummary).
 void error_bars(const FrictionSeries& series, const EnergySeries& energy,
                 const AnalysisParams& params, double unit, double tol, FrictionSummary& s) {
@@ -216,8 +259,8 @@ void error_bars(const FrictionSeries& series, const EnergySeries& energy,
     const std::vector<double> cof = unit_means(series.cof, n, bounds);
     const std::vector<double> fri = unit_means(series.F_fri_N, n, bounds);
     const std::vector<double> nor = unit_means(series.F_nor_N, n, bounds);
-    const std::vector<double> drive =
-        unit_rates(energy.work_drive_J, sliding, bounds, params.a_cg_m);
+    const std::vector<double> losses =
+        unit_rates(lost_energy(energy, n), sliding, bounds, params.a_cg_m);
     std::vector<double> nor_travel(nor.size());  // a_CG F_nor: the drive CoF's denominator
     std::transform(nor.begin(), nor.end(), nor_travel.begin(),
                    [&](double f) { return params.a_cg_m * f; });
@@ -226,12 +269,12 @@ void error_bars(const FrictionSeries& series, const EnergySeries& energy,
     // The longest correlation of the series whose batch means give the intervals; a perfect
     // periodic modulation has independent unit means.
     const auto [fri_residual, fri_scale] = residuals(fri, nor, s.ratio_of_means_cof);
-    const auto [drive_residual, drive_scale] = residuals(drive, nor_travel, s.drive_cof);
+    const auto [loss_residual, loss_scale] = residuals(losses, nor_travel, s.drive_cof);
     const double cof_tau =
         s.F_nor_near_zero || is_constant(cof) ? 0.5 : integrated_autocorrelation_time(cof);
     double tau = cof_tau;
     for (const double t :
-         {correlation_time(fri_residual, fri_scale), correlation_time(drive_residual, drive_scale)})
+         {correlation_time(fri_residual, fri_scale), correlation_time(loss_residual, loss_scale)})
         tau = std::isnan(tau) || std::isnan(t) ? kNaN : std::max(tau, t);
     s.correlation_length_m = tau * unit;
     const std::size_t units = s.mean_cof_periods;
@@ -252,8 +295,8 @@ void error_bars(const FrictionSeries& series, const EnergySeries& energy,
         s.mean_cof_ci95 = c.ci95;
     }
     s.ratio_of_means_cof_ci95 = ratio_of_batch_means(fri, nor, block, params.min_blocks).ci95;
-    if (!drive.empty())
-        s.drive_cof_ci95 = ratio_of_batch_means(drive, nor_travel, block, params.min_blocks).ci95;
+    s.drive_cof_ci95 = drive_cof_interval(losses, nor_travel, held_energy(energy, n), sliding,
+                                          bounds, block, params);
     s.mean_F_fri_ci95_N = bars(fri).ci95;
     const auto rate_bars = [&](const std::vector<double>& column) {
         return bars(unit_rates(column, sliding, bounds, params.a_cg_m)).ci95;

@@ -57,12 +57,19 @@ struct FrictionSummary {
     /// its end (exclusive when cut to whole periods, else the last row; NaN if empty), rows.
     double window_start_m = kNaN, window_end_m = kNaN;
     std::size_t window_samples = 0;
-    /// The headline friction coefficients, each with the half-width of its 95 % interval (the
-    /// ratio estimator over the batch-means blocks below, steady_state.hpp; NaN with fewer than
-    /// min_blocks blocks or where the denominator's own interval holds zero):
-    /// ratio_of_means_cof = ⟨F_fri⟩/⟨F_nor⟩ of eqs. (13)–(14) over the window, and drive_cof =
-    /// the drive's work per a_CG over a_CG ⟨F_nor⟩ (the mean force the anchors of (11) pull
-    /// with, over the normal force).
+    /// The headline friction coefficients, each with the half-width of its 95 % interval (NaN
+    /// with fewer than min_blocks blocks or where the denominator's own interval holds zero):
+    /// ratio_of_means_cof = ⟨F_fri⟩/⟨F_nor⟩ of eqs. (13)–(14) over the window, its interval the
+    /// ratio estimator over the batch-means blocks below (steady_state.hpp); and drive_cof = the
+    /// drive's work per a_CG over a_CG ⟨F_nor⟩ (the mean force the anchors of (11) pull with,
+    /// over the normal force). The drive's work over the window is what the losses (interface,
+    /// damping, viscous heat) took in it plus the change of what the system holds (E_kin +
+    /// E_spring + E_int − Q_visc − W_load) between its ends: the held energy's change per block
+    /// telescopes (consecutive blocks share an end), so the batch means of the drive's work
+    /// would count the spring energy's swing once per block where the window's mean has it once.
+    /// drive_cof_ci95 is the ratio estimator's interval of the losses per block over a_CG F_nor,
+    /// with t sqrt(2) σ_held / (travel a_CG ⟨F_nor⟩) of the two ends in quadrature (NaN without
+    /// the energy columns).
     double ratio_of_means_cof_ci95 = kNaN, drive_cof = kNaN, drive_cof_ci95 = kNaN;
     /// F_nor's minimum over the window, and whether it falls below near_zero_F_nor_fraction of
     /// its mean (or the mean is not positive): then the CoF signal (15) passes through a pole, its
@@ -94,7 +101,7 @@ struct FrictionSummary {
     /// found); the units are correlated over correlation_length_m (the longest integrated
     /// autocorrelation time, Sokal's window, of the series the intervals are formed from: the
     /// unit means of the CoF unless F_nor_near_zero, and the residuals of the two ratio
-    /// estimators, F_fri − R F_nor and the drive's work per a_CG − R_drive a_CG F_nor; times the
+    /// estimators, F_fri − R F_nor and the losses per a_CG − R_drive a_CG F_nor; times the
     /// unit; NaN when longer than a twentieth of the window); blocks of block_length_m
     /// (1 + ceil(k (τ − ½)) units, k =
     /// block_correlation_times: one unit when the units are independent, τ = ½, and k times
