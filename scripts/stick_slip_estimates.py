@@ -55,6 +55,8 @@ lowest layer crosses once per a_CG (only k_x enters it; k_z sets the height).
    summary.json: blocks of 1 + ceil(8 (tau - 1/2)) passages, null below 10 blocks; for a rigid
    slider it is -(1 - N_f/N) times the drive's: the lowest layer's own springs pull with N_f/N
    of the drive, the layers above push it through the solid, which eq. (13) does not count),
+   the ratio of means <F_fri>/<F_nor> with summary.json's ratio-estimator interval over the
+   same passages (blocks from the residual F_fri - R F_nor; the SPH runs' headline),
    the drive's mean force on the whole slider and drive_cof = that over the mean F_nor of eq.
    (14) on the lowest layer (the denominator of the SPH runs' drive CoF, W_drive / (a_CG
    <F_nor>), so that the two compare; the interface's own normal force N_f <f_z> is
@@ -253,29 +255,60 @@ def _t975(dof):
             + (79 * z ** 9 + 776 * z ** 7 + 1482 * z ** 5 - 1920 * z ** 3 - 945 * z) / (92160 * v ** 4))
 
 
-def batch_interval(units, min_blocks=10, k=8.0):
-    """(mean, 95 % half-width or None, blocks) of a series of unit means, by summary.json's rule."""
-    y = np.asarray(units, dtype=float)
+def _block_length(y, k=8.0, scale=None):
+    """Units per block by summary.json's rule: 1 + ceil(k (tau - 1/2)), tau the integrated
+    autocorrelation time of y (Sokal's window; 1/2 for a series constant to rounding of `scale`,
+    by default its largest magnitude; None when no window up to n/4 closes)."""
     n = len(y)
-    if n < 4 or np.ptp(y) <= 1e-12 * np.abs(y).max():
-        tau = 0.5
-    else:
+    tau = 0.5
+    scale = np.abs(y).max() if scale is None else scale
+    if n >= 4 and np.ptp(y) > 1e-12 * scale:
         c = y - y.mean()
         c0 = float(c @ c)
-        tau = 0.5
         for lag in range(1, n // 4 + 1):
             tau += float(c[:-lag] @ c[lag:]) / c0
             if lag >= 5.0 * tau:
                 break
         else:
-            tau = math.nan
-    block = 1 + math.ceil(k * max(0.0, tau - 0.5) - 1e-9) if math.isfinite(tau) else n
-    blocks = n // block if block > 0 else 0
-    means = y[: blocks * block].reshape(blocks, block).mean(axis=1) if blocks else y[:0]
+            return None
+    return 1 + math.ceil(k * max(0.0, tau - 0.5) - 1e-9)
+
+
+def _blocks(y, block):
+    """The means of consecutive blocks of `block` units (an incomplete last one dropped)."""
+    blocks = len(y) // block if block else 0
+    return y[: blocks * block].reshape(blocks, block).mean(axis=1) if blocks else y[:0]
+
+
+def batch_interval(units, min_blocks=10, k=8.0):
+    """(mean, 95 % half-width or None, blocks) of a series of unit means, by summary.json's rule."""
+    y = np.asarray(units, dtype=float)
+    means = _blocks(y, _block_length(y, k) or len(y))
+    blocks = len(means)
     mean = float(means.mean()) if blocks else math.nan
     if blocks < max(min_blocks, 2):
         return mean, None, blocks
     return mean, _t975(blocks - 1) * float(means.std(ddof=1)) / math.sqrt(blocks), blocks
+
+
+def ratio_interval(y_units, x_units, min_blocks=10, k=8.0):
+    """(ratio of means, 95 % half-width or None, blocks) of y over x by summary.json's ratio
+    estimator: R = sum y / sum x, blocks from the correlation of the residual y - R x, the
+    half-width t s_d / (sqrt(B) |mean x_b|) of the block residuals d_b = y_b - R x_b; None below
+    min_blocks blocks or where the denominator's own interval holds zero."""
+    y, x = np.asarray(y_units, dtype=float), np.asarray(x_units, dtype=float)
+    ratio = float(y.sum() / x.sum())
+    scale = max(np.abs(y).max(), np.abs(ratio * x).max())
+    block = _block_length(y - ratio * x, k, scale) or len(y)
+    yb, xb = _blocks(y, block), _blocks(x, block)
+    blocks = len(xb)
+    if blocks < max(min_blocks, 2):
+        return ratio, None, blocks
+    t = _t975(blocks - 1)
+    if abs(xb.mean()) <= t * float(xb.std(ddof=1)) / math.sqrt(blocks):
+        return ratio, None, blocks
+    r = float(yb.sum() / xb.sum())
+    return ratio, t * float((yb - r * xb).std(ddof=1)) / (math.sqrt(blocks) * abs(xb.mean())), blocks
 
 
 def reduced_run(model, kx_over_K, V, gamma, passages=400):
@@ -331,13 +364,15 @@ def reduced_run(model, kx_over_K, V, gamma, passages=400):
                 fri_sum = nor_sum = drive_sum = 0.0
     fri, nor = np.array(fri_units), np.array(nor_units)
     mean_cof, ci, blocks = batch_interval(fri / nor)
+    ratio, ratio_ci, ratio_blocks = ratio_interval(fri, nor)
     drive = float(np.mean(drive_units))
     # The interface's mean normal force N_f <f_z> (the load and the z springs balance it).
     interface_normal = float(np.mean(nor)) - n_f * K * (model.gap0 - g)
     return {"kx_over_K": kx_over_K, "V_m_s": V, "gamma_dis_per_s": gamma,
             "gap_a_cg": g / a, "dt_s": dt, "transient_s": n_transient * dt,
             "passages": passages, "mean_cof": mean_cof, "mean_cof_ci95": ci, "blocks": blocks,
-            "ratio_of_means_cof": float(fri.mean() / nor.mean()),
+            "ratio_of_means_cof": ratio, "ratio_of_means_cof_ci95": ratio_ci,
+            "ratio_blocks": ratio_blocks,
             "drive_force_N": drive, "drive_cof": drive / float(nor.mean()),
             "interface_normal_N": interface_normal,
             "mean_F_fri_N": float(fri.mean()), "mean_F_nor_N": float(nor.mean()),

@@ -55,6 +55,29 @@ class ReducedModel(unittest.TestCase):
         # Anticorrelated units: tau = 1/2, blocks of one; t(19) s / sqrt(20), s = sqrt(20/19).
         self.assertAlmostEqual(ci, 2.093024054 * math.sqrt(20.0 / 19.0) / math.sqrt(20.0), places=6)
 
+    def test_ratio_interval_is_the_ratio_estimator(self):
+        # y = 0.3 x: zero residuals, a zero-width interval; y = 0.3 x + e_b, e = +-d alternating
+        # per unit (anticorrelated: blocks of one), x = 2: t(19) d sqrt(20/19) / (sqrt(20) 2).
+        x = [2.0 + math.sin(0.37 * i) for i in range(40)]
+        ratio, ci, blocks = sse.ratio_interval([0.3 * v for v in x], x)
+        self.assertAlmostEqual(ratio, 0.3, places=14)
+        self.assertAlmostEqual(ci, 0.0, places=14)
+        d = 0.01
+        ratio, ci, blocks = sse.ratio_interval([0.6 + (d if i % 2 else -d) for i in range(20)],
+                                               [2.0] * 20)
+        self.assertEqual(blocks, 20)
+        self.assertAlmostEqual(ratio, 0.3, places=14)
+        self.assertAlmostEqual(ci, 2.093024054 * d * math.sqrt(20 / 19) / (math.sqrt(20) * 2.0),
+                               places=8)
+        # A denominator whose interval holds zero: no interval.
+        ratio, ci, blocks = sse.ratio_interval([1.0, 1.2] * 10, [1.0, -0.9] * 10)
+        self.assertIsNone(ci)
+
+    def test_reduced_ratio_of_means_has_an_interval_where_it_sticks(self):
+        r = sse.reduced_run(self.model, 200.0, 1.0, 1e6, passages=200)
+        self.assertIsNotNone(r["ratio_of_means_cof_ci95"])
+        self.assertLess(r["ratio_of_means_cof"] + r["ratio_of_means_cof_ci95"], 0.0)
+
 
 if __name__ == "__main__":
     unittest.main()
