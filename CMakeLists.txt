@@ -84,6 +84,12 @@ add_custom_target(tribosph_source_commit
 target_sources(tribosph_core PRIVATE ${TRIBOSPH_SOURCE_COMMIT_CPP})
 add_dependencies(tribosph_core tribosph_source_commit)
 
+# The material library (configs/materials.toml) compiled in; a change to it reconfigures.
+file(READ ${CMAKE_SOURCE_DIR}/configs/materials.toml TRIBOSPH_MATERIALS_TOML)
+configure_file(cmake/materials_data.cpp.in ${CMAKE_BINARY_DIR}/generated/materials_data.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/configs/materials.toml)
+target_sources(tribosph_core PRIVATE ${CMAKE_BINARY_DIR}/generated/materials_data.cpp)
+
 add_executable(tribosph src/app/main.cpp)
 target_link_libraries(tribosph PRIVATE tribosph_core)
 set_target_properties(tribosph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

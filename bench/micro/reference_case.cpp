@@ -35,8 +35,8 @@ std::unique_ptr<ReferenceCase> build_case(const Preset& preset) {
         sim.sph_model(), sim.state(), sim.tags(), sim.derived(), sim.rates(), {}, {}, 0, 0, 0});
     const auto& h = rc->derived.h;
     rc->kappa_h_max = rc->sph.kappa * *std::max_element(h.begin(), h.end());
-    rc->skin = config.neighbors.skin_h * sim.cg().h0_m;
-    rc->neighbours_in_cutoff = sim.cg().neighbours_in_cutoff;
+    rc->skin = config.neighbors.skin_h * sim.cg().h0_max_m;
+    rc->neighbours_in_cutoff = sim.cg().substrate.neighbours_in_cutoff;
     rc->list.build(rc->state, rc->tags, rc->kappa_h_max, rc->skin, rc->sph.cross_body);
     return rc;
 }

@@ -34,6 +34,9 @@ class KeyValues {
     void auto_or_number(const char* key, const config::AutoOrNumber& v, const char*, const char*) {
         add(key, v ? fmt::format("{}", *v) : std::string("\"auto\""));
     }
+    void material(const char* key, const model::MaterialChoice& v, const char*) {
+        add(key, v.own ? model::material_toml(*v.own) : "\"" + v.name + "\"");
+    }
 
   private:
     void add(const char* key, std::string value) {

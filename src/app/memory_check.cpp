@@ -19,8 +19,7 @@ std::string format_bytes(double bytes) {
 }
 
 MemoryEstimate estimate(const config::Config& config, int ranks, bool restart) {
-    return estimate_memory(model::build_cg_model(config.material, config.model, config.sph), config,
-                           ranks, restart);
+    return estimate_memory(model::build_cg_model(config), config, ranks, restart);
 }
 
 /// The fewest ranks, up to 2^20, whose largest would need at most `bytes`; 0 if none would.

@@ -58,15 +58,17 @@ constexpr double kParallelRestartPerOwned = 710.0;
 /// The most particles, owned and ghosts, of one rank: its block of each body in the grid that
 /// the run chooses (parallel::choose_grid, as Simulation does), the two largest blocks added.
 long largest_rank_particles(const model::CgModel& cg, const config::Config& config, int ranks) {
-    const double radius = (config.sph.cutoff_h + config.neighbors.skin_h) * cg.h0_m;
-    const long halo = static_cast<long>(std::floor(radius / cg.a_cg_m));
+    const double radius = (config.sph.cutoff_h + config.neighbors.skin_h) * cg.h0_max_m;
+    const auto halo = [&](const model::BodyModel& b) {
+        return static_cast<long>(std::floor(radius / b.a_cg_m));
+    };
     const parallel::PeriodicAxes box{config.model.periodic_x, config.model.periodic_y};
     const auto shapes =
         parallel::choose_grid(cg, ranks, radius, config.parallel.decomposition, box);
     using particles::Body;
-    return parallel::largest_block_with_halo(cg.substrate, shapes[0], halo,
+    return parallel::largest_block_with_halo(cg.substrate, shapes[0], halo(cg.substrate),
                                              parallel::body_periodicity(cg, Body::substrate, box)) +
-           parallel::largest_block_with_halo(cg.slider, shapes[1], halo,
+           parallel::largest_block_with_halo(cg.slider, shapes[1], halo(cg.slider),
                                              parallel::body_periodicity(cg, Body::slider, box));
 }
 

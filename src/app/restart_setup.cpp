@@ -44,8 +44,7 @@ void on_every_rank(const parallel::Communicator& comm, Read&& read) {
 /// by a run of the model `config` describes.
 void check_same_model(const io::Checkpoint& c, const fs::path& file, const fs::path& config_file,
                       const config::Config& config) {
-    const auto n = static_cast<std::size_t>(
-        model::build_cg_model(config.material, config.model, config.sph).n_cg);
+    const auto n = static_cast<std::size_t>(model::build_cg_model(config).n_cg);
     if (c.n_particles != n)
         throw io::InputError(
             fmt::format("{} holds {} particles, but the model of {} has {}: the checkpoint is of a "

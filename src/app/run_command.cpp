@@ -51,8 +51,13 @@ void print_start(const RunSetup& setup, long threads, const DecompositionSize& s
     const auto& cg = setup.sim->cg();
     const auto& ts = setup.time_step;
     const int ranks = setup.sim->comm().size();
-    fmt::print(stderr, "tribosph {} ({}): N_l = {}, {} particles, a_CG = {:.6g} um, {}{} threads\n",
-               TRIBOSPH_VERSION, io::source_commit(), cg.n_l, cg.n_cg, cg.a_cg_m * 1e6,
+    const std::string levels =
+        cg.slider.n_l == cg.substrate.n_l && cg.slider.a_cg_m == cg.substrate.a_cg_m
+            ? fmt::format("N_l = {}, a_CG = {:.6g} um", cg.substrate.n_l, cg.a_cg_m * 1e6)
+            : fmt::format("N_l = {} / {}, a_CG = {:.6g} / {:.6g} um (substrate / slider)",
+                          cg.substrate.n_l, cg.slider.n_l, cg.a_cg_m * 1e6, cg.slider.a_cg_m * 1e6);
+    fmt::print(stderr, "tribosph {} ({}): {}, {} particles, {}{} threads\n", TRIBOSPH_VERSION,
+               io::source_commit(), levels, cg.n_cg,
                ranks > 1 ? fmt::format("{} MPI ranks x ", ranks) : "", threads);
     if (ranks > 1) {
         const auto& cuts = setup.sim->decomposition().cuts();

@@ -15,6 +15,8 @@ namespace tribosph::config {
 struct Config {
     model::MaterialParams material;
     model::ModelParams model;
+    model::BodyParams slider{.turnable = true};
+    model::BodyParams substrate;
     sph::SphParams sph;
     forces::DriveParams drive;
     forces::InterfaceParams interface;
@@ -29,6 +31,8 @@ struct Config {
     void visit_sections(F&& f) {
         f("material", material);
         f("model", model);
+        f("slider", slider);
+        f("substrate", substrate);
         f("sph", sph);
         f("drive", drive);
         f("interface", interface);

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "config/config_error.hpp"
+#include "config/material_table.hpp"
+#include "config/toml_node_text.hpp"
 #include "model/cg_model.hpp"
 
 namespace tribosph::config {
@@ -37,42 +39,6 @@ std::string nearest(std::string_view name, const std::vector<std::string>& candi
         if (d < best_d) best_d = d, best = c;
     }
     return best;
-}
-
-std::string where(const toml::node& node) {
-    const auto& src = node.source();
-    const std::string path = src.path ? *src.path : std::string("<config>");
-    return fmt::format("{}:{}", path, src.begin.line);
-}
-
-/// The value of a number node. toml++'s value<double>() refuses integers that a double cannot
-/// hold exactly (e.g. -9223372036854775808); those are rounded like any other decimal input.
-double number_value(const toml::node& node) {
-    if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
-    return node.as_floating_point()->get();
-}
-
-/// A value as TOML on one line, for messages. Arrays and tables are put together here, element
-/// by element: toml++ 3.3.0's formatter takes log10 of every number of an array to plan its line
-/// breaks, undefined behaviour for inf and nan (found by scripts/fuzz-config.sh).
-std::string show(const toml::node& node) {
-    if (const auto* arr = node.as_array()) {
-        std::string s = "[";
-        for (std::size_t k = 0; k < arr->size(); ++k) s += (k ? ", " : "") + show((*arr)[k]);
-        return s + "]";
-    }
-    if (const auto* table = node.as_table()) {
-        std::string s = "{";
-        bool first = true;
-        for (const auto& [key, value] : *table) {
-            s += fmt::format("{}{} = {}", first ? " " : ", ", key.str(), show(value));
-            first = false;
-        }
-        return s + (first ? "}" : " }");
-    }
-    std::ostringstream os;
-    node.visit([&](const auto& n) { os << toml::toml_formatter{n}; });
-    return os.str();
 }
 
 /// Reads one section's keys into its params struct, checking type and range of each.
@@ -145,6 +111,26 @@ class SectionReader {
         const double v = number_value(*node);
         if (!(std::isfinite(v) && v > 0)) fail(*node, key, "must be \"auto\" or a number > 0");
         value = v;
+    }
+
+    void material(const char* key, model::MaterialChoice& value, const char*) {
+        const toml::node* node = find(key);
+        if (!node) return;
+        if (const toml::table* table = node->as_table()) {
+            value = {"", material_from_table(*table, section_ + "." + key)};
+            return;
+        }
+        if (!node->is_string())
+            fail(*node, key, "must be a material's name or a table of its keys");
+        const std::string name = node->value<std::string>().value();
+        if (!name.empty() && !model::find_material(name))
+            fail(*node, key,
+                 fmt::format("unknown material; known: {} (configs/materials.toml), \"\" for the "
+                             "[material] section, or a table of the keys lattice, a_angstrom, "
+                             "atomic_mass_g_mol, density_g_cm3, shear_modulus_GPa, "
+                             "bulk_modulus_GPa",
+                             model::material_names()));
+        value = {name, std::nullopt};
     }
 
     /// Rejects keys of the section that no parameter claimed.
@@ -245,11 +231,12 @@ Config parse_config(std::string_view toml_text, const std::string& source_name,
             "value at r = 0, and the pair loop's exponential is valid to q^2 = 708)",
             at ? where(*at) : source_name, config.sph.cutoff_h, sph::SphParams::max_cutoff_h));
     }
-    if (auto err = model::geometry_error(config.material, config.model)) {
+    if (auto err = model::geometry_error(config)) {
         // Point at the key named by the error, else at whichever geometry key the user set.
         const toml::node* at = root.at_path(err->key).node();
         for (const char* key :
-             {"model.n_l", "model.slider_um", "model.substrate_um", "model.periodic_x"})
+             {"model.n_l", "slider.n_l", "substrate.n_l", "slider.material", "substrate.material",
+              "model.slider_um", "model.substrate_um", "model.periodic_x"})
             if (!at) at = root.at_path(key).node();
         const std::string location = at ? where(*at) : source_name;
         throw ConfigError(fmt::format("{}: {}: {}", location, err->key, err->message));

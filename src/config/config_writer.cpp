@@ -17,6 +17,11 @@ std::string quoted(const std::string& s) {
     return "\"" + s + "\"";
 }
 
+/// A body's material as a TOML value: its name, or its own table.
+std::string material_value(const model::MaterialChoice& m) {
+    return m.own ? model::material_toml(*m.own) : quoted(m.name);
+}
+
 /// Emits `key = value  # [unit] meaning` lines.
 class TomlWriter {
   public:
@@ -42,6 +47,9 @@ class TomlWriter {
     }
     void auto_or_number(const char* key, const AutoOrNumber& v, const char* unit, const char* doc) {
         line(key, v ? toml_float(*v) : quoted("auto"), unit, doc);
+    }
+    void material(const char* key, const model::MaterialChoice& v, const char* doc) {
+        line(key, material_value(v), "", doc);
     }
 
   private:
@@ -78,6 +86,9 @@ class ReferenceWriter {
     }
     void auto_or_number(const char* key, const AutoOrNumber& v, const char* unit, const char* doc) {
         row(key, unit, v ? toml_float(*v) : quoted("auto"), doc);
+    }
+    void material(const char* key, const model::MaterialChoice& v, const char* doc) {
+        row(key, "", material_value(v), doc);
     }
 
   private:

@@ -3,7 +3,7 @@
 namespace tribosph::forces {
 
 ForceModel ForceModel::from(const DriveParams& d, const InterfaceParams& i, const LoadParams& l,
-                            double a_cg_m) {
+                            double a_cg_m, double pair_a_cg_m) {
     ForceModel m{};
     m.velocity = d.velocity_m_s;
     m.K = d.K_N_m;
@@ -14,6 +14,7 @@ ForceModel ForceModel::from(const DriveParams& d, const InterfaceParams& i, cons
     m.k_interface = {kx, i.ky_over_kx * kx, i.kz_over_kx * kx};
     m.range = i.cutoff == "a_cg" ? InterfaceRange::a_cg : InterfaceRange::pair_h;
     m.a_cg = a_cg_m;
+    m.pair_a_cg = pair_a_cg_m;
     m.load = l.normal_load_uN * 1e-6;
     m.load_on_top_layer = l.apply_to == "slider_top_layer";
     return m;

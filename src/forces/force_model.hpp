@@ -23,15 +23,18 @@ struct ForceModel {
     double gamma_dis;  ///< [1/s]
     Vec3 k_interface;  ///< (k_x, k_y, k_z) [N/m]
     InterfaceRange range;
-    double a_cg;  ///< used when range = a_cg
-    double load;  ///< total normal load L [N], acting in −z
+    /// The substrate's a_CG: the period of the corrugation (the equilibrium height is averaged
+    /// over one passage of it).
+    double a_cg;
+    double pair_a_cg;  ///< the range of eq. (12) when range = a_cg: the two bodies' mean a_CG
+    double load;       ///< total normal load L [N], acting in −z
     bool load_on_top_layer;
     std::int32_t slider_top_layer = -1;  ///< set by distribute_load
     std::size_t loaded_count = 0;        ///< particles that carry the load (distribute_load)
     particles::PeriodicBox periodic;     ///< set from the geometry: model.periodic_x, _y
 
     static ForceModel from(const DriveParams& d, const InterfaceParams& i, const LoadParams& l,
-                           double a_cg_m);
+                           double a_cg_m, double pair_a_cg_m);
 
     /// Length of the start (the ramp) [s]: 0 when there is none.
     double start_duration() const { return start_velocity == velocity ? 0.0 : ramp_duration; }

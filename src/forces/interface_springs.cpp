@@ -60,7 +60,7 @@ double InterfaceSprings::gather(const ForceModel& m, const particles::ParticleSt
         whole_top.add(top.hi[0], top.hi[1], top.hi[2]);
     }
     frame = {whole_top.lo, whole_top.hi};
-    const double reach = m.range == InterfaceRange::pair_h ? h_max : m.a_cg;
+    const double reach = m.range == InterfaceRange::pair_h ? h_max : m.pair_a_cg;
 
     // To each other rank: this rank's particles of each layer within reach of its other layer,
     // as blocks of (layer, count, rows).
@@ -133,8 +133,9 @@ std::size_t InterfaceSprings::apply(const ForceModel& m, const particles::Partic
         grid_.build(top.x, top.y, top.z, ids, reach, m.periodic, &frame);
         for (std::size_t i = 0; i < bottom.gid.size(); ++i) {
             grid_.for_each_candidate(bottom.x[i], bottom.y[i], bottom.z[i], [&](std::uint32_t j) {
-                const double range =
-                    m.range == InterfaceRange::pair_h ? 0.5 * (bottom.h[i] + top.h[j]) : m.a_cg;
+                const double range = m.range == InterfaceRange::pair_h
+                                         ? 0.5 * (bottom.h[i] + top.h[j])
+                                         : m.pair_a_cg;
                 const double dx = m.periodic.dx(bottom.x[i] - top.x[j]);
                 const double dy = m.periodic.dy(bottom.y[i] - top.y[j]);
                 const double dz = bottom.z[i] - top.z[j];

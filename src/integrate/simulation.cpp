@@ -23,17 +23,17 @@ namespace tribosph::integrate {
 
 Simulation::Simulation(const config::Config& config, parallel::Communicator comm)
     : config_(config),
-      cg_(model::build_cg_model(config.material, config.model, config.sph)),
-      sph_(sph::SphModel::from(config.sph, config.material.shear_modulus_GPa,
-                               config.material.density_g_cm3)),
-      forces_(forces::ForceModel::from(config.drive, config.interface, config.load, cg_.a_cg_m)),
+      cg_(model::build_cg_model(config)),
+      sph_(sph::SphModel::from(config, cg_)),
+      forces_(forces::ForceModel::from(config.drive, config.interface, config.load, cg_.a_cg_m,
+                                       0.5 * (cg_.substrate.a_cg_m + cg_.slider.a_cg_m))),
       integrator_(config.run.integrator == "kdk" ? Integrator::kdk : Integrator::staggered) {
-    skin_ = config.neighbors.skin_h * cg_.h0_m;
+    skin_ = config.neighbors.skin_h * cg_.h0_max_m;
     configure_periodic_box();
     decomposition_ = parallel::Decomposition(
         comm,
         parallel::GridCuts(
-            cg_, parallel::choose_grid(cg_, comm.size(), sph_.kappa * cg_.h0_m + skin_,
+            cg_, parallel::choose_grid(cg_, comm.size(), sph_.kappa * cg_.h0_max_m + skin_,
                                        config.parallel.decomposition,
                                        {config.model.periodic_x, config.model.periodic_y})),
         sph_.cross_body, sph_.periodic);
@@ -41,7 +41,7 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
     model::build_lattice(cg_, config.model, decomposition_.cuts().home(comm.rank()), state_, tags_);
     const bool moving = config.drive.slider_initial_velocity == "drive";
     for (std::size_t i = 0; i < state_.size(); ++i) {
-        state_.rho[i] = cg_.rho0;
+        state_.rho[i] = cg_.body(tags_.body[i]).rho0;
         state_.u[i] = config.sph.u0_J_kg;
         if (tags_.is_slider(i) && moving) state_.vx[i] = forces_.velocity;
     }
@@ -65,22 +65,32 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
 }
 
 void Simulation::lift_slider_to_equilibrium(bool moving) {
-    const double range = forces_.range == forces::InterfaceRange::pair_h ? cg_.h0_m : forces_.a_cg;
+    const double range = forces_.range == forces::InterfaceRange::pair_h
+                             ? 0.5 * (cg_.substrate.h0_m + cg_.slider.h0_m)
+                             : forces_.pair_a_cg;
     // The substrate's highest-layer particles that this rank's lowest slider particles can meet
-    // (within the range, for any x-shift up to one a_CG), built from the lattice for the purpose.
-    const model::CellBlock mine = decomposition_.cuts().home(comm().rank()).block[1];
+    // (within the range, for any x-shift up to one a_CG), built from the lattice for the purpose:
+    // the substrate's columns around where this rank's slider particles lie.
+    double lo[2] = {std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::infinity()};
+    double hi[2] = {-lo[0], -lo[1]};
+    for (std::size_t i = 0; i < state_.size(); ++i)
+        if (tags_.is_slider(i)) {
+            lo[0] = std::min(lo[0], state_.x[i]), hi[0] = std::max(hi[0], state_.x[i]);
+            lo[1] = std::min(lo[1], state_.y[i]), hi[1] = std::max(hi[1], state_.y[i]);
+        }
     model::LatticePart around;  // its slider block stays empty
-    if (!mine.empty()) {
-        const long reach = static_cast<long>(std::ceil((range + forces_.a_cg) / cg_.a_cg_m)) + 1;
-        const long offset =
-            static_cast<long>(std::floor(config_.model.slider_x_offset_um * 1e-6 / cg_.a_cg_m));
+    if (lo[0] <= hi[0]) {
+        const double a = cg_.substrate.a_cg_m;
+        const long reach = static_cast<long>(std::ceil((range + forces_.a_cg) / a)) + 2;
+        const auto column = [&](double v) { return static_cast<long>(std::floor(v / a)); };
         const auto& n = cg_.substrate.cells;
         auto& b = around.block[0];
         // On a periodic track the slider's cells may lie past the track's end: take all of x.
-        b.i_lo = config_.model.periodic_x ? 0 : std::max(0L, mine.i_lo + offset - reach);
-        b.i_hi = config_.model.periodic_x ? n[0] : std::min(n[0], mine.i_hi + offset + reach);
-        b.j_lo = config_.model.periodic_y ? 0 : std::max(0L, mine.j_lo - reach);
-        b.j_hi = config_.model.periodic_y ? n[1] : std::min(n[1], mine.j_hi + reach);
+        b.i_lo = config_.model.periodic_x ? 0 : std::max(0L, column(lo[0]) - reach);
+        b.i_hi = config_.model.periodic_x ? n[0] : std::min(n[0], column(hi[0]) + reach + 1);
+        b.j_lo = config_.model.periodic_y ? 0 : std::max(0L, column(lo[1]) - reach);
+        b.j_hi = config_.model.periodic_y ? n[1] : std::min(n[1], column(hi[1]) + reach + 1);
     }
     particles::ParticleState substrate;
     particles::ParticleTags substrate_tags;
@@ -120,7 +130,7 @@ void Simulation::adopt_local_particles() {
 
 void Simulation::configure_periodic_box() {
     // The minimum image is unique only while the list radius stays below half the period.
-    const double list_radius = sph_.kappa * cg_.h0_m + skin_;
+    const double list_radius = sph_.kappa * cg_.h0_max_m + skin_;
     const bool periodic[2] = {config_.model.periodic_x, config_.model.periodic_y};
     const char* key[2] = {"model.periodic_x", "model.periodic_y"};
     const char* what[2] = {"track length L_x", "width"};
@@ -136,8 +146,8 @@ void Simulation::configure_periodic_box() {
         forces_.periodic.length[axis] = length;
     }
     // A finite slider on the track must not reach its own back edge across the wrap.
-    const double gap =
-        static_cast<double>(cg_.substrate.cells[0] - cg_.slider.cells[0]) * cg_.a_cg_m;
+    const double gap = static_cast<double>(cg_.substrate.cells[0]) * cg_.substrate.a_cg_m -
+                       static_cast<double>(cg_.slider.cells[0]) * cg_.slider.a_cg_m;
     if (cg_.layout == model::TrackLayout::finite_slider && gap < list_radius * 1.05)
         throw config::ConfigError(fmt::format(
             "model.slider_um: periodic_x = true with a slider {:.6g} um shorter than the track: "
@@ -145,15 +155,15 @@ void Simulation::configure_periodic_box() {
             "least the neighbour radius {:.6g} um +5%); allowed: a slider as long as the "
             "substrate (periodic) or shorter by at least {} cells",
             gap * 1e6, list_radius * 1e6,
-            static_cast<long>(std::ceil(list_radius * 1.05 / cg_.a_cg_m))));
+            static_cast<long>(std::ceil(list_radius * 1.05 / cg_.slider.a_cg_m))));
 }
 
 double Simulation::max_signal_speed() const {
     double c2 = 0.0;  // longitudinal: c_L² = c_i² + (4/3) μ/ρ_i
     for (std::size_t i = 0; i < derived_.c.size(); ++i)
         if (tags_.owned[i])
-            c2 = std::max(
-                c2, derived_.c[i] * derived_.c[i] + 4.0 / 3.0 * sph_.shear_modulus / state_.rho[i]);
+            c2 = std::max(c2, derived_.c[i] * derived_.c[i] +
+                                  4.0 / 3.0 * sph_.of(tags_.body[i]).shear_modulus / state_.rho[i]);
     return comm().max(std::sqrt(c2));
 }
 
@@ -281,6 +291,7 @@ std::optional<std::string> Simulation::check_stability() const {
     // Without branches, so that the loop below vectorises: a field is finite where f − f = 0,
     // and a sum of such differences is 0 where all are.
     const double v_slider = forces_.drive_velocity(s.time);
+    const double rho0[2] = {cg_.substrate.rho0, cg_.slider.rho0};
     const double* mean_of = mean.data();
     auto measure = [&](std::size_t i) {
         const double finite = (s.x[i] - s.x[i]) + (s.y[i] - s.y[i]) + (s.z[i] - s.z[i]) +
@@ -294,7 +305,7 @@ std::optional<std::string> Simulation::check_stability() const {
         const double dx = s.x[i] - tags_.x0[i] - d[0], dy = s.y[i] - tags_.y0[i] - d[1],
                      dz = s.z[i] - tags_.z0[i] - d[2];
         return Measures{finite == 0.0, std::sqrt(dvx * dvx + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]),
-                        std::sqrt(dx * dx + dy * dy + dz * dz), s.rho[i] / cg_.rho0};
+                        std::sqrt(dx * dx + dy * dy + dz * dz), s.rho[i] / rho0[slider ? 1 : 0]};
     };
     const double ratio_max = run.max_density_ratio, ratio_min = 1.0 / run.max_density_ratio;
     auto at_fault_by = [&](const Measures& m) {

@@ -70,7 +70,7 @@ void write_snapshot_file(const fs::path& file, const integrate::Simulation& sim)
     integer("fixed", t.fixed);
     field("density_kg_m3", s.rho);
     scalar("pressure_Pa", [&](std::size_t i, double* row) {
-        *row = sph::equation_of_state(sph, s.rho[i], s.u[i]).p;
+        *row = sph::equation_of_state(sph, t.body[i], s.rho[i], s.u[i]).p;
     });
     field("internal_energy_J_kg", s.u);
     field("S_xx_Pa", s.sxx);

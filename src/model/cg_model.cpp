@@ -2,32 +2,46 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <string_view>
 
 #include "config/config_error.hpp"
+#include "model/turned_lattice.hpp"
 
 namespace tribosph::model {
 namespace {
 
 constexpr double avogadro = 6.02214076e23;
 constexpr double whole_tolerance = 1e-9;
+constexpr double pi = 3.14159265358979323846;
 
-struct Dimension {
-    const char* body;
-    const char* axis;
-    double length_m;
+/// One body as the geometry checks see it: its name, sizes, metal, level and the key that set
+/// the level.
+struct BodyGeometry {
+    const char* name;
+    std::array<double, 3> size_um, size_m;
+    double a_m;           ///< the metal's cubic lattice constant
+    long n_l;             ///< its level
+    std::string n_l_key;  ///< model.n_l, or slider.n_l / substrate.n_l where the body sets it
 };
 
-std::array<Dimension, 6> dimensions(const ModelParams& m) {
-    const char* axes[3] = {"x", "y", "z"};
-    std::array<Dimension, 6> d{};
-    for (int k = 0; k < 3; ++k) {
-        d[k] = {"slider", axes[k], m.slider_um[k] * 1e-6};
-        d[3 + k] = {"substrate", axes[k], m.substrate_um[k] * 1e-6};
-    }
-    return d;
+BodyGeometry body_geometry(const config::Config& c, const BodyParams& body, const char* name,
+                           const std::array<double, 3>& size_um) {
+    const bool own_level = body.n_l > 0;
+    return {name,
+            size_um,
+            {size_um[0] * 1e-6, size_um[1] * 1e-6, size_um[2] * 1e-6},
+            body_material(c, body).a_angstrom * 1e-10,
+            own_level ? body.n_l : c.model.n_l,
+            own_level ? std::string(name) + ".n_l" : std::string("model.n_l")};
+}
+
+/// The bodies in the order their sizes are checked: the slider first.
+std::array<BodyGeometry, 2> geometries(const config::Config& c) {
+    return {body_geometry(c, c.slider, "slider", c.model.slider_um),
+            body_geometry(c, c.substrate, "substrate", c.model.substrate_um)};
 }
 
 /// Number of cells of size `a` in `length`, or -1 if it is not whole.
@@ -38,24 +52,29 @@ long whole_cells(double length, double a) {
     return static_cast<long>(rounded);
 }
 
-bool fits(const MaterialParams& mat, const ModelParams& m, long n_l) {
-    const double a = n_l * mat.a_bcc_angstrom * 1e-10;
-    for (const auto& d : dimensions(m))
-        if (whole_cells(d.length_m, a) < 0) return false;
-    return true;
+const char* axis_name(int k) {
+    static const char* axes[3] = {"x", "y", "z"};
+    return axes[k];
 }
 
-/// The valid level closest to m.n_l (the lower one of two as close). A level fits when it
-/// divides the bcc cell count of every dimension, i.e. when it divides their gcd; the divisors
-/// are found in O(sqrt(gcd)) (a search over levels took minutes for n_l = 5e7, found by fuzzing).
-long nearest_valid_n_l(const MaterialParams& mat, const ModelParams& m) {
-    const double a_bcc = mat.a_bcc_angstrom * 1e-10;
+/// The valid level closest to the bodies' `n_l` (the lower one of two as close) for the bodies
+/// that `bodies` lists: a level fits when it divides the cubic-cell count of every dimension of
+/// each, i.e. when it divides their gcd; the divisors are found in O(sqrt(gcd)) (a search over
+/// levels took minutes for n_l = 5e7, found by fuzzing).
+long nearest_valid_n_l(const std::vector<const BodyGeometry*>& bodies, long n_l) {
     long g = 0;
-    for (const auto& d : dimensions(m)) g = std::gcd(g, whole_cells(d.length_m, a_bcc));
+    for (const BodyGeometry* b : bodies)
+        for (int k = 0; k < 3; ++k) g = std::gcd(g, whole_cells(b->size_m[k], b->a_m));
+    const auto fits = [&](long c) {
+        for (const BodyGeometry* b : bodies)
+            for (int k = 0; k < 3; ++k)
+                if (whole_cells(b->size_m[k], static_cast<double>(c) * b->a_m) < 0) return false;
+        return true;
+    };
     long best = -1;
     auto consider = [&](long c) {
-        const long dc = std::abs(c - m.n_l), db = std::abs(best - m.n_l);
-        if (fits(mat, m, c) && (best < 0 || dc < db || (dc == db && c < best))) best = c;
+        const long dc = std::abs(c - n_l), db = std::abs(best - n_l);
+        if (fits(c) && (best < 0 || dc < db || (dc == db && c < best))) best = c;
     };
     for (long k = 1; k <= g / k; ++k) {
         if (g % k != 0) continue;
@@ -86,18 +105,100 @@ std::optional<GeometryError> periodic_track_error(const ModelParams& m) {
     return std::nullopt;
 }
 
+/// The slider as long as the track (within rounding): a periodic slider.
+bool slider_spans_track(const ModelParams& m) {
+    return std::abs(m.slider_um[0] - m.substrate_um[0]) <= whole_tolerance * m.substrate_um[0];
+}
+
+/// What a turned slider rules out: a body that must repeat (a periodic slider along x or y), and
+/// a turn that leaves the block without a whole layer.
+std::optional<GeometryError> turned_slider_error(const config::Config& c, const BodyGeometry& g) {
+    const double angle = c.slider.lattice_angle_deg;
+    if (angle == 0.0) return std::nullopt;
+    if (c.model.periodic_y || (c.model.periodic_x && slider_spans_track(c.model)))
+        return GeometryError{
+            "slider.lattice_angle_deg",
+            fmt::format(
+                "lattice_angle_deg = {}: a turned lattice does not repeat, but the slider "
+                "is periodic ({}); allowed: 0, or a finite slider (shorter than the track, "
+                "model.periodic_y = false)",
+                angle,
+                c.model.periodic_y ? "model.periodic_y = true" : "as long as the periodic track")};
+    const double a_cg = static_cast<double>(g.n_l) * g.a_m;
+    const TurnedLayer layer = turned_layer(a_cg, whole_cells(g.size_m[0], a_cg),
+                                           whole_cells(g.size_m[1], a_cg), angle * pi / 180.0);
+    if (layer.size() == 0)
+        return GeometryError{
+            "slider.lattice_angle_deg",
+            fmt::format("lattice_angle_deg = {} leaves no particle of the slider's lattice inside "
+                        "its {} x {} um block: a body needs a whole layer; allowed: a larger "
+                        "slider or a finer slider level",
+                        angle, g.size_um[0], g.size_um[1])};
+    return std::nullopt;
+}
+
+/// Counts the lattice points of an interior particle's neighbourhood within κ h0 (in a_CG).
+long lattice_neighbours(double reach) {
+    const long n = static_cast<long>(std::ceil(reach));
+    long count = 0;
+    for (long i = -n; i <= n; ++i)
+        for (long j = -n; j <= n; ++j)
+            for (long k = -n; k <= n; ++k) {
+                const double r2 = static_cast<double>(i * i + j * j + k * k);
+                if (r2 > 0 && r2 < reach * reach) ++count;
+            }
+    return count;
+}
+
+BodyModel build_body(const config::Config& c, const BodyParams& params,
+                     const std::array<double, 3>& size_um, bool turnable) {
+    BodyModel b;
+    b.material = body_material(c, params);
+    b.material_section = params.material.uses_material_section();
+    b.n_l = params.n_l > 0 ? params.n_l : c.model.n_l;
+    b.a_m = b.material.a_angstrom * 1e-10;
+    b.atom_mass_kg = b.material.atomic_mass_g_mol * 1e-3 / avogadro;
+    b.a_cg_m = static_cast<double>(b.n_l) * b.a_m;
+    const double nl3 = std::pow(static_cast<double>(b.n_l), 3);
+    b.m_cg_kg = static_cast<double>(atoms_per_cell(b.material.lattice)) * nl3 * b.atom_mass_kg;
+    b.rho0 = b.material.density_g_cm3 * 1e3;
+    b.h0_m = c.sph.eta * std::cbrt(b.m_cg_kg / b.rho0);
+    for (int k = 0; k < 3; ++k) b.cells[k] = whole_cells(size_um[k] * 1e-6, b.a_cg_m);
+    if (turnable && params.lattice_angle_deg != 0.0) {
+        b.angle_rad = params.lattice_angle_deg * pi / 180.0;
+        b.turned = turned_layer(b.a_cg_m, b.cells[0], b.cells[1], b.angle_rad);
+    }
+    b.neighbours_in_cutoff = lattice_neighbours(c.sph.cutoff_h * b.h0_m / b.a_cg_m);
+    return b;
+}
+
 }  // namespace
 
-std::optional<GeometryError> geometry_error(const MaterialParams& mat, const ModelParams& m) {
-    const double a_bcc = mat.a_bcc_angstrom * 1e-10;
-    for (const auto& d : dimensions(m)) {
-        if (whole_cells(d.length_m, a_bcc) < 0)
-            return GeometryError{
-                fmt::format("model.{}_um", d.body),
-                fmt::format(
-                    "the {} {} size {} um is {} bcc cells of {} angstrom, not a whole number",
-                    d.body, d.axis, d.length_m * 1e6, d.length_m / a_bcc, mat.a_bcc_angstrom)};
-    }
+Material body_material(const config::Config& c, const BodyParams& body) {
+    if (body.material.own) return *body.material.own;
+    if (!body.material.name.empty()) return *find_material(body.material.name);
+    const MaterialParams& m = c.material;
+    return {CubicLattice::bcc, m.a_bcc_angstrom,    m.atomic_mass_g_mol,
+            m.density_g_cm3,   m.shear_modulus_GPa, c.sph.bulk_modulus_GPa};
+}
+
+std::string material_label(const BodyParams& body) {
+    if (body.material.own) return "own";
+    return body.material.name.empty() ? "[material]" : body.material.name;
+}
+
+std::optional<GeometryError> geometry_error(const config::Config& c) {
+    const auto bodies = geometries(c);
+    for (const BodyGeometry& b : bodies)
+        for (int k = 0; k < 3; ++k)
+            if (whole_cells(b.size_m[k], b.a_m) < 0)
+                return GeometryError{
+                    fmt::format("model.{}_um", b.name),
+                    fmt::format("the {} {} size {} um is {} cubic cells of {} angstrom, not a "
+                                "whole number",
+                                b.name, axis_name(k), b.size_um[k], b.size_m[k] / b.a_m,
+                                b.a_m * 1e10)};
+    const ModelParams& m = c.model;
     if (m.periodic_y &&
         std::abs(m.slider_um[1] - m.substrate_um[1]) > whole_tolerance * m.substrate_um[1])
         return GeometryError{
@@ -105,20 +206,25 @@ std::optional<GeometryError> geometry_error(const MaterialParams& mat, const Mod
             fmt::format("periodic_y = true needs equal widths, but the slider is {} um "
                         "and the substrate {} um wide in y",
                         m.slider_um[1], m.substrate_um[1])};
-    const double a = m.n_l * a_bcc;
-    for (const auto& d : dimensions(m)) {
-        if (whole_cells(d.length_m, a) < 0) {
-            const long best = nearest_valid_n_l(mat, m);
-            const bool track = m.periodic_x && d.body == std::string_view("substrate") &&
-                               d.axis == std::string_view("x");
+    for (const BodyGeometry& b : bodies) {
+        const double a = static_cast<double>(b.n_l) * b.a_m;
+        for (int k = 0; k < 3; ++k) {
+            if (whole_cells(b.size_m[k], a) >= 0) continue;
+            // The bodies that share the level at fault: the nearest level must fit each of them.
+            std::vector<const BodyGeometry*> sharing;
+            for (const BodyGeometry& other : bodies)
+                if (other.n_l_key == b.n_l_key) sharing.push_back(&other);
+            const long best = nearest_valid_n_l(sharing, b.n_l);
+            const bool track = m.periodic_x && b.name == std::string_view("substrate") && k == 0;
             return GeometryError{
-                "model.n_l",
+                b.n_l_key,
                 fmt::format("n_l = {} does not fit: the {} {} size {} um is {:.6g} CG cells of "
                             "a_CG = {:.6g} um, not a whole number{}; nearest valid n_l = {}",
-                            m.n_l, d.body, d.axis, d.length_m * 1e6, d.length_m / a, a * 1e6,
+                            b.n_l, b.name, axis_name(k), b.size_um[k], b.size_m[k] / a, a * 1e6,
                             track ? " (the periodic track's length L_x must be one)" : "", best)};
         }
     }
+    if (auto err = turned_slider_error(c, bodies[0])) return err;
     if (m.periodic_x) return periodic_track_error(m);
     return std::nullopt;
 }
@@ -146,44 +252,25 @@ const char* layout_description(TrackLayout layout) {
     }
 }
 
-CgModel build_cg_model(const MaterialParams& mat, const ModelParams& m, const sph::SphParams& sph) {
-    if (auto err = geometry_error(mat, m))
-        throw config::ConfigError(err->key + ": " + err->message);
+CgModel build_cg_model(const config::Config& c) {
+    if (auto err = geometry_error(c)) throw config::ConfigError(err->key + ": " + err->message);
+    const ModelParams& m = c.model;
     CgModel cg;
-    cg.n_l = m.n_l;
-    cg.a_bcc_m = mat.a_bcc_angstrom * 1e-10;
-    cg.atom_mass_kg = mat.atomic_mass_g_mol * 1e-3 / avogadro;
-    cg.a_cg_m = static_cast<double>(m.n_l) * cg.a_bcc_m;
-    const double nl3 = std::pow(static_cast<double>(m.n_l), 3);
-    cg.m_cg_kg = 2.0 * nl3 * cg.atom_mass_kg;
-    double volume = 0;
-    for (int k = 0; k < 3; ++k) {
-        cg.slider.cells[k] = whole_cells(m.slider_um[k] * 1e-6, cg.a_cg_m);
-        cg.substrate.cells[k] = whole_cells(m.substrate_um[k] * 1e-6, cg.a_cg_m);
-    }
-    volume = m.slider_um[0] * m.slider_um[1] * m.slider_um[2] +
-             m.substrate_um[0] * m.substrate_um[1] * m.substrate_um[2];
-    cg.n_atom = 2.0 * volume * 1e-18 / std::pow(cg.a_bcc_m, 3);
+    cg.substrate = build_body(c, c.substrate, m.substrate_um, false);
+    cg.slider = build_body(c, c.slider, m.slider_um, true);
+    cg.a_cg_m = cg.substrate.a_cg_m;
+    cg.h0_max_m = std::max(cg.substrate.h0_m, cg.slider.h0_m);
+    for (const BodyModel* b : {&cg.substrate, &cg.slider})
+        cg.n_atom += static_cast<double>(atoms_per_cell(b->material.lattice)) *
+                     static_cast<double>(b->count()) * std::pow(static_cast<double>(b->n_l), 3);
     cg.n_cg = cg.slider.count() + cg.substrate.count();
-    if (std::abs(cg.n_cg * 2.0 * nl3 - cg.n_atom) > 1e-9 * cg.n_atom)
-        throw std::logic_error("CG particle count inconsistent with N_atom");
-    cg.n_f = cg.slider.cells[0] * cg.slider.cells[1];
-    cg.n_substrate_top = cg.substrate.cells[0] * cg.substrate.cells[1];
+    cg.n_f = cg.slider.layer_count();
+    cg.n_substrate_top = cg.substrate.layer_count();
     const long layers = std::min(m.fixed_substrate_layers, cg.substrate.cells[2]);
-    cg.n_fixed = cg.substrate.cells[0] * cg.substrate.cells[1] * layers;
-    cg.rho0 = mat.density_g_cm3 * 1e3;
-    cg.h0_m = sph.eta * std::cbrt(cg.m_cg_kg / cg.rho0);
+    cg.n_fixed = cg.substrate.layer_count() * layers;
     if (m.periodic_x)
-        cg.layout = cg.slider.cells[0] == cg.substrate.cells[0] ? TrackLayout::periodic_slider
-                                                                : TrackLayout::finite_slider;
-    const double reach = sph.cutoff_h * cg.h0_m / cg.a_cg_m;
-    const long n = static_cast<long>(std::ceil(reach));
-    for (long i = -n; i <= n; ++i)
-        for (long j = -n; j <= n; ++j)
-            for (long k = -n; k <= n; ++k) {
-                const double r2 = static_cast<double>(i * i + j * j + k * k);
-                if (r2 > 0 && r2 < reach * reach) ++cg.neighbours_in_cutoff;
-            }
+        cg.layout =
+            slider_spans_track(m) ? TrackLayout::periodic_slider : TrackLayout::finite_slider;
     return cg;
 }
 

@@ -1,7 +1,9 @@
 #include "model/lattice_builder.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <numeric>
 
 namespace tribosph::model {
 namespace {
@@ -23,8 +25,7 @@ bool meets(long origin, long side, long lo, long hi) {
 /// counts the cells of every cube outside the block without visiting them, so it costs the
 /// block's cells, not the body's.
 template <class Emit>
-void morton_walk(const BodyLattice& lat, const CellBlock& block, Emit&& emit) {
-    const auto& n = lat.cells;
+void morton_walk(const std::array<long, 3>& n, const CellBlock& block, Emit&& emit) {
     long side = 1;
     while (side < std::max({n[0], n[1], n[2]})) side *= 2;
     std::uint64_t rank = 0;
@@ -46,6 +47,60 @@ void morton_walk(const BodyLattice& lat, const CellBlock& block, Emit&& emit) {
     if (!block.empty()) visit(visit, 0, 0, 0, side);
 }
 
+/// The Morton key of lattice indices (i, j, k) < 2^21: their bits interleaved, i lowest (the
+/// order of morton_walk's children).
+std::uint64_t morton_key(long i, long j, long k) {
+    std::uint64_t key = 0;
+    for (int bit = 0; bit < 21; ++bit) {
+        key |= static_cast<std::uint64_t>((i >> bit) & 1) << (3 * bit);
+        key |= static_cast<std::uint64_t>((j >> bit) & 1) << (3 * bit + 1);
+        key |= static_cast<std::uint64_t>((k >> bit) & 1) << (3 * bit + 2);
+    }
+    return key;
+}
+
+/// Whether the turned layer's point p lies in the columns of `block` (its grid of spacing a).
+bool in_columns(const TurnedLayer& layer, std::size_t p, double a, const CellBlock& block) {
+    const auto i = static_cast<long>(std::floor(layer.x[p] / a));
+    const auto j = static_cast<long>(std::floor(layer.y[p] / a));
+    return i >= block.i_lo && i < block.i_hi && j >= block.j_lo && j < block.j_hi;
+}
+
+/// Calls emit(rank, p, k) for the turned body's particles (layer point p, layer k) in the columns
+/// of `block`, in ascending Morton order of their turned lattice indices, with each particle's
+/// rank in that order among all the body's particles.
+template <class Emit>
+void turned_walk(const BodyModel& body, const CellBlock& block, Emit&& emit) {
+    const TurnedLayer& layer = *body.turned;
+    const std::size_t per_layer = layer.size(), layers = static_cast<std::size_t>(body.cells[2]);
+    std::vector<std::uint64_t> key(per_layer * layers);
+    for (std::size_t k = 0; k < layers; ++k)
+        for (std::size_t p = 0; p < per_layer; ++p)
+            key[k * per_layer + p] = morton_key(layer.i[p], layer.j[p], static_cast<long>(k));
+    std::vector<std::size_t> order(key.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+    if (block.empty()) return;
+    for (std::size_t rank = 0; rank < order.size(); ++rank) {
+        const std::size_t p = order[rank] % per_layer, k = order[rank] / per_layer;
+        if (in_columns(layer, p, body.a_cg_m, block)) emit(rank, p, k);
+    }
+}
+
+/// Particles of `body` in the columns of `block`.
+std::size_t count_in(const BodyModel& body, const CellBlock& block) {
+    if (block.empty()) return 0;
+    const auto layers = static_cast<std::size_t>(body.cells[2]);
+    if (!body.turned)
+        return static_cast<std::size_t>((block.i_hi - block.i_lo) * (block.j_hi - block.j_lo)) *
+               layers;
+    std::size_t n = 0;
+    for (std::size_t p = 0; p < body.turned->size(); ++p)
+        n += in_columns(*body.turned, p, body.a_cg_m, block);
+    return n * layers;
+}
+
 }  // namespace
 
 LatticePart LatticePart::whole(const CgModel& cg) {
@@ -56,15 +111,7 @@ LatticePart LatticePart::whole(const CgModel& cg) {
 }
 
 std::size_t LatticePart::count(const CgModel& cg) const {
-    std::size_t n = 0;
-    const BodyLattice* lattices[2] = {&cg.substrate, &cg.slider};
-    for (std::size_t b = 0; b < 2; ++b) {
-        const CellBlock& c = block[b];
-        if (c.empty()) continue;
-        n +=
-            static_cast<std::size_t>((c.i_hi - c.i_lo) * (c.j_hi - c.j_lo) * lattices[b]->cells[2]);
-    }
-    return n;
+    return count_in(cg.substrate, block[0]) + count_in(cg.slider, block[1]);
 }
 
 void build_lattice(const CgModel& cg, const ModelParams& params, const LatticePart& part,
@@ -75,34 +122,49 @@ void build_lattice(const CgModel& cg, const ModelParams& params, const LatticePa
     tags = particles::ParticleTags{};
     tags.gid.resize(n);
     tags.owned.assign(n, 1);
-    tags.mass.assign(n, cg.m_cg_kg);
+    tags.mass.resize(n);
     tags.body.resize(n);
     tags.layer.resize(n);
     tags.fixed.assign(n, 0);
-    const double a = cg.a_cg_m;
-    const double slider_z0 =
-        (static_cast<double>(cg.substrate.cells[2]) - 0.5 + params.gap_a_cg) * a;
-    const double slider_x0 = params.slider_x_offset_um * 1e-6 + 0.5 * a;
+    const double a_sub = cg.substrate.a_cg_m, a_sl = cg.slider.a_cg_m;
+    // The gap in the mean of the two a_CG (for equal bodies exactly gap_a_cg a_CG).
+    const double gap = params.gap_a_cg * (0.5 * (a_sub + a_sl) / a_sub);
+    const double slider_z0 = (static_cast<double>(cg.substrate.cells[2]) - 0.5 + gap) * a_sub;
+    const double slider_x_edge = params.slider_x_offset_um * 1e-6;
 
     std::size_t idx = 0;
-    auto place = [&](const BodyLattice& lat, Body body, std::uint64_t first_gid, double x_start,
+    auto tag = [&](std::uint64_t gid, Body body, long k, double mass) {
+        tags.gid[idx] = static_cast<std::uint32_t>(gid);
+        tags.body[idx] = body;
+        tags.layer[idx] = static_cast<std::int32_t>(k);
+        tags.mass[idx] = mass;
+        if (body == Body::substrate && k < params.fixed_substrate_layers) tags.fixed[idx] = 1;
+        ++idx;
+    };
+    auto place = [&](const BodyModel& b, Body body, std::uint64_t first_gid, double x_start,
                      double z_start) {
-        morton_walk(lat, part.block[static_cast<std::size_t>(body)],
+        const double a = b.a_cg_m;
+        morton_walk(b.cells, part.block[static_cast<std::size_t>(body)],
                     [&](std::uint64_t rank, long i, long j, long k) {
-                        tags.gid[idx] = static_cast<std::uint32_t>(first_gid + rank);
                         state.x[idx] = x_start + static_cast<double>(i) * a;
                         state.y[idx] = (static_cast<double>(j) + 0.5) * a;
                         state.z[idx] = z_start + static_cast<double>(k) * a;
-                        tags.body[idx] = body;
-                        tags.layer[idx] = static_cast<std::int32_t>(k);
-                        if (body == Body::substrate && k < params.fixed_substrate_layers)
-                            tags.fixed[idx] = 1;
-                        ++idx;
+                        tag(first_gid + rank, body, k, b.m_cg_kg);
                     });
     };
-    place(cg.substrate, Body::substrate, 0, 0.5 * a, 0.5 * a);
-    place(cg.slider, Body::slider, static_cast<std::uint64_t>(cg.substrate.count()), slider_x0,
-          slider_z0);
+    place(cg.substrate, Body::substrate, 0, 0.5 * a_sub, 0.5 * a_sub);
+    const auto slider_first = static_cast<std::uint64_t>(cg.substrate.count());
+    if (!cg.slider.turned) {
+        place(cg.slider, Body::slider, slider_first, slider_x_edge + 0.5 * a_sl, slider_z0);
+    } else {
+        const TurnedLayer& layer = *cg.slider.turned;
+        turned_walk(cg.slider, part.block[1], [&](std::size_t rank, std::size_t p, std::size_t k) {
+            state.x[idx] = slider_x_edge + layer.x[p];
+            state.y[idx] = layer.y[p];
+            state.z[idx] = slider_z0 + static_cast<double>(k) * a_sl;
+            tag(slider_first + rank, Body::slider, static_cast<long>(k), cg.slider.m_cg_kg);
+        });
+    }
     tags.x0 = state.x;
     tags.y0 = state.y;
     tags.z0 = state.z;

@@ -1,12 +1,15 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "config/key_constraint.hpp"
+#include "model/material.hpp"
 
 namespace tribosph::model {
 
-/// [material]: bcc Fe constants (SPEC §1, §7).
+/// [material]: bcc Fe constants (SPEC §1, §7): the paper's iron, what a body is made of unless
+/// its own section ([slider], [substrate]) names another material.
 struct MaterialParams {
     double shear_modulus_GPa = 52.5;  ///< μ of eq. (7)
     double density_g_cm3 = 7.86;      ///< ρ0, initial density [choice: 7.86 vs 2m/a_bcc³]
@@ -61,6 +64,36 @@ struct ModelParams {
         v.boolean("periodic_y", periodic_y,
                   "periodic boundary across the width y (needs equal slider and substrate widths); "
                   "false: no periodic boundaries [choice]");
+    }
+};
+
+/// [slider] and [substrate]: what each body is made of, how finely it is coarse-grained and (the
+/// slider) how its lattice is turned (docs/materials.md).
+struct BodyParams {
+    MaterialChoice material;  ///< "" : the [material] section (the paper's bcc Fe)
+    long n_l = 0;             ///< 0: model.n_l
+    std::string eos = "auto";
+    double lattice_angle_deg = 0.0;
+    bool turnable = false;  ///< the slider: lattice_angle_deg is one of its keys
+
+    template <class Visitor>
+    void visit(Visitor& v) {
+        using config::Range;
+        v.material("material", material,
+                   "what the body is made of: \"\" the [material] section (the paper's bcc Fe), "
+                   "a metal of configs/materials.toml by name (Fe, W, Mo, Cr, Cu, Al, Ni, Ag, "
+                   "Au), or a table of its keys {lattice, a_angstrom, atomic_mass_g_mol, "
+                   "density_g_cm3, shear_modulus_GPa, bulk_modulus_GPa} for one of your own");
+        v.integer("n_l", n_l, 0, "1",
+                  "the body's CG level N_l (cubic cells per CG particle edge); 0: model.n_l");
+        v.choice("eos", eos, {"auto", "ideal_gas", "linear"},
+                 "the body's equation of state: \"auto\" sph.eos for the [material] body (the "
+                 "paper's), \"linear\" with the material's bulk modulus for a named or own "
+                 "material; \"ideal_gas\" p = (h_cr-1) rho u or \"linear\" p = K (rho/rho0 - 1)");
+        if (turnable)
+            v.number("lattice_angle_deg", lattice_angle_deg, Range::any_finite, "deg",
+                     "the slider's lattice turned about z by this angle before it is carved to "
+                     "its block (particles kept whose cell centre lies inside)");
     }
 };
 

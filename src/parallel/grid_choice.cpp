@@ -34,7 +34,7 @@ long widest_with_halo(long n, int parts, long halo, bool periodic) {
 
 }  // namespace
 
-long largest_block_with_halo(const model::BodyLattice& lattice, GridShape shape, long halo_planes,
+long largest_block_with_halo(const model::BodyModel& lattice, GridShape shape, long halo_planes,
                              PeriodicAxes periodic) {
     const auto& n = lattice.cells;
     return widest_with_halo(n[0], shape.px, halo_planes, periodic.x) *
@@ -43,11 +43,11 @@ long largest_block_with_halo(const model::BodyLattice& lattice, GridShape shape,
 
 PeriodicAxes body_periodicity(const model::CgModel& cg, particles::Body body, PeriodicAxes box) {
     const bool spans =
-        body == particles::Body::substrate || cg.slider.cells[0] == cg.substrate.cells[0];
+        body == particles::Body::substrate || cg.layout == model::TrackLayout::periodic_slider;
     return {box.x && spans, box.y};
 }
 
-long estimated_ghosts(const model::BodyLattice& lattice, GridShape shape, long halo_planes,
+long estimated_ghosts(const model::BodyModel& lattice, GridShape shape, long halo_planes,
                       PeriodicAxes periodic) {
     const auto& n = lattice.cells;
     // Block (ix, iy) holds (w_x + halo_x)(w_y + halo_y) columns with its halo: the sums over
@@ -59,10 +59,10 @@ long estimated_ghosts(const model::BodyLattice& lattice, GridShape shape, long h
 
 std::array<GridShape, 2> choose_grid(const model::CgModel& cg, int ranks, double halo_radius_m,
                                      const std::string& mode, PeriodicAxes periodic) {
-    const long halo = static_cast<long>(std::floor(halo_radius_m / cg.a_cg_m));
     std::array<GridShape, 2> best;
-    const model::BodyLattice* lattices[2] = {&cg.substrate, &cg.slider};
+    const model::BodyModel* lattices[2] = {&cg.substrate, &cg.slider};
     for (std::size_t b = 0; b < 2; ++b) {
+        const long halo = static_cast<long>(std::floor(halo_radius_m / lattices[b]->a_cg_m));
         long fewest = std::numeric_limits<long>::max();
         best[b] = {ranks, 1};
         for (int py = 1; py <= ranks; ++py) {  // ascending: fewer y cuts win ties

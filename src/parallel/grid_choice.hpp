@@ -17,12 +17,12 @@ struct PeriodicAxes {
 /// Ghosts of one body cut into `shape` (summed over the ranks), estimated from its lattice: a
 /// block of columns holds ghost copies of the `halo_planes` lattice planes beyond each of its
 /// cut faces (across a period too where `periodic` says so), the corners counted whole.
-long estimated_ghosts(const model::BodyLattice& lattice, GridShape shape, long halo_planes,
+long estimated_ghosts(const model::BodyModel& lattice, GridShape shape, long halo_planes,
                       PeriodicAxes periodic);
 
 /// The most particles, owned and ghosts, that one block of the body cut into `shape` holds: the
 /// widest block along x with its halo times the widest along y with its halo, whole columns.
-long largest_block_with_halo(const model::BodyLattice& lattice, GridShape shape, long halo_planes,
+long largest_block_with_halo(const model::BodyModel& lattice, GridShape shape, long halo_planes,
                              PeriodicAxes periodic);
 
 /// The axes along which `body` of `cg` is itself periodic: y with model.periodic_y; x with

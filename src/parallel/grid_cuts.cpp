@@ -29,14 +29,14 @@ int slab_of(const std::vector<double>& cuts, double rel) {
 }  // namespace
 
 GridCuts::GridCuts(const model::CgModel& cg, std::array<GridShape, 2> shape) {
-    const model::BodyLattice* lattices[2] = {&cg.substrate, &cg.slider};
+    const model::BodyModel* lattices[2] = {&cg.substrate, &cg.slider};
     for (std::size_t b = 0; b < 2; ++b) {
         Body& body = body_[b];
         body.shape = shape[b];
         body.first_x = first_planes(lattices[b]->cells[0], shape[b].px);
         body.first_y = first_planes(lattices[b]->cells[1], shape[b].py);
-        body.cut_x = cut_positions(body.first_x, cg.a_cg_m);
-        body.cut_y = cut_positions(body.first_y, cg.a_cg_m);
+        body.cut_x = cut_positions(body.first_x, lattices[b]->a_cg_m);
+        body.cut_y = cut_positions(body.first_y, lattices[b]->a_cg_m);
     }
 }
 

@@ -13,11 +13,14 @@ struct PressureAndSoundSpeed {
     double c;
 };
 
-/// Equation of state (SPEC §3). Paper: p = (h_cr − 1) ρ u, c = sqrt(max(h_cr p / ρ, 0)) (never
-/// NaN for u < 0). Option "linear": p = K (ρ/ρ0 − 1), c = sqrt(K/ρ).
-inline PressureAndSoundSpeed equation_of_state(const SphModel& m, double rho, double u) {
-    if (m.eos == Eos::linear)
-        return {m.bulk_modulus * (rho / m.rho0 - 1.0), std::sqrt(m.bulk_modulus / rho)};
+/// Equation of state (SPEC §3) of a particle of `body`. Paper: p = (h_cr − 1) ρ u,
+/// c = sqrt(max(h_cr p / ρ, 0)) (never NaN for u < 0). Option "linear": p = K (ρ/ρ0 − 1),
+/// c = sqrt(K/ρ), with the body's K and ρ0.
+inline PressureAndSoundSpeed equation_of_state(const SphModel& m, particles::Body body, double rho,
+                                               double u) {
+    const BodyMaterial& b = m.of(body);
+    if (b.eos == Eos::linear)
+        return {b.bulk_modulus * (rho / b.rho0 - 1.0), std::sqrt(b.bulk_modulus / rho)};
     const double p = (m.h_cr - 1.0) * rho * u;
     return {p, std::sqrt(std::max(m.h_cr * p / rho, 0.0))};
 }

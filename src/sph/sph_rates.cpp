@@ -593,7 +593,7 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
                 Mat9 G;
                 for (std::size_t a = 0; a < 9; ++a) G[a] = sum(L::g + a);
                 const Sym6 S{s.sxx[i], s.syy[i], s.szz[i], s.sxy[i], s.sxz[i], s.syz[i]};
-                const Sym6 dS = deviatoric_stress_rate(G, S, m.shear_modulus);
+                const Sym6 dS = deviatoric_stress_rate(G, S, m.of(tags.body[i]).shear_modulus);
                 r.dsxx[i] = dS[0], r.dsyy[i] = dS[1], r.dszz[i] = dS[2];
                 r.dsxy[i] = dS[3], r.dsxz[i] = dS[4], r.dsyz[i] = dS[5];
             }
@@ -630,7 +630,7 @@ void update_derived_fields(const SphModel& m, const particles::ParticleState& s,
         }
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
-            const auto [p, c] = equation_of_state(m, s.rho[i], s.u[i]);
+            const auto [p, c] = equation_of_state(m, tags.body[i], s.rho[i], s.u[i]);
             d.p[i] = p;
             d.c[i] = c;
             d.vol[i] = tags.mass[i] / s.rho[i];

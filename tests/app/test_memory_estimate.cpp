@@ -20,7 +20,7 @@ MemoryEstimate estimate(long n_l, int ranks, bool restart = false,
     overrides.insert(overrides.end(), more.begin(), more.end());
     const auto config = config::load_config(
         std::string(TRIBOSPH_SOURCE_DIR) + "/configs/paper/reference-432k.toml", overrides);
-    const auto cg = model::build_cg_model(config.material, config.model, config.sph);
+    const auto cg = model::build_cg_model(config);
     return estimate_memory(cg, config, ranks, restart);
 }
 

@@ -27,9 +27,10 @@ namespace {
 // A generic view of a Config: every key as "section.key" -> value, through the same visit()
 // the loader and writer use, so that a key added later is covered automatically.
 
-using Value = std::variant<double, long, bool, std::string, std::array<double, 3>, AutoOrNumber>;
+using Value = std::variant<double, long, bool, std::string, std::array<double, 3>, AutoOrNumber,
+                           model::MaterialChoice>;
 
-enum class Kind { number, integer, vector3, boolean, choice, auto_or_number };
+enum class Kind { number, integer, vector3, boolean, choice, auto_or_number, material };
 
 struct KeyInfo {
     Kind kind;
@@ -59,6 +60,9 @@ class Collector {
     }
     void auto_or_number(const char* k, const AutoOrNumber& v, const char*, const char*) {
         out_[name(k)] = {Kind::auto_or_number, v};
+    }
+    void material(const char* k, const model::MaterialChoice& v, const char*) {
+        out_[name(k)] = {Kind::material, v};
     }
 
   private:
@@ -253,6 +257,11 @@ std::pair<std::string, Value> other_value(const std::string& key, const KeyInfo&
             break;
         case Kind::auto_or_number:
             return {"123.5", AutoOrNumber(123.5)};
+        case Kind::material: {
+            // A material of one's own whose lattice constant (the paper's) keeps the sizes whole.
+            const model::Material own{model::CubicLattice::bcc, 2.85, 63.546, 8.96, 48.0, 140.0};
+            return {model::material_toml(own), model::MaterialChoice{"", own}};
+        }
         case Kind::vector3: {
             auto v = std::get<std::array<double, 3>>(info.value);
             for (double& c : v) c = 2.0 * c + 1.0;

@@ -191,6 +191,7 @@ ForceModel interface_model(Vec3 k, InterfaceRange range = InterfaceRange::pair_h
     m.k_interface = k;
     m.range = range;
     m.a_cg = a_cg;
+    m.pair_a_cg = a_cg;
     m.load = 0.0;
     m.load_on_top_layer = false;
     return m;

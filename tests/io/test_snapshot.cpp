@@ -147,7 +147,9 @@ TEST_F(Snapshots, HdfFilesHoldEveryArrayWithTheSimulationsValues) {
         ASSERT_EQ(vel[3 * i + 1], s.vy[i]);
         ASSERT_EQ(rho[i], s.rho[i]);
         ASSERT_EQ(sxy[i], s.sxy[i]);
-        ASSERT_EQ(p[i], sph::equation_of_state(sim_->sph_model(), s.rho[i], s.u[i]).p);
+        ASSERT_EQ(
+            p[i],
+            sph::equation_of_state(sim_->sph_model(), sim_->tags().body[i], s.rho[i], s.u[i]).p);
         const double j2 = 0.5 * (s.sxx[i] * s.sxx[i] + s.syy[i] * s.syy[i] + s.szz[i] * s.szz[i]) +
                           s.sxy[i] * s.sxy[i] + s.sxz[i] * s.sxz[i] + s.syz[i] * s.syz[i];
         ASSERT_NEAR(vm[i], std::sqrt(3.0 * j2), 1e-12 * (std::sqrt(3.0 * j2) + 1e-30));

@@ -21,10 +21,17 @@ namespace {
     return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
 }
 
+/// The default configuration with [model] set to `p`.
+config::Config with_model(const ModelParams& p) {
+    config::Config c;
+    c.model = p;
+    return c;
+}
+
 CgModel build(long n_l) {
     ModelParams p;
     p.n_l = n_l;
-    return build_cg_model(MaterialParams{}, p, sph::SphParams{});
+    return build_cg_model(with_model(p));
 }
 
 struct TableRow {
@@ -47,10 +54,10 @@ TEST(CgModel, PaperTable) {
     for (const TableRow& row : kTable) {
         SCOPED_TRACE("N_l = " + std::to_string(row.n_l));
         const CgModel cg = build(row.n_l);
-        EXPECT_EQ(cg.n_l, row.n_l);
+        EXPECT_EQ(cg.substrate.n_l, row.n_l);
         EXPECT_NEAR(cg.a_cg_m, row.a_cg_um * 1e-6, 1e-12 * row.a_cg_um * 1e-6);
         // The table's masses have 5 significant digits.
-        EXPECT_NEAR(cg.m_cg_kg, row.m_cg_kg, 1e-4 * row.m_cg_kg);
+        EXPECT_NEAR(cg.substrate.m_cg_kg, row.m_cg_kg, 1e-4 * row.m_cg_kg);
         EXPECT_EQ(cg.substrate.cells, row.substrate);
         EXPECT_EQ(cg.slider.cells, row.slider);
         EXPECT_EQ(cg.n_cg, row.n_cg);
@@ -63,8 +70,8 @@ TEST(CgModel, PaperTable) {
         // N_CG · 2 N_l³ = N_atom
         const double nl3 = std::pow(static_cast<double>(row.n_l), 3);
         EXPECT_NEAR(static_cast<double>(cg.n_cg) * 2.0 * nl3, cg.n_atom, 1e-9 * cg.n_atom);
-        EXPECT_NEAR(cg.a_bcc_m, 2.85e-10, 1e-15 * 2.85e-10);
-        EXPECT_NEAR(cg.rho0, 7860.0, 1e-12 * 7860.0);
+        EXPECT_NEAR(cg.substrate.a_m, 2.85e-10, 1e-15 * 2.85e-10);
+        EXPECT_NEAR(cg.substrate.rho0, 7860.0, 1e-12 * 7860.0);
     }
 }
 
@@ -72,11 +79,12 @@ TEST(CgModel, MassFromAtomsAndSmoothingLength) {
     const CgModel cg = build(3000);
     // m = 55.845 g/mol / N_A; M_CG = 2 N_l³ m
     const double m = 55.845e-3 / 6.02214076e23;
-    EXPECT_NEAR(cg.atom_mass_kg, m, 1e-12 * m);
-    EXPECT_NEAR(cg.m_cg_kg, 2.0 * 27e9 * m, 1e-12 * cg.m_cg_kg);
+    EXPECT_NEAR(cg.substrate.atom_mass_kg, m, 1e-12 * m);
+    EXPECT_NEAR(cg.substrate.m_cg_kg, 2.0 * 27e9 * m, 1e-12 * cg.substrate.m_cg_kg);
     // h0 = η (M_CG/ρ0)^{1/3} = 1.2 · (5.00757e-15 / 7860)^{1/3} = 1.2 · 0.86049 µm
-    EXPECT_NEAR(cg.h0_m, 1.2 * std::cbrt(cg.m_cg_kg / 7860.0), 1e-12 * cg.h0_m);
-    EXPECT_NEAR(cg.h0_m, 1.03259e-6, 1e-4 * 1.03259e-6);
+    EXPECT_NEAR(cg.substrate.h0_m, 1.2 * std::cbrt(cg.substrate.m_cg_kg / 7860.0),
+                1e-12 * cg.substrate.h0_m);
+    EXPECT_NEAR(cg.substrate.h0_m, 1.03259e-6, 1e-4 * 1.03259e-6);
     // The sc density 2m/a_BCC³ = 8.012 g/cm³ is NOT the default ρ0 (SPEC §1 note).
     EXPECT_NEAR(2.0 * m / std::pow(2.85e-10, 3), 8012.0, 1.0);
 }
@@ -98,7 +106,7 @@ TEST(CgModel, NearestValidLevelIsADivisorOfTheCellCounts) {
     for (const auto& [n_l, nearest] : {std::pair{50077810L, "= 30000"}, std::pair{7L, "= 6"}}) {
         ModelParams p;
         p.n_l = n_l;
-        const auto error = geometry_error(MaterialParams{}, p);
+        const auto error = geometry_error(with_model(p));
         ASSERT_TRUE(error.has_value()) << n_l;
         EXPECT_TRUE(Contains(error->message, std::string("nearest valid n_l ") + nearest))
             << error->message;
@@ -118,14 +126,10 @@ TEST(CgModel, NL1600IsRejectedWithNearestValid) {
         EXPECT_TRUE(Contains(msg, "1500"));  // the nearest valid N_l
         EXPECT_FALSE(Contains(msg, "1875"));
     }
-    EXPECT_TRUE(geometry_error(MaterialParams{},
-                               [] {
-                                   ModelParams p;
-                                   p.n_l = 1600;
-                                   return p;
-                               }())
-                    .has_value());
-    EXPECT_FALSE(geometry_error(MaterialParams{}, ModelParams{}).has_value());
+    ModelParams p;
+    p.n_l = 1600;
+    EXPECT_TRUE(geometry_error(with_model(p)).has_value());
+    EXPECT_FALSE(geometry_error(config::Config{}).has_value());
 }
 
 TEST(CgModel, SubstrateDimensionNamed) {
@@ -133,7 +137,7 @@ TEST(CgModel, SubstrateDimensionNamed) {
     ModelParams p;
     p.substrate_um = {51.50, 17.10, 8.55};
     try {
-        build_cg_model(MaterialParams{}, p, sph::SphParams{});
+        build_cg_model(with_model(p));
         FAIL() << "substrate x = 51.50 um was accepted";
     } catch (const config::ConfigError& e) {
         EXPECT_TRUE(Contains(e.what(), "substrate x"));
@@ -144,7 +148,7 @@ TEST(CgModel, NeighboursInCutoff) {
     // κ h0 / a_CG = 3 · 1.2 · (M/ρ0)^{1/3} / a_CG = 3.6 · 0.86049/0.855 ≈ 3.623: count the sc
     // lattice points with 0 < |n| < 3.623 by brute force.
     const CgModel cg = build(3000);
-    const double reach = 3.0 * cg.h0_m / cg.a_cg_m;
+    const double reach = 3.0 * cg.substrate.h0_m / cg.a_cg_m;
     long count = 0;
     for (int i = -4; i <= 4; ++i)
         for (int j = -4; j <= 4; ++j)
@@ -153,12 +157,12 @@ TEST(CgModel, NeighboursInCutoff) {
                 if (r > 0 && r < reach) ++count;
             }
     EXPECT_GT(count, 100);
-    EXPECT_EQ(cg.neighbours_in_cutoff, count);
+    EXPECT_EQ(cg.substrate.neighbours_in_cutoff, count);
 }
 
 TEST(Lattice, ReferenceLayoutAndTags) {
     ModelParams p;  // N_l = 3000
-    const CgModel cg = build_cg_model(MaterialParams{}, p, sph::SphParams{});
+    const CgModel cg = build_cg_model(with_model(p));
     particles::ParticleState s;
     particles::ParticleTags t;
     build_lattice(cg, p, LatticePart::whole(cg), s, t);
@@ -170,7 +174,7 @@ TEST(Lattice, ReferenceLayoutAndTags) {
     double sub_top_z = -1e300, sub_min_x = 1e300, sub_max_x = -1e300;
     double sl_bot_z = 1e300, sl_min_x = 1e300, sl_max_x = -1e300;
     for (std::size_t i = 0; i < s.size(); ++i) {
-        EXPECT_NEAR(t.mass[i], cg.m_cg_kg, 1e-12 * cg.m_cg_kg);
+        EXPECT_NEAR(t.mass[i], cg.substrate.m_cg_kg, 1e-12 * cg.substrate.m_cg_kg);
         EXPECT_EQ(t.x0[i], s.x[i]);
         EXPECT_EQ(t.y0[i], s.y[i]);
         EXPECT_EQ(t.z0[i], s.z[i]);
@@ -249,7 +253,7 @@ TEST(Lattice, OffsetAndFixedLayers) {
     ModelParams p;
     p.slider_x_offset_um = 1.71;  // two cells
     p.fixed_substrate_layers = 3;
-    const CgModel cg = build_cg_model(MaterialParams{}, p, sph::SphParams{});
+    const CgModel cg = build_cg_model(with_model(p));
     particles::ParticleState s;
     particles::ParticleTags t;
     build_lattice(cg, p, LatticePart::whole(cg), s, t);

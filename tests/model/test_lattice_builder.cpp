@@ -17,7 +17,7 @@ namespace {
 CgModel odd_model() {
     CgModel cg;
     cg.a_cg_m = 1.0;
-    cg.m_cg_kg = 2.0;
+    for (BodyModel* b : {&cg.substrate, &cg.slider}) b->a_cg_m = 1.0, b->m_cg_kg = 2.0;
     cg.substrate.cells = {13, 6, 5};
     cg.slider.cells = {7, 6, 3};
     cg.n_cg = cg.substrate.count() + cg.slider.count();
@@ -25,7 +25,7 @@ CgModel odd_model() {
 }
 
 /// The reference order: every cell's Morton key (x bits at 3l, y at 3l+1, z at 3l+2), sorted.
-std::vector<std::array<long, 3>> morton_sorted(const BodyLattice& lat) {
+std::vector<std::array<long, 3>> morton_sorted(const BodyModel& lat) {
     auto key = [](const std::array<long, 3>& c) {
         std::uint64_t k = 0;
         for (int bit = 0; bit < 21; ++bit)
@@ -51,7 +51,7 @@ TEST(LatticeBuilder, WholeLatticeIsInMortonOrderOfEachBody) {
     build_lattice(cg, params, LatticePart::whole(cg), s, t);
     ASSERT_EQ(s.size(), static_cast<std::size_t>(cg.n_cg));
     std::size_t g = 0;
-    for (const BodyLattice* lat : {&cg.substrate, &cg.slider}) {
+    for (const BodyModel* lat : {&cg.substrate, &cg.slider}) {
         const bool slider = lat == &cg.slider;
         const double z0 = slider ? cg.substrate.cells[2] + 0.5 : 0.5;
         for (const auto& [i, j, k] : morton_sorted(*lat)) {

@@ -31,7 +31,7 @@ using particles::Body;
 /// Two bodies on unit lattices: a 12 x 4 x 3 substrate and a `slider_nx` x 4 x 2 slider above it.
 model::CgModel blocks_model(long slider_nx) {
     model::CgModel cg;
-    cg.a_cg_m = 1.0;
+    cg.a_cg_m = cg.substrate.a_cg_m = cg.slider.a_cg_m = 1.0;
     cg.substrate.cells = {12, 4, 3};
     cg.slider.cells = {slider_nx, 4, 2};
     return cg;
@@ -46,7 +46,7 @@ struct Blocks {
 
     /// The whole model, or the particles that `cuts` give to `rank`.
     Blocks(const model::CgModel& cg, const GridCuts* cuts = nullptr, int rank = 0) {
-        auto add = [&](const model::BodyLattice& lat, double z0, Body b) {
+        auto add = [&](const model::BodyModel& lat, double z0, Body b) {
             const auto& n = lat.cells;
             for (int k = 0; k < n[2]; ++k)
                 for (int j = 0; j < n[1]; ++j)
@@ -267,7 +267,7 @@ TEST_P(DecomposedSimulation, BuildsTheOneRankModelRankByRank) {
     // for a grid (the halo's corners are round); the list radius 3.05 h0 spans 3 planes.
     const auto& cg = serial.cg();
     const GridCuts& cuts = split.decomposition().cuts();
-    const auto halo = static_cast<long>(std::floor(3.05 * cg.h0_m / cg.a_cg_m));
+    const auto halo = static_cast<long>(std::floor(3.05 * cg.h0_max_m / cg.a_cg_m));
     EXPECT_EQ(halo, 3);
     const PeriodicAxes box{GetParam().periodic_x, GetParam().periodic_y};
     const auto estimate =

@@ -81,7 +81,7 @@ struct Interface {
 };
 
 ForceModel model(bool periodic) {
-    ForceModel m = ForceModel::from(DriveParams{}, InterfaceParams{}, LoadParams{}, 1.0);
+    ForceModel m = ForceModel::from(DriveParams{}, InterfaceParams{}, LoadParams{}, 1.0, 1.0);
     if (periodic) m.periodic.length[1] = 6.0;
     return m;
 }

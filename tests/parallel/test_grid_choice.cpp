@@ -17,12 +17,14 @@ using particles::Body;
 model::CgModel reference(long n_l) {
     model::ModelParams p;  // the reference geometry: 3 x 1 x 1 substrate, 1 x 1 x 1/2 slider
     p.n_l = n_l;
-    return model::build_cg_model(model::MaterialParams{}, p, sph::SphParams{});
+    config::Config c;
+    c.model = p;
+    return model::build_cg_model(c);
 }
 
 /// The list radius at t = 0 (κ h0 + the default skin of 0.05 h0).
 double list_radius(const model::CgModel& cg) {
-    return 3.05 * cg.h0_m;
+    return 3.05 * cg.h0_max_m;
 }
 
 TEST(GridChoice, GhostEstimateCountsTheHaloPlanes) {
@@ -60,7 +62,7 @@ TEST(GridChoice, ModesAllowTheirShapesAndAutoIsTheBest) {
         const auto slabs = choose_grid(cg, ranks, r, "slabs_x", {});
         const auto grid = choose_grid(cg, ranks, r, "grid_xy", {});
         const auto best = choose_grid(cg, ranks, r, "auto", {});
-        const model::BodyLattice* lattices[2] = {&cg.substrate, &cg.slider};
+        const model::BodyModel* lattices[2] = {&cg.substrate, &cg.slider};
         for (std::size_t b = 0; b < 2; ++b) {
             EXPECT_EQ(slabs[b].px * slabs[b].py, ranks);
             EXPECT_EQ(grid[b].px * grid[b].py, ranks);

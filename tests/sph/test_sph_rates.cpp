@@ -131,9 +131,10 @@ static BruteRates brute_force_rates(const System& sys) {
     std::vector<std::array<double, 9>> sigma(n), S(n);
     for (std::size_t i = 0; i < n; ++i) {
         h[i] = m.eta * std::cbrt(sys.t.mass[i] / s.rho[i]);
-        p[i] = m.eos == sph::Eos::linear ? m.bulk_modulus * (s.rho[i] / m.rho0 - 1.0)
+        const sph::BodyMaterial& b = m.of(sys.t.body[i]);
+        p[i] = b.eos == sph::Eos::linear ? b.bulk_modulus * (s.rho[i] / b.rho0 - 1.0)
                                          : (m.h_cr - 1.0) * s.rho[i] * s.u[i];
-        c[i] = m.eos == sph::Eos::linear ? std::sqrt(m.bulk_modulus / s.rho[i])
+        c[i] = b.eos == sph::Eos::linear ? std::sqrt(b.bulk_modulus / s.rho[i])
                                          : std::sqrt(std::max(m.h_cr * p[i] / s.rho[i], 0.0));
         S[i] = {s.sxx[i], s.sxy[i], s.sxz[i], s.sxy[i], s.syy[i],
                 s.syz[i], s.sxz[i], s.syz[i], s.szz[i]};
@@ -201,7 +202,8 @@ static BruteRates brute_force_rates(const System& sys) {
             }
         const double tr = e[0][0] + e[1][1] + e[2][2];
         auto dS = [&](int al, int be) {
-            double v = 2.0 * m.shear_modulus * (e[al][be] - (al == be ? tr / 3.0 : 0.0));
+            double v =
+                2.0 * m.of(sys.t.body[i]).shear_modulus * (e[al][be] - (al == be ? tr / 3.0 : 0.0));
             for (int g = 0; g < 3; ++g)
                 v += S[i][3 * al + g] * R[be][g] + S[i][3 * g + be] * R[al][g];
             return v;
