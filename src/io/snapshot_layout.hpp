@@ -26,12 +26,14 @@ inline constexpr const char* kSnapshotImages = "image_count";
 inline constexpr const char* kSnapshotUnwrapped = "unwrapped_position_m";
 
 /// The attribute arrays of a snapshot, in file order: velocity, body (0 substrate, 1 slider),
-/// lattice layer, fixed flag, density, pressure (EOS of the stored ρ, u), specific internal
+/// material (the index of the particle's material: 0 the substrate's, 1 the slider's, which the
+/// root attributes material_0 and material_1 describe), lattice layer, fixed flag, density, pressure (EOS of the stored ρ, u), specific internal
 /// energy, the deviatoric stress S (eq. 7), its von Mises equivalent sqrt(3/2 S:S), and the
 /// interface force of eq. (12) on each particle.
 inline constexpr SnapshotField kSnapshotFields[] = {
     {"velocity_m_s", 3, false},
     {"body", 1, true},
+    {"material", 1, true},
     {"layer", 1, true},
     {"fixed", 1, true},
     {"density_kg_m3", 1, false},

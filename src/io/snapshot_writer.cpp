@@ -34,6 +34,15 @@ void write_snapshot_file(const fs::path& file, const integrate::Simulation& sim)
     h5.write_attribute("/", "step", static_cast<std::int64_t>(sim.steps_done()));
     h5.write_attribute("/", "time_s", s.time);
     h5.write_attribute("/", "n_particles", static_cast<std::uint64_t>(rows.total()));
+    for (const particles::Body b : {particles::Body::substrate, particles::Body::slider}) {
+        const model::BodyModel& body = sim.cg().body(b);
+        const model::Material& m = body.material;
+        h5.write_attribute<std::string>(
+            "/", fmt::format("material_{}", static_cast<int>(b)),
+            fmt::format("{} a = {} angstrom, N_l = {}, rho0 = {} kg/m3, mu = {} GPa, K = {} GPa",
+                        model::lattice_name(m.lattice), m.a_angstrom, body.n_l, body.rho0,
+                        m.shear_modulus_GPa, m.bulk_modulus_GPa));
+    }
     const auto vector = [&](const char* name, const particles::Field& x, const particles::Field& y,
                             const particles::Field& z) {
         h5.write_rows<double>(name, rows, 3, [&](std::size_t i, double* row) {
@@ -66,6 +75,7 @@ void write_snapshot_file(const fs::path& file, const integrate::Simulation& sim)
     }
     vector("velocity_m_s", s.vx, s.vy, s.vz);
     integer("body", t.body);
+    integer("material", t.body);  // one material a body
     integer("layer", t.layer);
     integer("fixed", t.fixed);
     field("density_kg_m3", s.rho);

@@ -41,7 +41,7 @@ struct MaterialChoice {
     bool operator==(const MaterialChoice&) const = default;
 };
 
-/// The metals of configs/materials.toml (compiled into the binary), in the file's order.
+/// The metals of configs/materials.toml (compiled into the binary), in name order.
 const std::vector<std::pair<std::string, Material>>& material_library();
 
 /// The library's metal `name`, or nullopt.

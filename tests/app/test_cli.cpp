@@ -153,6 +153,27 @@ TEST(CliBadInput, ExitTwoNamesKeyAndLineWritesNothing) {
         {"n_l does not fit", "[model]\n\nn_l = 1600\n", {":3", "model.n_l", "1600", "1500"}},
         {"malformed TOML", "[sph]\neta = 1.2\nav_A = = 0.1\n", {":3"}},
         {"non-integer", "[run]\nsteps = 2.5\n", {":2", "run.steps", "2.5"}},
+        {"unknown material",
+         "[slider]\nmaterial = \"Unobtainium\"\n",
+         {":2", "slider.material", "Unobtainium", "Ag, Al, Au, Cr, Cu, Fe, Mo, Ni, W"}},
+        {"non-cubic lattice",
+         "[substrate]\nmaterial = { lattice = \"hcp\", a_angstrom = 3.21, atomic_mass_g_mol = "
+         "24.3, "
+         "density_g_cm3 = 1.74, shear_modulus_GPa = 17.0, bulk_modulus_GPa = 45.0 }\n",
+         {":2", "substrate.material", "hcp", "cubic"}},
+        {"material without a key",
+         "[slider]\nmaterial = { lattice = \"fcc\", a_angstrom = 3.6 }\n",
+         {":2", "slider.material", "atomic_mass_g_mol", "missing"}},
+        {"a material whose cells do not fit",
+         "[slider]\nmaterial = \"Cu\"\n",
+         {"model.slider_um", "slider", "cubic cells of 3.6149 angstrom"}},
+        {"n_l leaves the slider without a whole layer",
+         "[slider]\nn_l = 60000\n",
+         {":2", "slider.n_l", "60000", "slider z", "0.5 CG cells", "nearest valid n_l = 30000"}},
+        {"a turned periodic slider",
+         "[model]\nperiodic_x = true\nslider_um = [51.3, 17.1, 8.55]\n[slider]\n"
+         "lattice_angle_deg = 10\n",
+         {":5", "slider.lattice_angle_deg", "does not repeat"}},
     };
     for (const BadCase& c : cases) {
         SCOPED_TRACE(c.what);

@@ -119,6 +119,45 @@ TEST(MpiRun, APeriodicTrackOnTwoAndThreeRanksGivesTheOneRankSeries) {
     }
 }
 
+TEST(MpiRun, ADissimilarTurnedPairOnTwoRanksGivesTheOneRankSeries) {
+    // A Cu slider turned by 20 degrees on Fe (tests/data/dissimilar-turned-small.toml): its
+    // carved particles are owned by position, its ghosts and interface partners found across the
+    // ranks; as x slabs and as a 1 x 2 grid, and a two-rank checkpoint at step 100 continued on
+    // one rank. Every column within 1e-10 of its scale but the five whose scale is a rounding
+    // floor: F_fri_spring_N (sum K (x0 + D - x), a difference of positions: a few ulp of x are
+    // 1e-9 of it) with the drive's and the dissipation's work, and E_int_J (7e-23 J, the linear
+    // EOS leaves u at its start) with the viscous heat; measured 1.0e-9, 1.1e-10, 3.4e-10,
+    // 3.0e-9 and 6.5e-10 (the slabs; the grid 1e-14).
+    TempDir tmp;
+    const fs::path config =
+        fs::path(TRIBOSPH_SOURCE_DIR) / "tests/data/dissimilar-turned-small.toml";
+    const std::map<std::string, double> floors = {{"F_fri_spring_N", 1e-8},
+                                                  {"W_drive_J", 1e-8},
+                                                  {"W_dissipation_J", 1e-8},
+                                                  {"E_int_J", 1e-8},
+                                                  {"Q_viscosity_J", 1e-8}};
+    const auto args = [&](const fs::path& dir, const std::string& more) {
+        return "run " + quote(config) + " --out " + quote(dir) + " --quiet" + more;
+    };
+    const fs::path one = tmp.root / "np1";
+    ASSERT_EQ(run_tribosph(args(one, ""), tmp.root / "io", "np1").status, 0);
+    for (const char* mode : {"slabs_x", "grid_xy"}) {
+        const fs::path dir = tmp.root / mode;
+        const Result r = run_on_ranks(
+            2, args(dir, std::string(" --set 'parallel.decomposition=\"") + mode + "\"'"),
+            tmp.root / "io", mode);
+        ASSERT_EQ(r.status, 0) << r.err;
+        expect_same_series(one / "timeseries.csv", dir / "timeseries.csv", 1e-10, floors);
+    }
+    const fs::path split = tmp.root / "split";
+    ASSERT_EQ(run_on_ranks(2, args(split, " --set run.steps=100"), tmp.root / "io", "first").status,
+              0);
+    const Result rest = run_tribosph(
+        "run --restart " + quote(split) + " --quiet --set run.steps=200", tmp.root / "io", "rest");
+    ASSERT_EQ(rest.status, 0) << rest.err;
+    expect_same_series(one / "timeseries.csv", split / "timeseries.csv", 1e-10, floors);
+}
+
 TEST(MpiRun, CheckpointOfTwoRanksContinuesOnThree) {
     TempDir tmp;
     const fs::path whole = tmp.root / "whole", split = tmp.root / "split";

@@ -123,6 +123,29 @@ TEST(RestartRamp, ASplitInsideTheDrivesRampGivesBitIdenticalSeries) {
               read_json(run / "summary.json")["start_travel_m"]);
 }
 
+TEST(RestartDissimilar, ATurnedCuSliderOnFeContinuesBitIdentically) {
+    // Per-body materials, levels and a turned lattice (tests/data/dissimilar-turned-small.toml):
+    // split at step 90 of 200, the restart rebuilds both bodies from config.toml (which names
+    // the materials) and continues as the run that never stopped; its energy budget closes.
+    TempDir dir("restart_dissimilar_");
+    const fs::path config =
+        fs::path(TRIBOSPH_SOURCE_DIR) / "tests/data/dissimilar-turned-small.toml";
+    const fs::path whole = dir.root / "whole", run = dir.root / "split", io = dir.root / "io";
+    Result r =
+        run_tribosph("run " + quote(config) + " --out " + quote(whole) + " --quiet", io, "whole");
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = run_tribosph(
+        "run " + quote(config) + " --out " + quote(run) + " --quiet --set run.steps=90", io,
+        "first");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(read_text(run / "config.toml").find("material                  = \"Cu\""),
+              std::string::npos);
+    r = run_tribosph("run --restart " + quote(run) + " --set run.steps=200 --quiet", io, "rest");
+    ASSERT_EQ(r.status, 0) << r.err;
+    expect_same_rows(read_text(whole / "timeseries.csv"), read_text(run / "timeseries.csv"));
+    EXPECT_LE(read_json(whole / "summary.json")["energy_balance_error"].get<double>(), 1e-5);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad restarts: exit status 2, a message naming the file, nothing in the run directory touched.
 
