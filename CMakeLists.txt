@@ -19,6 +19,8 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # self-affine surfaces (model/relief)
 enable_language(C)  # FindHDF5 test-compiles a C program
 # Checkpoints and snapshots (C API). With MPI, the parallel library (Debian
 # libhdf5-openmpi-dev: h5pcc), whose MPI-IO driver lets every rank write its own rows; without,
@@ -54,7 +56,8 @@ list(FILTER TRIBOSPH_CORE_SOURCES EXCLUDE REGEX ".*/src/python/.*")
 add_library(tribosph_core STATIC ${TRIBOSPH_CORE_SOURCES})
 target_include_directories(tribosph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tribosph_core PUBLIC tomlplusplus::tomlplusplus CLI11::CLI11 fmt::fmt
-                                           nlohmann_json::nlohmann_json HDF5::HDF5)
+                                           nlohmann_json::nlohmann_json HDF5::HDF5
+                                           PkgConfig::FFTW3)
 # -Wno-psabi: the SIMD lanes of sph/lanes.hpp (8 doubles) are only passed between inlined
 # functions, never across an ABI boundary, so GCC's note on their calling convention is moot.
 target_compile_options(tribosph_core PRIVATE -Wall -Wextra -Wpedantic -Wno-psabi)

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(g++ make cmake libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
           libgtest-dev libbenchmark-dev libhdf5-dev libhdf5-openmpi-dev libopenmpi-dev openmpi-bin python3-matplotlib
-          python3-numpy python3-h5py python3-pytest pybind11-dev time)
+          python3-numpy python3-h5py python3-pytest pybind11-dev libfftw3-dev pkgconf time)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

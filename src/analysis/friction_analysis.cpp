@@ -298,6 +298,8 @@ void error_bars(const FrictionSeries& series, const EnergySeries& energy,
     s.drive_cof_ci95 = drive_cof_interval(losses, nor_travel, held_energy(energy, n), sliding,
                                           bounds, block, params);
     s.mean_F_fri_ci95_N = bars(fri).ci95;
+    s.mean_contact_area_ci95_m2 = bars(unit_means(series.contact_area_m2, n, bounds)).ci95;
+    s.mean_contact_pressure_ci95_Pa = bars(unit_means(series.contact_pressure_Pa, n, bounds)).ci95;
     const auto rate_bars = [&](const std::vector<double>& column) {
         return bars(unit_rates(column, sliding, bounds, params.a_cg_m)).ci95;
     };
@@ -394,6 +396,8 @@ FrictionSummary analyze_friction(const FrictionSeries& series, const EnergySerie
     s.mean_abs_cof = mean(abs_cof);
     s.cof_amplitude = amplitude(cof);
 
+    s.mean_contact_area_m2 = mean(cut(series.contact_area_m2));
+    s.mean_contact_pressure_Pa = mean(cut(series.contact_pressure_Pa));
     const ValueRange vx = value_range(cut(series.bottom_vx_m_s));
     s.bottom_vx_min_m_s = vx.min;
     s.bottom_vx_max_m_s = vx.max;
@@ -442,6 +446,10 @@ nlohmann::ordered_json to_json(const FrictionSummary& s) {
         {"period_over_a_cg", number(s.period_over_a_cg)},
         {"bottom_vx_min_m_s", number(s.bottom_vx_min_m_s)},
         {"bottom_vx_max_m_s", number(s.bottom_vx_max_m_s)},
+        {"mean_contact_area_m2", number(s.mean_contact_area_m2)},
+        {"mean_contact_area_ci95_m2", number(s.mean_contact_area_ci95_m2)},
+        {"mean_contact_pressure_Pa", number(s.mean_contact_pressure_Pa)},
+        {"mean_contact_pressure_ci95_Pa", number(s.mean_contact_pressure_ci95_Pa)},
         {"stick_slip", s.stick_slip},
         {"stick_fraction", number(s.stick_fraction)},
         {"window_start_rule", s.window_start_rule},

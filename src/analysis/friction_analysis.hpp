@@ -20,6 +20,9 @@ struct FrictionSeries {
     std::vector<double> F_nor_N;        ///< eq. (14): Σ_i (F_spr,i^z + Σ_j F_int,ij^z)
     std::vector<double> cof;            ///< eq. (15): F_fri / F_nor
     std::vector<double> bottom_vx_m_s;  ///< mean x-velocity of the slider's lowest layer
+    /// The real contact area A_r (the slider's surface particles with an interface spring × its
+    /// a_CG²) and the mean contact pressure L / A_r; optional (older series lack them).
+    std::vector<double> contact_area_m2, contact_pressure_Pa;
 };
 
 /// Cumulative energies, one row per output step, all in J.
@@ -90,6 +93,10 @@ struct FrictionSummary {
     double autocorr_period_m = kNaN;
     double period_over_a_cg = kNaN;                             ///< stick_slip_period_m / a_cg_m
     double bottom_vx_min_m_s = kNaN, bottom_vx_max_m_s = kNaN;  ///< over the window
+    /// The window's mean real contact area and mean contact pressure, each with the half-width
+    /// of its 95 % interval from the batch-means blocks below (NaN without the columns).
+    double mean_contact_area_m2 = kNaN, mean_contact_area_ci95_m2 = kNaN;
+    double mean_contact_pressure_Pa = kNaN, mean_contact_pressure_ci95_Pa = kNaN;
     /// True if bottom_vx_min < 0.5 V_drive and there are >= 2 peaks (the slider bottom stops and
     /// jumps); false for a smooth modulation at nearly constant velocity.
     bool stick_slip = false;

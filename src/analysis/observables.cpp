@@ -19,6 +19,7 @@ enum Sum {
     F_nor_interface,
     bottom_vx,
     bottom_count,
+    contact_count,
     kinetic,
     internal,
     spring,
@@ -60,11 +61,11 @@ Observables observe(const forces::ForceModel& m, const particles::ParticleState&
                 sum[power_dissipation].add(f_dis[0] * s.vx[i] + f_dis[1] * s.vy[i] +
                                            f_dis[2] * s.vz[i]);
                 if (!slider) continue;
-                const auto f = forces::pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i],
-                                                       tags.z0[i], s.x[i], s.y[i], s.z[i]);
+                const auto f = forces::drive_spring_force(m, drive_offset, tags, s, i);
                 const double dx = tags.x0[i] + drive_offset - s.x[i], dy = tags.y0[i] - s.y[i],
                              dz = tags.z0[i] - s.z[i];
-                sum[spring].add(0.5 * m.K * (dx * dx + dy * dy + dz * dz));
+                const auto& on = m.spring_axes;
+                sum[spring].add(0.5 * m.K * (dx * dx * on[0] + dy * dy * on[1] + dz * dz * on[2]));
                 sum[power_drive].add(drive_velocity * f[0]);
                 if (forces::carries_load(m, tags, i)) sum[power_load].add(-load_each * s.vz[i]);
             }
@@ -74,14 +75,15 @@ Observables observe(const forces::ForceModel& m, const particles::ParticleState&
     for (std::size_t t = 1; t < shares.size(); ++t)
         for (int k = 0; k < n_sums; ++k) sum[k].add(shares[t][k]);
     for (const std::uint32_t i : tags.slider_bottom) {  // owned particles only
-        const auto f = forces::pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i],
-                                               tags.z0[i], s.x[i], s.y[i], s.z[i]);
+        const auto f = forces::drive_spring_force(m, drive_offset, tags, s, i);
         sum[F_fri_spring].add(f[0]);
         sum[F_nor_spring].add(f[2]);
         sum[F_fri_interface].add(r.fx_int[i]);
         sum[F_nor_interface].add(r.fz_int[i]);
         sum[bottom_vx].add(s.vx[i]);
         sum[bottom_count].add(1.0);
+        if (r.fx_int[i] != 0.0 || r.fy_int[i] != 0.0 || r.fz_int[i] != 0.0)
+            sum[contact_count].add(1.0);
     }
     // Over the ranks (each summed its owned particles): sums and compensations alike.
     std::vector<double> parts(2 * n_sums);
@@ -95,6 +97,7 @@ Observables observe(const forces::ForceModel& m, const particles::ParticleState&
     o.F_fri_interface = total(F_fri_interface), o.F_nor_interface = total(F_nor_interface);
     const double count = total(bottom_count);
     o.bottom_vx = count > 0 ? total(bottom_vx) / count : 0.0;
+    o.contact_particles = total(contact_count);
     o.kinetic = total(kinetic), o.internal = total(internal), o.spring = total(spring);
     o.power_drive = total(power_drive), o.power_dissipation = total(power_dissipation);
     o.power_load = total(power_load), o.power_interface = total(power_interface);

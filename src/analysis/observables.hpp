@@ -18,9 +18,12 @@ struct Observables {
     double F_nor = 0, F_nor_spring = 0, F_nor_interface = 0;  ///< eq. (14) and its two terms [N]
     double cof = 0;                                           ///< eq. (15)
     double bottom_vx = 0;  ///< mean x-velocity of the slider's lowest layer [m/s]
-    double kinetic = 0;    ///< Σ ½ m v² [J]
-    double internal = 0;   ///< Σ m u [J]
-    double spring = 0;     ///< PT spring energy Σ ½ K |x0 + D(t) − x|² [J], D(t) = ∫ V_d
+    /// The slider's surface particles with at least one interface spring (12): those with a
+    /// non-zero interface force (a pair in range pushes with k (h − r) > 0).
+    double contact_particles = 0;
+    double kinetic = 0;   ///< Σ ½ m v² [J]
+    double internal = 0;  ///< Σ m u [J]
+    double spring = 0;    ///< PT spring energy Σ ½ K |x0 + D(t) − x|² [J], D(t) = ∫ V_d
     // Powers [W] for the energy budget (SPEC §6)
     double power_drive = 0;        ///< work rate of the moving spring anchors: V_d(t) Σ F_spr^x
     double power_dissipation = 0;  ///< Σ F_dis · v, eq. (10)

@@ -34,6 +34,7 @@ class KeyValues {
     void auto_or_number(const char* key, const config::AutoOrNumber& v, const char*, const char*) {
         add(key, v ? fmt::format("{}", *v) : std::string("\"auto\""));
     }
+    void text(const char* key, const std::string& v, const char*) { add(key, "\"" + v + "\""); }
     void material(const char* key, const model::MaterialChoice& v, const char*) {
         add(key, v.own ? model::material_toml(*v.own) : "\"" + v.name + "\"");
     }

@@ -1,5 +1,9 @@
 #include "app/run_outputs.hpp"
 
+#include <fmt/format.h>
+
+#include <utility>
+
 #include "config/config_writer.hpp"
 #include "integrate/simulation_checkpoint.hpp"
 #include "io/checkpoint.hpp"
@@ -26,6 +30,21 @@ const fs::path& prepare_directory(const RunSetup& s, const std::string& config_t
     return s.dir;
 }
 
+/// The relief each shaped body was carved by, surface_<body>.csv: its columns' centres and the
+/// relief there (x_um, y_um, relief_um; from the block's low corner), nothing for a flat body.
+void write_reliefs(const fs::path& dir, const model::CgModel& cg) {
+    for (const auto& [body, name] :
+         {std::pair{&cg.substrate, "substrate"}, std::pair{&cg.slider, "slider"}}) {
+        if (body->relief.flat() || !body->columns) continue;
+        const model::BodyColumns& c = *body->columns;
+        std::string text = "x_um,y_um,relief_um\n";
+        for (std::size_t k = 0; k < c.size(); ++k)
+            text += fmt::format("{:.17g},{:.17g},{:.17g}\n", c.x[k] * 1e6, c.y[k] * 1e6,
+                                body->relief.at(c.x[k], c.y[k]) * 1e6);
+        io::write_file_atomically(dir / fmt::format("surface_{}.csv", name), text);
+    }
+}
+
 }  // namespace
 
 RunOutputs::RunOutputs(RunSetup& setup)
@@ -37,8 +56,13 @@ RunOutputs::RunOutputs(RunSetup& setup)
 
 void RunOutputs::start() {
     RunSetup& setup = setup_;
-    if (root_)
-        series_.emplace(prepare_directory(setup, config_toml_) / "timeseries.csv", setup.restart);
+    if (root_) {
+        const double a = setup.sim->cg().slider.a_cg_m;
+        const fs::path dir = prepare_directory(setup, config_toml_);
+        series_.emplace(dir / "timeseries.csv", setup.restart, a * a,
+                        setup.sim->force_model().load);
+        write_reliefs(dir, setup.sim->cg());
+    }
     const bool any_snapshots = !setup.snapshots.empty() || !setup.later_snapshots.empty();
     if (setup.config.run.snapshot_every > 0 || any_snapshots)
         snapshots_.emplace(setup.dir / "snapshots", setup.snapshots);

@@ -113,6 +113,13 @@ class SectionReader {
         value = v;
     }
 
+    void text(const char* key, std::string& value, const char*) {
+        const toml::node* node = find(key);
+        if (!node) return;
+        if (!node->is_string()) fail(*node, key, "must be a string");
+        value = node->value<std::string>().value();
+    }
+
     void material(const char* key, model::MaterialChoice& value, const char*) {
         const toml::node* node = find(key);
         if (!node) return;

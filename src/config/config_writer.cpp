@@ -17,6 +17,20 @@ std::string quoted(const std::string& s) {
     return "\"" + s + "\"";
 }
 
+/// A string as a TOML basic string, its quotes, backslashes and control characters escaped.
+std::string toml_string(const std::string& s) {
+    std::string out = "\"";
+    for (const char c : s) {
+        if (c == '"' || c == '\\')
+            out += '\\', out += c;
+        else if (static_cast<unsigned char>(c) < 0x20)
+            out += fmt::format("\\u{:04x}", static_cast<int>(c));
+        else
+            out += c;
+    }
+    return out + "\"";
+}
+
 /// A body's material as a TOML value: its name, or its own table.
 std::string material_value(const model::MaterialChoice& m) {
     return m.own ? model::material_toml(*m.own) : quoted(m.name);
@@ -50,6 +64,9 @@ class TomlWriter {
     }
     void material(const char* key, const model::MaterialChoice& v, const char* doc) {
         line(key, material_value(v), "", doc);
+    }
+    void text(const char* key, const std::string& v, const char* doc) {
+        line(key, toml_string(v), "", doc);
     }
 
   private:
@@ -89,6 +106,9 @@ class ReferenceWriter {
     }
     void material(const char* key, const model::MaterialChoice& v, const char* doc) {
         row(key, "", material_value(v), doc);
+    }
+    void text(const char* key, const std::string& v, const char* doc) {
+        row(key, "", toml_string(v), doc);
     }
 
   private:

@@ -45,7 +45,8 @@ double equilibrium_lift(const ForceModel& m, const particles::ParticleState& s,
     const std::vector<Pair> pairs = candidate_pairs(m, s, tags, t, t_tags, range);
     std::uint64_t slider = 0;
     for (std::size_t i = 0; i < s.size(); ++i) slider += tags.is_slider(i) && !tags.fixed[i];
-    const double stiffness = static_cast<double>(comm.sum(slider)) * m.K;  // springs (11) in z
+    const double stiffness =
+        static_cast<double>(comm.sum(slider)) * m.K * m.spring_axes[2];  // springs (11) in z
     const double load = load_per_particle(m) * static_cast<double>(m.loaded_count);
     const int phases = balance == Balance::sliding ? kPhases : 1;
 

@@ -32,8 +32,7 @@ void add_external_accelerations(const ForceModel& m, const particles::ParticleSt
         Vec3 f = dissipation_force(tags.mass[i], m.gamma_dis, slider ? drive_velocity : 0.0,
                                    s.vx[i], s.vy[i], s.vz[i]);
         if (slider) {
-            const Vec3 spring = pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i],
-                                                tags.z0[i], s.x[i], s.y[i], s.z[i]);
+            const Vec3 spring = drive_spring_force(m, drive_offset, tags, s, i);
             for (int k = 0; k < 3; ++k) f[k] += spring[k];
             if (carries_load(m, tags, i)) f[2] -= load_each;
         }

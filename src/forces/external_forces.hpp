@@ -19,6 +19,15 @@ void add_external_accelerations(const ForceModel& model, const particles::Partic
 void distribute_load(ForceModel& model, const particles::ParticleTags& owned,
                      const parallel::Communicator& comm = parallel::Communicator::serial());
 
+/// Eq. (11) on slider particle i along the axes of drive.spring_axes (none along the others).
+inline Vec3 drive_spring_force(const ForceModel& m, double drive_offset,
+                               const particles::ParticleTags& tags,
+                               const particles::ParticleState& s, std::size_t i) {
+    const Vec3 f = pt_spring_force(m.K, drive_offset, tags.x0[i], tags.y0[i], tags.z0[i], s.x[i],
+                                   s.y[i], s.z[i]);
+    return {f[0] * m.spring_axes[0], f[1] * m.spring_axes[1], f[2] * m.spring_axes[2]};
+}
+
 /// Whether particle i carries a share of the load (after distribute_load).
 inline bool carries_load(const ForceModel& m, const particles::ParticleTags& tags, std::size_t i) {
     return tags.is_slider(i) && (!m.load_on_top_layer || tags.layer[i] == m.slider_top_layer);

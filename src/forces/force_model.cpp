@@ -7,6 +7,7 @@ ForceModel ForceModel::from(const DriveParams& d, const InterfaceParams& i, cons
     ForceModel m{};
     m.velocity = d.velocity_m_s;
     m.K = d.K_N_m;
+    m.spring_axes = {1.0, d.spring_axes == "x" ? 0.0 : 1.0, d.spring_axes == "xyz" ? 1.0 : 0.0};
     m.gamma_dis = d.gamma_dis_per_s;
     m.start_velocity = d.slider_initial_velocity == "drive" ? d.velocity_m_s : 0.0;
     m.ramp_duration = d.ramp_ns * 1e-9;

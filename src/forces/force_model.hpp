@@ -19,7 +19,9 @@ struct ForceModel {
     /// drive velocity rise linearly from start_velocity to V over ramp_duration [s]; with
     /// ramp_duration 0 (or a slider started at V) the drive moves at V from t = 0.
     double start_velocity = 0, ramp_duration = 0;
-    double K;          ///< [N/m]
+    double K;  ///< [N/m]
+    /// 1 along the axes the springs (11) act on (drive.spring_axes), 0 along the others.
+    Vec3 spring_axes{1.0, 1.0, 1.0};
     double gamma_dis;  ///< [1/s]
     Vec3 k_interface;  ///< (k_x, k_y, k_z) [N/m]
     InterfaceRange range;

@@ -14,6 +14,7 @@ struct DriveParams {
     std::string slider_initial_velocity = "drive";
     double ramp_ns = 0.0;  ///< drive velocity ramp after the start (see ForceModel::drive_velocity)
     std::string slider_start_height = "lattice";
+    std::string spring_axes = "xyz";
 
     template <class Visitor>
     void visit(Visitor& v) {
@@ -28,6 +29,11 @@ struct DriveParams {
         v.number("ramp_ns", ramp_ns, Range::non_negative, "ns",
                  "a slider started at rest: the drive velocity (anchors of eq. (11), reference "
                  "of eq. (10)) rises linearly from 0 to V over this time; 0: V from t = 0");
+        v.choice("spring_axes", spring_axes, {"xyz", "xy", "x"},
+                 "the axes along which the springs (11) hold the slider: \"xyz\" (the paper's: "
+                 "they also hold it in z, so the load never reaches the contact), \"xy\" or "
+                 "\"x\" (the load presses the slider onto the substrate and only the interface "
+                 "holds it in z; docs/geometry.md)");
         v.choice("slider_start_height", slider_start_height, {"lattice", "equilibrium"},
                  "slider starts on its lattice (at its anchors) or shifted in z to where the "
                  "interface (12), its springs (11) and the load balance (at rest: at its initial "

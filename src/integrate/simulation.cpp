@@ -97,9 +97,13 @@ void Simulation::lift_slider_to_equilibrium(bool moving) {
     model::build_lattice(cg_, config_.model, around, substrate, substrate_tags);
     model::list_layers(cg_, substrate_tags);
     model::list_layers(cg_, tags_);
+    // Without springs in z (drive.spring_axes) nothing holds the slider but the interface: it
+    // starts balanced where it stands, not on the average of one passage (over the hollows that
+    // average could leave it out of range).
+    const bool held_in_z = forces_.spring_axes[2] != 0.0;
     const double lift = forces::equilibrium_lift(
         forces_, state_, tags_, substrate, substrate_tags, range,
-        moving ? forces::Balance::sliding : forces::Balance::at_rest, comm());
+        moving && held_in_z ? forces::Balance::sliding : forces::Balance::at_rest, comm());
     for (std::size_t i = 0; i < state_.size(); ++i)
         if (tags_.is_slider(i)) state_.z[i] += lift;
 }
@@ -344,8 +348,34 @@ std::optional<std::string> Simulation::check_stability() const {
         at_fault = id;
     }
     const std::uint64_t first = comm().min(at_fault);
-    if (first == std::numeric_limits<std::uint64_t>::max()) return std::nullopt;
+    if (first == std::numeric_limits<std::uint64_t>::max()) return contact_problem();
     return comm().broadcast_from(problem, at_fault == first);
+}
+
+std::optional<std::string> Simulation::contact_problem() const {
+    if (forces_.spring_axes[2] != 0.0) return std::nullopt;  // the springs (11) hold it in z
+    const std::string axes = config_.drive.spring_axes;
+    if (contacts_ == 0)
+        return fmt::format(
+            "the slider lost all contact with the substrate: with drive.spring_axes = \"{}\" only "
+            "the interface springs (12) hold it in z, and none is in range (the load {:.6g} uN "
+            "did not keep it down)",
+            axes, forces_.load * 1e6);
+    // The mean height of each body's surface particles: the slider's below the substrate's is
+    // a slider that has sunk through the interface.
+    std::vector<double> sums(4, 0.0);
+    for (const std::uint32_t i : tags_.slider_bottom) sums[0] += state_.z[i], sums[1] += 1.0;
+    for (const std::uint32_t i : tags_.substrate_top) sums[2] += state_.z[i], sums[3] += 1.0;
+    comm().sum(sums);
+    const double slider = sums[0] / std::max(sums[1], 1.0),
+                 substrate = sums[2] / std::max(sums[3], 1.0);
+    if (slider < substrate)
+        return fmt::format(
+            "the slider sank through the interface: its surface particles lie {:.4g} a_CG below "
+            "the substrate's on average (drive.spring_axes = \"{}\": the load {:.6g} uN against "
+            "the interface springs (12) alone)",
+            (substrate - slider) / cg_.a_cg_m, axes, forces_.load * 1e6);
+    return std::nullopt;
 }
 
 }  // namespace tribosph::integrate

@@ -59,6 +59,10 @@ class Simulation {
     /// Empty if the state is sound; otherwise what went wrong (SPEC §5 instability bounds),
     /// naming the particle of lowest global id at fault. Collective.
     std::optional<std::string> check_stability() const;
+    /// With drive.spring_axes leaving z out: why the contact no longer holds the slider (it lost
+    /// every interface spring, or its surface sank below the substrate's); nullopt otherwise.
+    /// Collective.
+    std::optional<std::string> contact_problem() const;
 
     /// Current observables (eqs. 13–15, energies, powers) of the whole model. Collective.
     analysis::Observables observe() const;

@@ -69,9 +69,14 @@ RunInfo RunInfo::from_json(const nlohmann::json& j) {
 nlohmann::json write_summary(const std::filesystem::path& dir, const RunInfo& info,
                              const analysis::AnalysisOptions& options) {
     const CsvTable table = read_csv_table(dir / "timeseries.csv");
-    analysis::FrictionSeries f{table.column("sliding_m"), table.column("F_fri_N"),
-                               table.column("F_nor_N"), table.column("CoF"),
-                               table.column("bottom_vx_m_s")};
+    // The contact columns are optional: a series of an earlier tribosph lacks them.
+    const auto optional = [&](const char* name) {
+        return table.has(name) ? table.column(name) : std::vector<double>{};
+    };
+    analysis::FrictionSeries f{table.column("sliding_m"),      table.column("F_fri_N"),
+                               table.column("F_nor_N"),        table.column("CoF"),
+                               table.column("bottom_vx_m_s"),  optional("contact_area_m2"),
+                               optional("contact_pressure_Pa")};
     analysis::EnergySeries e{table.column("E_kin_J"),         table.column("E_int_J"),
                              table.column("E_spring_J"),      table.column("W_drive_J"),
                              table.column("W_dissipation_J"), table.column("W_load_J"),

@@ -27,26 +27,21 @@ inline constexpr const char* kSnapshotUnwrapped = "unwrapped_position_m";
 
 /// The attribute arrays of a snapshot, in file order: velocity, body (0 substrate, 1 slider),
 /// material (the index of the particle's material: 0 the substrate's, 1 the slider's, which the
-/// root attributes material_0 and material_1 describe), lattice layer, fixed flag, density, pressure (EOS of the stored ρ, u), specific internal
-/// energy, the deviatoric stress S (eq. 7), its von Mises equivalent sqrt(3/2 S:S), and the
-/// interface force of eq. (12) on each particle.
+/// root attributes material_0 and material_1 describe), lattice layer, fixed flag, density,
+/// pressure (EOS of the stored ρ, u), specific internal energy, the deviatoric stress S (eq. 7),
+/// its von Mises equivalent sqrt(3/2 S:S), the interface force of eq. (12) on each particle and its
+/// contact flag (1: at least one interface spring, a non-zero interface force: the contact
+/// patches).
 inline constexpr SnapshotField kSnapshotFields[] = {
-    {"velocity_m_s", 3, false},
-    {"body", 1, true},
-    {"material", 1, true},
-    {"layer", 1, true},
-    {"fixed", 1, true},
-    {"density_kg_m3", 1, false},
-    {"pressure_Pa", 1, false},
-    {"internal_energy_J_kg", 1, false},
-    {"S_xx_Pa", 1, false},
-    {"S_yy_Pa", 1, false},
-    {"S_zz_Pa", 1, false},
-    {"S_xy_Pa", 1, false},
-    {"S_xz_Pa", 1, false},
-    {"S_yz_Pa", 1, false},
-    {"von_mises_Pa", 1, false},
-    {"interface_force_N", 3, false},
+    {"velocity_m_s", 3, false}, {"body", 1, true},
+    {"material", 1, true},      {"layer", 1, true},
+    {"fixed", 1, true},         {"density_kg_m3", 1, false},
+    {"pressure_Pa", 1, false},  {"internal_energy_J_kg", 1, false},
+    {"S_xx_Pa", 1, false},      {"S_yy_Pa", 1, false},
+    {"S_zz_Pa", 1, false},      {"S_xy_Pa", 1, false},
+    {"S_xz_Pa", 1, false},      {"S_yz_Pa", 1, false},
+    {"von_mises_Pa", 1, false}, {"interface_force_N", 3, false},
+    {"contact", 1, true},
 };
 
 /// One snapshot of a series: its step, simulated time, particle count, file name (relative

@@ -95,6 +95,9 @@ void write_snapshot_file(const fs::path& file, const integrate::Simulation& sim)
         *row = std::sqrt(1.5 * (normal + 2.0 * shear));
     });
     vector("interface_force_N", r.fx_int, r.fy_int, r.fz_int);
+    h5.write_rows<std::int32_t>("contact", rows, 1, [&](std::size_t i, std::int32_t* row) {
+        *row = r.fx_int[i] != 0.0 || r.fy_int[i] != 0.0 || r.fz_int[i] != 0.0;
+    });
     h5.close();
 }
 

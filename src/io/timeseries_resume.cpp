@@ -19,10 +19,15 @@ std::string timeseries_prefix(const std::filesystem::path& file, long last_step)
     buffer << in.rdbuf();
     const std::string text = buffer.str();
 
-    const std::string header = std::string(TimeseriesWriter::header()) + "\n";
-    if (text.compare(0, header.size(), header) != 0)
+    // Today's header, or an earlier tribosph's: its first columns (the series then continues
+    // in its own columns, TimeseriesWriter).
+    const std::string first = text.substr(0, text.find('\n'));
+    const std::string today = TimeseriesWriter::header();
+    if (first.empty() || today.compare(0, first.size(), first) != 0 ||
+        (first.size() < today.size() && today[first.size()] != ','))
         throw InputError(
             fmt::format("{}:1: not the header of a tribosph time series", file.string()));
+    const std::string header = first + "\n";
     std::size_t keep = header.size(), pos = header.size();
     long previous = -1, line = 1;
     while (pos < text.size()) {

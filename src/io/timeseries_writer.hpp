@@ -15,7 +15,9 @@ namespace tribosph::io {
 class TimeseriesWriter {
   public:
     /// Starts `file` with the header, or with `append` adds rows to the file as it is (restart).
-    explicit TimeseriesWriter(const std::filesystem::path& file, bool append = false);
+    /// The real contact area is the contact particles times `cell_area` (the slider's a_CG²),
+    /// its mean pressure the normal load `load` [N] over it.
+    TimeseriesWriter(const std::filesystem::path& file, bool append, double cell_area, double load);
 
     /// One row; `sliding` is the drive travel D(t) of the sliding_m column.
     void write(long step, double time, double sliding, const analysis::Observables& o,
@@ -28,6 +30,8 @@ class TimeseriesWriter {
 
   private:
     OutputFile file_;
+    double cell_area_, load_;
+    std::size_t columns_;  ///< written of each row: all, or an earlier series' (restart)
 };
 
 }  // namespace tribosph::io

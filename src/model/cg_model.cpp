@@ -125,7 +125,7 @@ std::optional<GeometryError> turned_slider_error(const config::Config& c, const 
                 angle,
                 c.model.periodic_y ? "model.periodic_y = true" : "as long as the periodic track")};
     const double a_cg = static_cast<double>(g.n_l) * g.a_m;
-    const TurnedLayer layer = turned_layer(a_cg, whole_cells(g.size_m[0], a_cg),
+    const BodyColumns layer = turned_layer(a_cg, whole_cells(g.size_m[0], a_cg),
                                            whole_cells(g.size_m[1], a_cg), angle * pi / 180.0);
     if (layer.size() == 0)
         return GeometryError{
@@ -134,6 +134,33 @@ std::optional<GeometryError> turned_slider_error(const config::Config& c, const 
                         "its {} x {} um block: a body needs a whole layer; allowed: a larger "
                         "slider or a finer slider level",
                         angle, g.size_um[0], g.size_um[1])};
+    return std::nullopt;
+}
+
+/// The fewest layers a column of a carved body must keep: its surface particle and one more
+/// (the substrate: its fixed layers and one more).
+long fewest_layers(const config::Config& c, bool substrate) {
+    return substrate ? std::max(2L, c.model.fixed_substrate_layers + 1) : 2L;
+}
+
+std::optional<GeometryError> thin_body_error(const config::Config& c, const BodyModel& b,
+                                             const char* name, bool substrate) {
+    if (!b.columns) return std::nullopt;
+    const long fewest = fewest_layers(c, substrate);
+    const BodyColumns& cols = *b.columns;
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+        const long kept = cols.k_hi[k] - cols.k_lo[k];
+        if (kept >= fewest) continue;
+        return GeometryError{
+            fmt::format("{}.shape", name),
+            fmt::format("shape = \"{}\" leaves the {} {} of its {} layers at x = {:.6g}, y = "
+                        "{:.6g} um (its relief {:.6g} um deep there): a body needs at least {} "
+                        "everywhere{}; allowed: a shallower relief or a thicker body",
+                        substrate ? c.substrate.shape.shape : c.slider.shape.shape, name, kept,
+                        b.cells[2], cols.x[k] * 1e6, cols.y[k] * 1e6,
+                        -b.relief.at(cols.x[k], cols.y[k]) * 1e6, fewest,
+                        substrate ? " (its fixed layers and one more)" : "")};
+    }
     return std::nullopt;
 }
 
@@ -150,8 +177,41 @@ long lattice_neighbours(double reach) {
     return count;
 }
 
+/// The columns of a body that is turned or shaped (see BodyColumns): the turned lattice's or
+/// the block's, each keeping the layers whose cell centre lies inside the relief (`facing_up`:
+/// the substrate, whose face toward the other body is its top).
+BodyColumns carved_columns(const BodyModel& b, bool facing_up) {
+    BodyColumns cols;
+    if (b.angle_rad != 0.0) {
+        cols = turned_layer(b.a_cg_m, b.cells[0], b.cells[1], b.angle_rad);
+    } else {
+        for (long j = 0; j < b.cells[1]; ++j)
+            for (long i = 0; i < b.cells[0]; ++i) {
+                cols.x.push_back((static_cast<double>(i) + 0.5) * b.a_cg_m);
+                cols.y.push_back((static_cast<double>(j) + 0.5) * b.a_cg_m);
+                cols.i.push_back(i), cols.j.push_back(j);
+            }
+    }
+    const double nz = static_cast<double>(b.cells[2]);
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+        // The layer k lies (k + ½) a_CG (the slider) or (n_z − k − ½) a_CG (the substrate) deep
+        // below the block's face; it is kept where that is at least −s(x, y).
+        const double depth = -b.relief.at(cols.x[c], cols.y[c]) / b.a_cg_m;
+        if (facing_up) {
+            cols.k_lo.push_back(0);
+            cols.k_hi.push_back(static_cast<std::int32_t>(
+                std::clamp(std::floor(nz + 0.5 - depth + 1e-9), 0.0, nz)));
+        } else {
+            cols.k_lo.push_back(
+                static_cast<std::int32_t>(std::clamp(std::ceil(depth - 0.5 - 1e-9), 0.0, nz)));
+            cols.k_hi.push_back(static_cast<std::int32_t>(b.cells[2]));
+        }
+    }
+    return cols;
+}
+
 BodyModel build_body(const config::Config& c, const BodyParams& params,
-                     const std::array<double, 3>& size_um, bool turnable) {
+                     const std::array<double, 3>& size_um, bool turnable, const char* name) {
     BodyModel b;
     b.material = body_material(c, params);
     b.material_section = params.material.uses_material_section();
@@ -164,10 +224,12 @@ BodyModel build_body(const config::Config& c, const BodyParams& params,
     b.rho0 = b.material.density_g_cm3 * 1e3;
     b.h0_m = c.sph.eta * std::cbrt(b.m_cg_kg / b.rho0);
     for (int k = 0; k < 3; ++k) b.cells[k] = whole_cells(size_um[k] * 1e-6, b.a_cg_m);
-    if (turnable && params.lattice_angle_deg != 0.0) {
+    if (turnable && params.lattice_angle_deg != 0.0)
         b.angle_rad = params.lattice_angle_deg * pi / 180.0;
-        b.turned = turned_layer(b.a_cg_m, b.cells[0], b.cells[1], b.angle_rad);
-    }
+    const double lx = static_cast<double>(b.cells[0]) * b.a_cg_m,
+                 ly = static_cast<double>(b.cells[1]) * b.a_cg_m;
+    b.relief = Relief::make(params.shape, name, lx, ly, b.a_cg_m);
+    if (b.angle_rad != 0.0 || !b.relief.flat()) b.columns = carved_columns(b, !turnable);
     b.neighbours_in_cutoff = lattice_neighbours(c.sph.cutoff_h * b.h0_m / b.a_cg_m);
     return b;
 }
@@ -225,7 +287,16 @@ std::optional<GeometryError> geometry_error(const config::Config& c) {
         }
     }
     if (auto err = turned_slider_error(c, bodies[0])) return err;
-    if (m.periodic_x) return periodic_track_error(m);
+    if (m.periodic_x)
+        if (auto err = periodic_track_error(m)) return err;
+    try {
+        const BodyModel substrate = build_body(c, c.substrate, m.substrate_um, false, "substrate");
+        if (auto err = thin_body_error(c, substrate, "substrate", true)) return err;
+        const BodyModel slider = build_body(c, c.slider, m.slider_um, true, "slider");
+        if (auto err = thin_body_error(c, slider, "slider", false)) return err;
+    } catch (const ShapeError& e) {
+        return GeometryError{e.key, e.what()};
+    }
     return std::nullopt;
 }
 
@@ -256,8 +327,8 @@ CgModel build_cg_model(const config::Config& c) {
     if (auto err = geometry_error(c)) throw config::ConfigError(err->key + ": " + err->message);
     const ModelParams& m = c.model;
     CgModel cg;
-    cg.substrate = build_body(c, c.substrate, m.substrate_um, false);
-    cg.slider = build_body(c, c.slider, m.slider_um, true);
+    cg.substrate = build_body(c, c.substrate, m.substrate_um, false, "substrate");
+    cg.slider = build_body(c, c.slider, m.slider_um, true, "slider");
     cg.a_cg_m = cg.substrate.a_cg_m;
     cg.h0_max_m = std::max(cg.substrate.h0_m, cg.slider.h0_m);
     for (const BodyModel* b : {&cg.substrate, &cg.slider})

@@ -1,12 +1,14 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "config/config.hpp"
 #include "model/material.hpp"
+#include "model/relief.hpp"
 #include "particles/particle_state.hpp"
 
 namespace tribosph::model {
@@ -23,14 +25,21 @@ enum class TrackLayout {
 const char* layout_name(TrackLayout layout);
 const char* layout_description(TrackLayout layout);
 
-/// One layer of a turned body (slider.lattice_angle_deg ≠ 0): its simple-cubic CG lattice turned
-/// about z through the block's centre, the points whose cell centre lies inside the block, at
-/// (x, y) from the block's low corner; (i, j) their turned lattice indices counted from the
-/// smallest kept ones. Every layer of the body holds the same points.
-struct TurnedLayer {
+/// The columns of a carved body (turned, slider.lattice_angle_deg ≠ 0, or shaped, its `shape`
+/// not flat): each column's centre (x, y) from the block's low corner, its lattice indices (i,
+/// j) counted from the smallest kept ones, and the layers [k_lo, k_hi) its relief keeps. A turned
+/// body's columns are its CG lattice turned about z through the block's centre, those whose cell
+/// centre lies inside the block (model::turned_layer); an unturned one's, the block's cells.
+struct BodyColumns {
     std::vector<double> x, y;
     std::vector<long> i, j;
+    std::vector<std::int32_t> k_lo, k_hi;
     std::size_t size() const { return x.size(); }
+    long particles() const {
+        long n = 0;
+        for (std::size_t c = 0; c < size(); ++c) n += k_hi[c] - k_lo[c];
+        return n;
+    }
 };
 
 /// One body's coarse-grained lattice (SPEC §1; paper, "The CG model"): the metal's cubic cell of
@@ -48,15 +57,16 @@ struct BodyModel {
     double h0_m = 0;          ///< initial smoothing length η (M_CG/ρ0)^{1/3}
     /// The body's block in whole a_CG along x, y, z (a turned body: the block it is carved to).
     std::array<long, 3> cells{};
-    double angle_rad = 0;               ///< the lattice's turn about z (the slider; 0: none)
-    std::optional<TurnedLayer> turned;  ///< set when angle_rad ≠ 0
-    long neighbours_in_cutoff = 0;      ///< lattice neighbours of an interior particle in κ h0
+    double angle_rad = 0;                ///< the lattice's turn about z (the slider; 0: none)
+    Relief relief;                       ///< its face toward the other body (flat: the block's)
+    std::optional<BodyColumns> columns;  ///< set when turned or shaped
+    long neighbours_in_cutoff = 0;       ///< lattice neighbours of an interior particle in κ h0
 
-    /// Particles of one layer, and of the body.
+    /// Columns (particles of its surface toward the other body), and particles of the body.
     long layer_count() const {
-        return turned ? static_cast<long>(turned->size()) : cells[0] * cells[1];
+        return columns ? static_cast<long>(columns->size()) : cells[0] * cells[1];
     }
-    long count() const { return layer_count() * cells[2]; }
+    long count() const { return columns ? columns->particles() : layer_count() * cells[2]; }
 };
 
 /// The CG model of both bodies (SPEC §1–2).

@@ -59,46 +59,50 @@ std::uint64_t morton_key(long i, long j, long k) {
     return key;
 }
 
-/// Whether the turned layer's point p lies in the columns of `block` (its grid of spacing a).
-bool in_columns(const TurnedLayer& layer, std::size_t p, double a, const CellBlock& block) {
-    const auto i = static_cast<long>(std::floor(layer.x[p] / a));
-    const auto j = static_cast<long>(std::floor(layer.y[p] / a));
+/// Whether column c of a carved body lies in the columns of `block` (its grid of spacing a).
+bool in_columns(const BodyColumns& cols, std::size_t c, double a, const CellBlock& block) {
+    const auto i = static_cast<long>(std::floor(cols.x[c] / a));
+    const auto j = static_cast<long>(std::floor(cols.y[c] / a));
     return i >= block.i_lo && i < block.i_hi && j >= block.j_lo && j < block.j_hi;
 }
 
-/// Calls emit(rank, p, k) for the turned body's particles (layer point p, layer k) in the columns
-/// of `block`, in ascending Morton order of their turned lattice indices, with each particle's
-/// rank in that order among all the body's particles.
+/// Calls emit(rank, c, k) for the carved body's particles (column c, layer k) in the columns of
+/// `block`, in ascending Morton order of their lattice indices (i_c, j_c, k), with each
+/// particle's rank in that order among all the body's particles.
 template <class Emit>
-void turned_walk(const BodyModel& body, const CellBlock& block, Emit&& emit) {
-    const TurnedLayer& layer = *body.turned;
-    const std::size_t per_layer = layer.size(), layers = static_cast<std::size_t>(body.cells[2]);
-    std::vector<std::uint64_t> key(per_layer * layers);
-    for (std::size_t k = 0; k < layers; ++k)
-        for (std::size_t p = 0; p < per_layer; ++p)
-            key[k * per_layer + p] = morton_key(layer.i[p], layer.j[p], static_cast<long>(k));
-    std::vector<std::size_t> order(key.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+void carved_walk(const BodyModel& body, const CellBlock& block, Emit&& emit) {
+    const BodyColumns& cols = *body.columns;
+    struct Site {
+        std::uint64_t key;
+        std::uint32_t column;
+        std::int32_t k;
+    };
+    std::vector<Site> sites;
+    sites.reserve(static_cast<std::size_t>(cols.particles()));
+    for (std::size_t c = 0; c < cols.size(); ++c)
+        for (std::int32_t k = cols.k_lo[c]; k < cols.k_hi[c]; ++k)
+            sites.push_back(
+                {morton_key(cols.i[c], cols.j[c], k), static_cast<std::uint32_t>(c), k});
+    std::sort(sites.begin(), sites.end(),
+              [](const Site& a, const Site& b) { return a.key < b.key; });
     if (block.empty()) return;
-    for (std::size_t rank = 0; rank < order.size(); ++rank) {
-        const std::size_t p = order[rank] % per_layer, k = order[rank] / per_layer;
-        if (in_columns(layer, p, body.a_cg_m, block)) emit(rank, p, k);
-    }
+    for (std::size_t rank = 0; rank < sites.size(); ++rank)
+        if (in_columns(cols, sites[rank].column, body.a_cg_m, block))
+            emit(rank, sites[rank].column, static_cast<long>(sites[rank].k));
 }
 
 /// Particles of `body` in the columns of `block`.
 std::size_t count_in(const BodyModel& body, const CellBlock& block) {
     if (block.empty()) return 0;
-    const auto layers = static_cast<std::size_t>(body.cells[2]);
-    if (!body.turned)
+    if (!body.columns)
         return static_cast<std::size_t>((block.i_hi - block.i_lo) * (block.j_hi - block.j_lo)) *
-               layers;
+               static_cast<std::size_t>(body.cells[2]);
+    const BodyColumns& cols = *body.columns;
     std::size_t n = 0;
-    for (std::size_t p = 0; p < body.turned->size(); ++p)
-        n += in_columns(*body.turned, p, body.a_cg_m, block);
-    return n * layers;
+    for (std::size_t c = 0; c < cols.size(); ++c)
+        if (in_columns(cols, c, body.a_cg_m, block))
+            n += static_cast<std::size_t>(cols.k_hi[c] - cols.k_lo[c]);
+    return n;
 }
 
 }  // namespace
@@ -126,6 +130,7 @@ void build_lattice(const CgModel& cg, const ModelParams& params, const LatticePa
     tags.body.resize(n);
     tags.layer.resize(n);
     tags.fixed.assign(n, 0);
+    tags.surface.assign(n, 0);
     const double a_sub = cg.substrate.a_cg_m, a_sl = cg.slider.a_cg_m;
     // The gap in the mean of the two a_CG (for equal bodies exactly gap_a_cg a_CG).
     const double gap = params.gap_a_cg * (0.5 * (a_sub + a_sl) / a_sub);
@@ -133,38 +138,45 @@ void build_lattice(const CgModel& cg, const ModelParams& params, const LatticePa
     const double slider_x_edge = params.slider_x_offset_um * 1e-6;
 
     std::size_t idx = 0;
-    auto tag = [&](std::uint64_t gid, Body body, long k, double mass) {
+    auto tag = [&](std::uint64_t gid, Body body, long k, double mass, bool surface) {
         tags.gid[idx] = static_cast<std::uint32_t>(gid);
         tags.body[idx] = body;
         tags.layer[idx] = static_cast<std::int32_t>(k);
         tags.mass[idx] = mass;
+        tags.surface[idx] = surface ? 1 : 0;
         if (body == Body::substrate && k < params.fixed_substrate_layers) tags.fixed[idx] = 1;
         ++idx;
     };
-    auto place = [&](const BodyModel& b, Body body, std::uint64_t first_gid, double x_start,
+    // A body: its particles from the edge x_edge, its lowest layer at z_start. Its surface
+    // toward the other body: the lowest particle of a column (the slider) or the highest (the
+    // substrate).
+    auto place = [&](const BodyModel& b, Body body, std::uint64_t first_gid, double x_edge,
                      double z_start) {
         const double a = b.a_cg_m;
-        morton_walk(b.cells, part.block[static_cast<std::size_t>(body)],
-                    [&](std::uint64_t rank, long i, long j, long k) {
-                        state.x[idx] = x_start + static_cast<double>(i) * a;
-                        state.y[idx] = (static_cast<double>(j) + 0.5) * a;
-                        state.z[idx] = z_start + static_cast<double>(k) * a;
-                        tag(first_gid + rank, body, k, b.m_cg_kg);
-                    });
-    };
-    place(cg.substrate, Body::substrate, 0, 0.5 * a_sub, 0.5 * a_sub);
-    const auto slider_first = static_cast<std::uint64_t>(cg.substrate.count());
-    if (!cg.slider.turned) {
-        place(cg.slider, Body::slider, slider_first, slider_x_edge + 0.5 * a_sl, slider_z0);
-    } else {
-        const TurnedLayer& layer = *cg.slider.turned;
-        turned_walk(cg.slider, part.block[1], [&](std::size_t rank, std::size_t p, std::size_t k) {
-            state.x[idx] = slider_x_edge + layer.x[p];
-            state.y[idx] = layer.y[p];
-            state.z[idx] = slider_z0 + static_cast<double>(k) * a_sl;
-            tag(slider_first + rank, Body::slider, static_cast<long>(k), cg.slider.m_cg_kg);
+        const bool slider = body == Body::slider;
+        const CellBlock& block = part.block[static_cast<std::size_t>(body)];
+        if (!b.columns) {
+            const long top = b.cells[2] - 1;
+            morton_walk(b.cells, block, [&](std::uint64_t rank, long i, long j, long k) {
+                state.x[idx] = x_edge + 0.5 * a + static_cast<double>(i) * a;
+                state.y[idx] = (static_cast<double>(j) + 0.5) * a;
+                state.z[idx] = z_start + static_cast<double>(k) * a;
+                tag(first_gid + rank, body, k, b.m_cg_kg, slider ? k == 0 : k == top);
+            });
+            return;
+        }
+        const BodyColumns& cols = *b.columns;
+        carved_walk(b, block, [&](std::size_t rank, std::size_t c, long k) {
+            state.x[idx] = x_edge + cols.x[c];
+            state.y[idx] = cols.y[c];
+            state.z[idx] = z_start + static_cast<double>(k) * a;
+            const bool surface = slider ? k == cols.k_lo[c] : k == cols.k_hi[c] - 1;
+            tag(first_gid + rank, body, k, b.m_cg_kg, surface);
         });
-    }
+    };
+    place(cg.substrate, Body::substrate, 0, 0.0, 0.5 * a_sub);
+    place(cg.slider, Body::slider, static_cast<std::uint64_t>(cg.substrate.count()), slider_x_edge,
+          slider_z0);
     tags.x0 = state.x;
     tags.y0 = state.y;
     tags.z0 = state.z;
@@ -175,15 +187,15 @@ void list_layers(const CgModel& cg, particles::ParticleTags& tags) {
     tags.slider_bottom.clear();
     tags.substrate_top.clear();
     tags.slider_top.clear();
-    const long substrate_top = cg.substrate.cells[2] - 1, slider_top = cg.slider.cells[2] - 1;
+    const long slider_top = cg.slider.cells[2] - 1;
     for (std::size_t i = 0; i < tags.body.size(); ++i) {
         if (!tags.owned[i]) continue;
         const auto id = static_cast<std::uint32_t>(i);
         if (!tags.is_slider(i)) {
-            if (tags.layer[i] == substrate_top) tags.substrate_top.push_back(id);
+            if (tags.surface[i]) tags.substrate_top.push_back(id);
             continue;
         }
-        if (tags.layer[i] == 0) tags.slider_bottom.push_back(id);
+        if (tags.surface[i]) tags.slider_bottom.push_back(id);
         if (tags.layer[i] == slider_top) tags.slider_top.push_back(id);
     }
 }

@@ -67,13 +67,67 @@ struct ModelParams {
     }
 };
 
-/// [slider] and [substrate]: what each body is made of, how finely it is coarse-grained and (the
-/// slider) how its lattice is turned (docs/materials.md).
+/// A body's facing surface (docs/geometry.md): the relief carved into the block's face toward
+/// the other body.
+struct ShapeParams {
+    std::string shape = "flat";
+    double radius_um = 20.0;                               ///< sphere
+    double amplitude_um = 0.5;                             ///< sinusoid
+    double wavelength_x_um = 8.55, wavelength_y_um = 0.0;  ///< sinusoid; 0: flat along it
+    double hurst = 0.8;                                    ///< self_affine
+    double rms_um = 0.3;
+    double wavelength_min_um = 1.71, wavelength_max_um = 17.1;
+    long seed = 1;
+    std::string file;  ///< file
+    double file_spacing_um = 0.4275;
+
+    bool flat() const { return shape == "flat"; }
+
+    template <class Visitor>
+    void visit(Visitor& v) {
+        using config::Range;
+        v.choice("shape", shape, {"flat", "sphere", "sinusoid", "self_affine", "file"},
+                 "the body's face toward the other body: \"flat\" (the paper's block), \"sphere\" "
+                 "(a spherical cap of shape_radius_um, its apex on the face: one asperity), "
+                 "\"sinusoid\" (relief A (cos(2 pi x/lx) cos(2 pi y/ly) - 1)), \"self_affine\" "
+                 "(a random-phase rough surface) or \"file\" (a height map); the lattice is carved "
+                 "by it (docs/geometry.md)");
+        v.number("shape_radius_um", radius_um, Range::positive, "um",
+                 "shape = \"sphere\": the cap's radius R");
+        v.number("shape_amplitude_um", amplitude_um, Range::non_negative, "um",
+                 "shape = \"sinusoid\": its amplitude A (the relief spans 2 A)");
+        v.number("shape_wavelength_x_um", wavelength_x_um, Range::non_negative, "um",
+                 "shape = \"sinusoid\": its wavelength lx along x (0: none along x)");
+        v.number("shape_wavelength_y_um", wavelength_y_um, Range::non_negative, "um",
+                 "shape = \"sinusoid\": its wavelength ly along y (0: none along y)");
+        v.number("shape_hurst", hurst, Range::positive, "1",
+                 "shape = \"self_affine\": the Hurst exponent H, 0 < H < 1 (PSD ~ q^-2(1+H))");
+        v.number("shape_rms_um", rms_um, Range::non_negative, "um",
+                 "shape = \"self_affine\": the rms height");
+        v.number("shape_wavelength_min_um", wavelength_min_um, Range::positive, "um",
+                 "shape = \"self_affine\": the shortest wavelength (at least 2 a_CG)");
+        v.number("shape_wavelength_max_um", wavelength_max_um, Range::positive, "um",
+                 "shape = \"self_affine\": the longest wavelength (at most the body's extent)");
+        v.integer("shape_seed", seed, 0, "1",
+                  "shape = \"self_affine\": the seed of its random phases");
+        v.text("shape_file", file,
+               "shape = \"file\": a height map on a regular grid, heights in um toward the other "
+               "body: CSV (rows along y, columns along x), NPY (2-D float64, [y][x]) or HDF5 "
+               "(dataset height_um); the path as given (relative to the working directory)");
+        v.number("shape_file_spacing_um", file_spacing_um, Range::positive, "um",
+                 "shape = \"file\": the grid spacing of the height map (interpolated)");
+    }
+};
+
+/// [slider] and [substrate]: what each body is made of, how finely it is coarse-grained, its
+/// facing surface and (the slider) how its lattice is turned (docs/materials.md,
+/// docs/geometry.md).
 struct BodyParams {
     MaterialChoice material;  ///< "" : the [material] section (the paper's bcc Fe)
     long n_l = 0;             ///< 0: model.n_l
     std::string eos = "auto";
     double lattice_angle_deg = 0.0;
+    ShapeParams shape;
     bool turnable = false;  ///< the slider: lattice_angle_deg is one of its keys
 
     template <class Visitor>
@@ -94,6 +148,7 @@ struct BodyParams {
             v.number("lattice_angle_deg", lattice_angle_deg, Range::any_finite, "deg",
                      "the slider's lattice turned about z by this angle before it is carved to "
                      "its block (particles kept whose cell centre lies inside)");
+        shape.visit(v);
     }
 };
 

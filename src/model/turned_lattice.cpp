@@ -5,7 +5,7 @@
 
 namespace tribosph::model {
 
-TurnedLayer turned_layer(double a, long nx, long ny, double angle) {
+BodyColumns turned_layer(double a, long nx, long ny, double angle) {
     const double lx = static_cast<double>(nx) * a, ly = static_cast<double>(ny) * a;
     const double cx = 0.5 * lx, cy = 0.5 * ly, c = std::cos(angle), s = std::sin(angle);
     // The unturned points that can land in the block lie within its half-diagonal of C.
@@ -14,7 +14,7 @@ TurnedLayer turned_layer(double a, long nx, long ny, double angle) {
                i_hi = static_cast<long>(std::ceil((cx + reach) / a));
     const long j_lo = static_cast<long>(std::floor((cy - reach) / a)),
                j_hi = static_cast<long>(std::ceil((cy + reach) / a));
-    TurnedLayer layer;
+    BodyColumns layer;
     long i_min = i_hi, j_min = j_hi;
     for (long j = j_lo; j <= j_hi; ++j)
         for (long i = i_lo; i <= i_hi; ++i) {

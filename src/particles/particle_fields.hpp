@@ -31,6 +31,7 @@ template <class Tags, class F>
 requires std::is_same_v<std::remove_const_t<Tags>, ParticleTags>
 void for_each_field(Tags& t, F&& f) {
     f(t.gid), f(t.owned), f(t.mass), f(t.x0), f(t.y0), f(t.z0), f(t.body), f(t.layer), f(t.fixed);
+    f(t.surface);
 }
 
 template <class Derived, class F>

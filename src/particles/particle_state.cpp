@@ -14,6 +14,7 @@ void ParticleTags::own_all() {
     gid.resize(mass.size());
     std::iota(gid.begin(), gid.end(), std::uint32_t{0});
     owned.assign(mass.size(), 1);
+    surface.resize(mass.size(), 0);  // hand-built tags: no surface unless set
 }
 
 void DerivedFields::resize(std::size_t n) {

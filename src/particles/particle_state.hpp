@@ -36,9 +36,14 @@ struct ParticleTags {
     std::vector<Body> body;
     std::vector<std::int32_t> layer;  ///< lattice layer index k within its body
     std::vector<std::uint8_t> fixed;  ///< 1: position and velocity held (substrate bottom)
+    /// 1: on its body's surface toward the other body, with no particle of its own body on that
+    /// side (the lowest of its column in the slider, the highest in the substrate): where the
+    /// interface springs (12) act. For flat blocks the slider's lowest and the substrate's
+    /// highest layer.
+    std::vector<std::uint8_t> surface;
     // Indices of the owned particles of three layers (model::list_layers):
-    std::vector<std::uint32_t> slider_bottom;  ///< the slider's lowest layer (N_f)
-    std::vector<std::uint32_t> substrate_top;  ///< the substrate's highest layer
+    std::vector<std::uint32_t> slider_bottom;  ///< the slider's surface particles (N_f)
+    std::vector<std::uint32_t> substrate_top;  ///< the substrate's surface particles
     std::vector<std::uint32_t> slider_top;     ///< the slider's highest layer
 
     bool is_slider(std::size_t i) const { return body[i] == Body::slider; }

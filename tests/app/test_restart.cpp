@@ -3,6 +3,7 @@
 // never stopped; bad restarts (damaged, truncated, foreign or missing checkpoint, changed
 // configuration, unreadable files) exit with status 2, name the file and touch nothing; an
 // unstable run keeps its last good state as a checkpoint that can be continued.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -331,7 +332,22 @@ TEST(RestartFormat, AVersion4CheckpointIsContinuedWithItsStartBracketFormedAnew)
                          " --set run.steps=20 --quiet",
                      io, "whole");
     ASSERT_EQ(r.status, 0) << r.err;
-    expect_same_series(whole / "timeseries.csv", run / "timeseries.csv", 1e-9,
+    // The continued series keeps its own columns (an earlier tribosph's: no contact columns);
+    // today's run writes those and the contact columns after them.
+    const auto continued = io::read_csv_table(run / "timeseries.csv");
+    ASSERT_EQ(continued.names.size(), 20u);
+    EXPECT_EQ(continued.names.back(), "Q_viscosity_J");
+    const auto today = io::read_csv_table(whole / "timeseries.csv");
+    std::string text;
+    for (std::size_t k = 0; k < continued.names.size(); ++k)
+        text += (k ? "," : "") + today.names[k];
+    for (std::size_t row = 0; row < today.columns[0].size(); ++row) {
+        text += "\n";
+        for (std::size_t k = 0; k < continued.names.size(); ++k)
+            text += fmt::format("{}{:.17g}", k ? "," : "", today.columns[k][row]);
+    }
+    write_text(dir.root / "today.csv", text + "\n");
+    expect_same_series(dir.root / "today.csv", run / "timeseries.csv", 1e-9,
                        {{"Q_viscosity_J", 1e-3}});
     // The continuation's checkpoint is of today's format, with the bracket known.
     const io::Checkpoint c = io::read_checkpoint(run / "checkpoint.h5");

@@ -30,7 +30,7 @@ namespace {
 using Value = std::variant<double, long, bool, std::string, std::array<double, 3>, AutoOrNumber,
                            model::MaterialChoice>;
 
-enum class Kind { number, integer, vector3, boolean, choice, auto_or_number, material };
+enum class Kind { number, integer, vector3, boolean, choice, auto_or_number, material, text };
 
 struct KeyInfo {
     Kind kind;
@@ -64,6 +64,7 @@ class Collector {
     void material(const char* k, const model::MaterialChoice& v, const char*) {
         out_[name(k)] = {Kind::material, v};
     }
+    void text(const char* k, const std::string& v, const char*) { out_[name(k)] = {Kind::text, v}; }
 
   private:
     std::string name(const char* k) const { return section_ + "." + k; }
@@ -238,6 +239,9 @@ std::pair<std::string, Value> other_value(const std::string& key, const KeyInfo&
         return {"[51.30, 34.20, 4.275]", std::array<double, 3>{51.30, 34.20, 4.275}};
     if (key == "material.a_bcc_angstrom") return {"5.7", 5.7};  // a_CG = 1.71 µm still fits
     if (key == "model.slider_x_offset_um") return {"1.71", 1.71};
+    // A shape whose relief (the default amplitude's 1 um) leaves every column whole layers.
+    if (key == "slider.shape" || key == "substrate.shape")
+        return {"\"sinusoid\"", std::string("sinusoid")};
     switch (info.kind) {
         case Kind::number: {
             const double v = std::get<double>(info.value) * 2.0 + 0.375;
@@ -262,6 +266,8 @@ std::pair<std::string, Value> other_value(const std::string& key, const KeyInfo&
             const model::Material own{model::CubicLattice::bcc, 2.85, 63.546, 8.96, 48.0, 140.0};
             return {model::material_toml(own), model::MaterialChoice{"", own}};
         }
+        case Kind::text:
+            return {"\"map.csv\"", std::string("map.csv")};
         case Kind::vector3: {
             auto v = std::get<std::array<double, 3>>(info.value);
             for (double& c : v) c = 2.0 * c + 1.0;

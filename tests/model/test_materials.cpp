@@ -111,7 +111,7 @@ TEST(CgOfCubicLattices, TheMaterialSectionIsThePapersIron) {
 }
 
 /// The smallest distance between two points of the layer.
-double nearest_distance(const TurnedLayer& l) {
+double nearest_distance(const BodyColumns& l) {
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t p = 0; p < l.size(); ++p)
         for (std::size_t q = p + 1; q < l.size(); ++q)
@@ -126,7 +126,7 @@ TEST(TurnedLattice, KeepsItsSpacingAndDensity) {
     // radius 7 it is the disc's lattice count π 49 ± its circumference.
     for (const double deg : {0.0, 1.0, 7.5, 20.0, 30.0, 45.0, 63.0}) {
         SCOPED_TRACE(deg);
-        const TurnedLayer layer = turned_layer(1.0, 20, 20, deg * kPi / 180.0);
+        const BodyColumns layer = turned_layer(1.0, 20, 20, deg * kPi / 180.0);
         EXPECT_NEAR(nearest_distance(layer), 1.0, 1e-12);
         EXPECT_NEAR(static_cast<double>(layer.size()), 400.0, 20.0);
         long in_disc = 0;
@@ -140,7 +140,7 @@ TEST(TurnedLattice, KeepsItsSpacingAndDensity) {
         EXPECT_NEAR(static_cast<double>(in_disc), kPi * 49.0, 2.0 * kPi * 7.0);
     }
     // Angle 0 gives the block's own cell centres; 90 degrees the same set.
-    const TurnedLayer straight = turned_layer(1.0, 20, 20, 0.0);
+    const BodyColumns straight = turned_layer(1.0, 20, 20, 0.0);
     ASSERT_EQ(straight.size(), 400u);
     for (std::size_t p = 0; p < straight.size(); ++p) {
         EXPECT_DOUBLE_EQ(straight.x[p], static_cast<double>(straight.i[p]) + 0.5);
@@ -153,11 +153,11 @@ TEST(TurnedLattice, ABodyTurnedKeepsWholeLayersOfTheSamePoints) {
     config::Config c;
     c.slider.lattice_angle_deg = 20.0;
     const CgModel cg = build_cg_model(c);
-    ASSERT_TRUE(cg.slider.turned.has_value());
-    EXPECT_EQ(cg.n_f, static_cast<long>(cg.slider.turned->size()));
+    ASSERT_TRUE(cg.slider.columns.has_value());
+    EXPECT_EQ(cg.n_f, static_cast<long>(cg.slider.columns->size()));
     EXPECT_EQ(cg.slider.count(), cg.n_f * 10);
     EXPECT_NEAR(cg.slider.angle_rad, 20.0 * kPi / 180.0, 1e-15);
-    EXPECT_FALSE(cg.substrate.turned.has_value());
+    EXPECT_FALSE(cg.substrate.columns.has_value());
 }
 
 }  // namespace
