@@ -9,7 +9,9 @@ ratio of the two a_CG (slider.n_l over the substrate's):
 - the SPH drive CoF (the drive's work per a_CG over a_CG <F_nor>) with its 95 % interval
   (summary.json's drive_cof_ci95; hollow without one), on a log scale of its magnitude, and the
   reduced rigid-slider model's drive CoF (scripts/stick_slip_estimates.py, its lubricity mode:
-  the corrugation of the whole turned or mismatched layer) as a line;
+  the corrugation of the whole turned or mismatched layer) as a line (over the angle at the
+  SPH cases' angles and those of REDUCED_LINE_ANGLES); an interval that holds zero reaches
+  down to the figure's floor, FLOOR;
 - the same for the ratio of means <F_fri>/<F_nor> of eqs. (13)-(14) (negative: eq. (13) counts the
   lowest layer, which the layers above push).
 Prints the table it draws, each SPH case beside the reduced model's. Exit status 2 on a missing
@@ -32,6 +34,8 @@ import stick_slip_estimates as sse  # noqa: E402
 import tribosph  # noqa: E402
 
 REDUCED_PASSAGES = 200
+REDUCED_LINE_ANGLES = (0.5, 0.75, 1.25, 1.75, 2.5, 4.0, 7.0, 15.0, 30.0, 45.0)
+FLOOR = 1e-7  # the figure's lowest value: smaller magnitudes and intervals holding 0 end there
 
 
 def sph_cases(sweep):
@@ -93,6 +97,11 @@ def main():
               f"{r['ratio_of_means_cof']:.3g} | {r['stick_fraction']:.3f} |")
     turned = sorted((c for c in cases if c["ratio"] == 1.0), key=lambda c: c["angle"])
     spaced = sorted((c for c in cases if c["angle"] == 0.0), key=lambda c: c["ratio"])
+    # The reduced model's line over the angle: the SPH cases' angles and those between them.
+    line_angles = sorted({c["angle"] for c in turned} | set(REDUCED_LINE_ANGLES))
+    line = [(a, sse.lubricity_case(turned[0]["config"], a, None, None, turned[0]["kx"],
+                                   turned[0]["V"], turned[0]["gamma"], REDUCED_PASSAGES))
+            for a in line_angles] if turned else []
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharey="row")
     for col, (group, key, label) in enumerate(
             [(turned, "angle", "lattice angle of the slider (deg)"),
@@ -102,25 +111,29 @@ def main():
                                                       "-<F_fri>/<F_nor>, eqs. (13)-(14)")]):
             ax = axes[row][col]
             sign = 1.0 if value == "drive" else -1.0
-            xs = [c[key] for c in group]
             reduced_key = "drive_cof" if value == "drive" else "ratio_of_means_cof"
-            ax.plot(xs, [max(sign * c["reduced"][reduced_key], 1e-9) for c in group], "-",
-                    color="grey", lw=1, label="reduced rigid-slider model")
+            points = line if col == 0 else [(c[key], c["reduced"]) for c in group]
+            ax.plot([x for x, _ in points], [max(sign * r[reduced_key], FLOOR) for _, r in points],
+                    "-", color="grey", lw=1, label="reduced rigid-slider model")
             for c in group:
                 v = c[value]
                 if v is None:
                     continue
-                filled = c[ci] is not None
-                err = c[ci] if filled else 0.0
-                lo = max(sign * v - err, 1e-9)
-                ax.errorbar([c[key]], [max(sign * v, 1e-9)],
-                            yerr=[[max(sign * v, 1e-9) - lo], [err]] if filled else None,
-                            fmt="o", color="C0", mfc="C0" if filled else "none", capsize=3)
+                y = max(sign * v, FLOOR)
+                if c[ci] is None:
+                    ax.plot([c[key]], [y], "o", color="C0", mfc="none")
+                    continue
+                lo = max(sign * v - c[ci], FLOOR)  # an interval that holds zero: to the floor
+                ax.errorbar([c[key]], [y], yerr=[[y - lo], [sign * v + c[ci] - y]], fmt="o",
+                            color="C0", capsize=3)
             ax.plot([], [], "o", color="C0", label="SPH (16k, 95 % interval)")
             ax.set_yscale("log")
-            ax.set_xlabel(label)
+            ax.set_ylim(bottom=FLOOR)
             if col == 0:
+                ax.set_xscale("symlog", linthresh=1.0)
+                ax.set_xlim(-0.1, 50.0)
                 ax.set_ylabel(name)
+            ax.set_xlabel(label)
             ax.legend(fontsize=7)
     fig.suptitle("Structural lubricity: k_x = 200 K, V = 1 m/s, γ = 1e6/s, periodic track")
     fig.tight_layout()

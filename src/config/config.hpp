@@ -15,7 +15,7 @@ namespace tribosph::config {
 struct Config {
     model::MaterialParams material;
     model::ModelParams model;
-    model::BodyParams slider{.turnable = true};
+    model::BodyParams slider{true};
     model::BodyParams substrate;
     sph::SphParams sph;
     forces::DriveParams drive;
