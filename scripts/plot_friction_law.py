@@ -17,8 +17,6 @@ The paper's CoF 0.3 is marked as a line, and its three points (Fig. 3: V = 100 m
 SPH case beside the reduced model's run of the same k_x, V and gamma_dis. Exit status 2 on a
 missing input.
 """
-import argparse
-import math
 import sys
 from pathlib import Path
 
@@ -28,10 +26,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "python"))
 sys.path.insert(0, str(ROOT / "scripts"))
 import stick_slip_estimates as sse  # noqa: E402
-import tribosph  # noqa: E402
+from sweep_figure import completed_runs, text  # noqa: E402
 
 PAPER_COF = 0.3
 PAPER_POINTS = ((0.1, 0.565), (0.2, 0.3), (1.0, 0.058))  # (k_x / K, mean CoF) at 100 m/s, Fig. 3
@@ -39,14 +36,10 @@ PAPER_V = 100.0
 REDUCED_PASSAGES = 200
 
 
-def sph_cases(sweep):
+def sph_cases(runs):
     rows = []
-    for run in sweep.runs:
-        if run is None:
-            continue
+    for run in runs:
         s = run.summary
-        if s.get("state") != "completed":
-            continue
         cfg = run.config
         rows.append({"kx": cfg["interface"]["kx_over_K"], "V": cfg["drive"]["velocity_m_s"],
                      "gamma": cfg["drive"]["gamma_dis_per_s"],
@@ -63,28 +56,15 @@ def sph_cases(sweep):
     return rows
 
 
-def text(v, spec):
-    return "null" if v is None else format(v, spec)
-
 
 def rel(v, ci):
     return "null" if v is None or ci is None or v == 0 else f"{100 * ci / abs(v):.0f} %"
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("sweep_dir", type=Path)
-    p.add_argument("--out", type=Path, default=ROOT / "figures" / "friction_law.png")
-    args = p.parse_args()
-    try:
-        sweep = tribosph.load_sweep(args.sweep_dir)
-    except FileNotFoundError as e:
-        print(f"plot_friction_law.py: {e}", file=sys.stderr)
-        return 2
-    cases = sph_cases(sweep)
-    if not cases:
-        print(f"plot_friction_law.py: {args.sweep_dir}: no completed case", file=sys.stderr)
-        return 2
+    args, runs = completed_runs("plot_friction_law.py", __doc__.splitlines()[0],
+                                "friction_law.png")
+    cases = sph_cases(runs)
     model = sse.load(ROOT / "configs" / "paper" / "reference-16k.toml")
     velocities = [10 ** (e / 4) for e in range(-4, 5)]  # 0.1 ... 10 m/s
     fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(7, 8))

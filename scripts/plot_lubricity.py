@@ -17,8 +17,6 @@ ratio of the two a_CG (slider.n_l over the substrate's):
 Prints the table it draws, each SPH case beside the reduced model's. Exit status 2 on a missing
 input.
 """
-import argparse
-import math
 import sys
 from pathlib import Path
 
@@ -28,21 +26,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "python"))
 sys.path.insert(0, str(ROOT / "scripts"))
 import stick_slip_estimates as sse  # noqa: E402
-import tribosph  # noqa: E402
+from sweep_figure import completed_runs, text  # noqa: E402
 
 REDUCED_PASSAGES = 200
 REDUCED_LINE_ANGLES = (0.5, 0.75, 1.25, 1.75, 2.5, 4.0, 7.0, 15.0, 30.0, 45.0)
 FLOOR = 1e-7  # the figure's lowest value: smaller magnitudes and intervals holding 0 end there
 
 
-def sph_cases(sweep):
+def sph_cases(runs):
     rows = []
-    for run in sweep.runs:
-        if run is None or run.summary.get("state") != "completed":
-            continue
+    for run in runs:
         s, cfg = run.summary, run.config
         slider, substrate = cfg.get("slider", {}), cfg.get("substrate", {})
         n_sub = substrate.get("n_l", 0) or cfg["model"]["n_l"]
@@ -65,24 +60,10 @@ def reduced(case):
                               case["gamma"], REDUCED_PASSAGES)
 
 
-def text(v, spec):
-    return "null" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, spec)
-
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("sweep_dir", type=Path)
-    p.add_argument("--out", type=Path, default=ROOT / "figures" / "lubricity.png")
-    args = p.parse_args()
-    try:
-        sweep = tribosph.load_sweep(args.sweep_dir)
-    except FileNotFoundError as e:
-        print(f"plot_lubricity.py: {e}", file=sys.stderr)
-        return 2
-    cases = sph_cases(sweep)
-    if not cases:
-        print(f"plot_lubricity.py: {args.sweep_dir}: no completed case", file=sys.stderr)
-        return 2
+    args, runs = completed_runs("plot_lubricity.py", __doc__.splitlines()[0], "lubricity.png")
+    cases = sph_cases(runs)
     print("| angle (deg) | a_CG slider / substrate | drive CoF | 95 % | ratio of means | 95 % | "
           "blocks | stick fraction | energy error | reduced: drive CoF | reduced: ratio of means | "
           "reduced: stick |")
