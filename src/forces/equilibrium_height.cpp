@@ -65,7 +65,10 @@ double equilibrium_lift(const ForceModel& m, const particles::ParticleState& s,
     for (const Pair& p : pairs) gap = std::min(gap, p.dz);
     gap = comm.min(gap);
     if (!std::isfinite(gap)) gap = m.a_cg;
+    // Pressed down by up to half the gap first; a load that needs more (a rough face whose few
+    // highest particles carry it) by up to 0.9 of it, short of the nearest pair's crossing.
     double lo = -0.5 * gap, hi = range + (stiffness > 0 ? std::abs(load) / stiffness : 0.0);
+    if (!(net(lo) > 0)) lo = -0.9 * gap;
     if (!(net(lo) > 0 && net(hi) < 0))
         throw config::ConfigError(fmt::format(
             "drive.slider_start_height = \"equilibrium\": no height of the slider balances the "

@@ -87,12 +87,26 @@ void kick_state_fields(particles::ParticleState& s, const particles::Rates& r,
 
 void close_staggered_step(particles::ParticleState& s, particles::Rates& r,
                           const particles::ParticleTags& tags, const particles::DerivedFields& d,
-                          double dt, bool evolve_fixed, const std::vector<double>& du_before) {
+                          double dt, bool evolve_fixed, const std::vector<double>& du_before,
+                          const DampingClose& damping) {
     const std::size_t n = s.size();
-    const double half = 0.5 * dt;
+    const double half = 0.5 * dt, gamma = damping.gamma;
+    const double implicit_factor = 1.0 / (1.0 + half * gamma);
 #pragma omp parallel for schedule(static) if (n >= particles::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
         const bool fixed = tags.fixed[i] != 0;
+        if (!fixed && damping.implicit) {
+            // a^{n+1} = a_c − γ (v^{n+1/2} − V_ref) from add_forces: the damping at v^{n+1}
+            const double ref_x = tags.is_slider(i) ? damping.slider_reference_vx : 0.0;
+            const auto at_new_velocity = [&](double& a, double v, double ref) {
+                const double a_c = a + gamma * (v - ref);
+                const double v_new = (v + half * (a_c + gamma * ref)) * implicit_factor;
+                a = a_c - gamma * (v_new - ref);
+            };
+            at_new_velocity(r.ax[i], s.vx[i], ref_x);
+            at_new_velocity(r.ay[i], s.vy[i], 0.0);
+            at_new_velocity(r.az[i], s.vz[i], 0.0);
+        }
         if (!fixed) {
             const double heat =
                 -half * (d.ax_visc[i] * r.ax[i] + d.ay_visc[i] * r.ay[i] + d.az_visc[i] * r.az[i]);

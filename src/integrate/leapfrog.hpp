@@ -46,10 +46,22 @@ void kick_state_fields(particles::ParticleState& state, const particles::Rates& 
 /// - the next step's start bracket (rates.du_start) completed with a^{n+1}: −2 dt a^{n+1}·A for
 ///   free particles, A the stress part of a^{n+1} (derived.ax_stress, ...; sph::RatePass);
 /// - v^{n+1} = v^{n+1/2} + dt/2 a^{n+1} for free particles.
+/// With `damping.implicit` the dissipation (10) in a^{n+1}, which add_forces formed from
+/// v^{n+1/2}, is first taken at v^{n+1} instead (run.damping = "implicit"):
+///   v^{n+1} = (v^{n+1/2} + dt/2 (a_c + γ V_ref)) / (1 + γ dt/2),
+///   a^{n+1} = a_c − γ (v^{n+1} − V_ref),
+/// a_c the rest of a^{n+1}, V_ref = damping.slider_reference_vx along x on the slider, else 0:
+/// the trapezoidal rule for the damping, second order in dt for its work, and a^{n+1} then
+/// holds the damping at v^{n+1} for the next step's first half-kick.
+struct DampingClose {
+    bool implicit = false;
+    double gamma = 0.0;                ///< γ_dis [1/s]
+    double slider_reference_vx = 0.0;  ///< V_d(t^{n+1}) [m/s]
+};
 void close_staggered_step(particles::ParticleState& state, particles::Rates& rates,
                           const particles::ParticleTags& tags,
                           const particles::DerivedFields& derived, double dt, bool evolve_fixed,
-                          const std::vector<double>& du_before);
+                          const std::vector<double>& du_before, const DampingClose& damping);
 
 /// Drift: x += τ v for free particles (fixed ones keep x).
 void drift(particles::ParticleState& state, const particles::ParticleTags& tags, double tau);

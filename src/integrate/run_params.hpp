@@ -10,6 +10,7 @@ namespace tribosph::integrate {
 /// [run]: time stepping, run length, output cadence and instability bounds (SPEC §5).
 struct RunParams {
     std::string integrator = "staggered";  ///< integrate::Simulation::step
+    std::string damping = "lagged";        ///< the dissipation (10) in the staggered step
     config::AutoOrNumber dt_ps;            ///< empty = "auto" (Courant-limited)
     double courant = 0.7;
     double courant_warn = 1.0;
@@ -22,6 +23,7 @@ struct RunParams {
     double max_speed_m_s = 1.0e4;
     double max_displacement_a_cg = 5.0;
     double max_density_ratio = 2.0;
+    double max_flight_a_cg = 1.0;
     double max_energy_error = 1e-3;
     bool skip_memory_check = false;
 
@@ -33,6 +35,12 @@ struct RunParams {
                  "then rho, u, S advanced from the half-step velocity, then the accelerations of "
                  "S^n+1; two pair passes per step) or \"kdk\" (kick-drift-kick leapfrog with a "
                  "predicted full step, SPEC section 5; one pass)");
+        v.choice("damping", damping, {"lagged", "implicit"},
+                 "the dissipation (10) in the staggered step: \"lagged\" (a^{n+1}'s damping "
+                 "from the half-step velocity v^{n+1/2}: first order in dt for its work, which "
+                 "shows where a slider rings on its interface springs with z free) or "
+                 "\"implicit\" (taken at v^{n+1} in the closing half-kick: second order; "
+                 "docs/geometry.md); kdk takes it at its predicted velocity either way");
         v.auto_or_number(
             "dt_ps", dt_ps, "ps",
             "time step: \"auto\" (courant * min h / c_max) or a fixed value, e.g. 285.0");
@@ -63,6 +71,11 @@ struct RunParams {
                  "displacement");
         v.number("max_density_ratio", max_density_ratio, Range::positive, "1",
                  "instability bound: rho/rho0 outside [1/r, r]");
+        v.number("max_flight_a_cg", max_flight_a_cg, Range::positive, "a_CG",
+                 "instability bound with drive.spring_axes leaving z out: how far the slider's "
+                 "face may rise beyond the interface springs' range (12) in a hop (no spring in "
+                 "range, the load bringing it back) before the run stops, exit 3: it has left "
+                 "the substrate");
         v.number("max_energy_error", max_energy_error, Range::positive, "1",
                  "instability bound: the drift of the energy balance residual (dE - W) since "
                  "the first check, step n0 = sqrt(10 / bound), over the budget's largest term so "

@@ -64,10 +64,14 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
     last_good_ = state_;
 }
 
+double Simulation::interface_range() const {
+    return forces_.range == forces::InterfaceRange::pair_h
+               ? 0.5 * (cg_.substrate.h0_m + cg_.slider.h0_m)
+               : forces_.pair_a_cg;
+}
+
 void Simulation::lift_slider_to_equilibrium(bool moving) {
-    const double range = forces_.range == forces::InterfaceRange::pair_h
-                             ? 0.5 * (cg_.substrate.h0_m + cg_.slider.h0_m)
-                             : forces_.pair_a_cg;
+    const double range = interface_range();
     // The substrate's highest-layer particles that this rank's lowest slider particles can meet
     // (within the range, for any x-shift up to one a_CG), built from the lattice for the purpose:
     // the substrate's columns around where this rank's slider particles lie.
@@ -355,12 +359,22 @@ std::optional<std::string> Simulation::check_stability() const {
 std::optional<std::string> Simulation::contact_problem() const {
     if (forces_.spring_axes[2] != 0.0) return std::nullopt;  // the springs (11) hold it in z
     const std::string axes = config_.drive.spring_axes;
-    if (contacts_ == 0)
+    if (contacts_ == 0) {
+        // In flight: thrown off the substrate's corrugation (a slip), the load pulls it back; it
+        // has left once its lowest surface particle is more than run.max_flight_a_cg beyond the
+        // range above the substrate's highest.
+        double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+        for (const std::uint32_t i : tags_.slider_bottom) lowest = std::min(lowest, state_.z[i]);
+        for (const std::uint32_t i : tags_.substrate_top) highest = std::max(highest, state_.z[i]);
+        const double flight = comm().min(lowest) - comm().max(highest) - interface_range();
+        if (flight <= config_.run.max_flight_a_cg * cg_.a_cg_m) return std::nullopt;
         return fmt::format(
             "the slider lost all contact with the substrate: with drive.spring_axes = \"{}\" only "
-            "the interface springs (12) hold it in z, and none is in range (the load {:.6g} uN "
-            "did not keep it down)",
-            axes, forces_.load * 1e6);
+            "the interface springs (12) hold it in z, and none is in range: its face is {:.4g} "
+            "a_CG beyond their range (bound run.max_flight_a_cg = {:.4g}; the load {:.6g} uN did "
+            "not keep it down)",
+            axes, flight / cg_.a_cg_m, config_.run.max_flight_a_cg, forces_.load * 1e6);
+    }
     // The mean height of each body's surface particles: the slider's below the substrate's is
     // a slider that has sunk through the interface.
     std::vector<double> sums(4, 0.0);

@@ -59,8 +59,10 @@ class Simulation {
     /// Empty if the state is sound; otherwise what went wrong (SPEC §5 instability bounds),
     /// naming the particle of lowest global id at fault. Collective.
     std::optional<std::string> check_stability() const;
-    /// With drive.spring_axes leaving z out: why the contact no longer holds the slider (it lost
-    /// every interface spring, or its surface sank below the substrate's); nullopt otherwise.
+    /// With drive.spring_axes leaving z out: why the contact no longer holds the slider (it has
+    /// left the substrate: no interface spring, and its face more than run.max_flight_a_cg
+    /// beyond the springs' range; or its surface sank below the substrate's); nullopt otherwise
+    /// (a hop within that height, the load bringing it back, is part of the motion).
     /// Collective.
     std::optional<std::string> contact_problem() const;
 
@@ -124,6 +126,9 @@ class Simulation {
     /// drive.slider_start_height = "equilibrium": shifts the slider (the whole model, before the
     /// decomposition; its anchors stay) to forces::equilibrium_lift, balanced as it starts.
     void lift_slider_to_equilibrium(bool moving);
+    /// The interface springs' range (12) at the initial smoothing lengths: the pair's h_ij, or
+    /// its a_CG (interface.range).
+    double interface_range() const;
     double max_signal_speed() const;
     double min_smoothing_length() const;
     double kappa_h_max() const;

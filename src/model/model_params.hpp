@@ -130,7 +130,8 @@ struct BodyParams {
     ShapeParams shape;
     bool turnable = false;  ///< the slider: lattice_angle_deg is one of its keys
 
-    explicit BodyParams(bool turnable_body = false) : turnable(turnable_body) {}
+    BodyParams() = default;
+    explicit BodyParams(bool turnable_body) : turnable(turnable_body) {}
 
     template <class Visitor>
     void visit(Visitor& v) {

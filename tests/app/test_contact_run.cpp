@@ -6,11 +6,13 @@
 //   a spring foundation: the lift at which the pairs within range push with the load, and the
 //   surface particles that then have a pair.
 // - A load that pulls the slider up (−20 uN) takes it off the substrate: exit 3, the message
-//   names the lost contact.
+//   names the lost contact; a slider started in flight lands under its load and runs on, one
+//   started beyond run.max_flight_a_cg stops.
 // - The shaped, loaded slider sliding gives the same series on 2 ranks as on 1, and continues
 //   across a restart bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -122,6 +124,71 @@ TEST(ContactRun, ASliderPulledOffTheSubstrateStopsTheRun) {
     EXPECT_EQ(r.status, 3) << r.err;
     EXPECT_TRUE(Contains(r.err, "the slider lost all contact with the substrate"));
     EXPECT_TRUE(Contains(r.err, "drive.spring_axes = \"xy\""));
+}
+
+// A slider started out of the springs' range is in flight: the load brings it down onto the
+// substrate and the run goes on (a hop after a slip is the same motion); started more than
+// run.max_flight_a_cg beyond the range, it has left: exit 3 at the first check.
+TEST(ContactRun, ASliderInFlightLandsAndOneBeyondTheFlightBoundStops) {
+    TempDir tmp;
+    const std::string start =
+        " --quiet --set load.normal_load_uN=1.0"
+        " --set 'drive.slider_start_height=\"lattice\"'"
+        " --set run.steps=5000 --set run.output_every=50";
+    const fs::path landed = tmp.work / "landed";
+    const Result r = run_tribosph(
+        "run " + quote(kContact) + " --out " + quote(landed) + start + " --set model.gap_a_cg=1.5",
+        tmp.io, "landed");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto t = io::read_csv_table(landed / "timeseries.csv");
+    const auto& contacts = t.column("contact_particles");
+    EXPECT_EQ(contacts.front(), 0.0);  // 0.29 a_CG beyond the range h0 = 1.21 a_CG
+    EXPECT_GT(contacts.back(), 0.0);   // landed
+    EXPECT_GT(t.column("F_nor_N").back(), 0.0);
+
+    const Result left =
+        run_tribosph("run " + quote(kContact) + " --out " + quote(tmp.work / "left") + start +
+                         " --set model.gap_a_cg=2.5",
+                     tmp.io, "left");
+    EXPECT_EQ(left.status, 3) << left.err;
+    EXPECT_TRUE(Contains(left.err, "the slider lost all contact with the substrate"));
+    EXPECT_TRUE(Contains(left.err, "run.max_flight_a_cg = 1"));
+}
+
+// Impacts (item 5 of issue 36): the sinusoidal slider, its lattice aligned, driven at 100 m/s
+// over a sinusoidal substrate (crests 5.13 um apart, 0.6 um high), held in z by its load and
+// the interface alone: the crests meet, the contact comes and goes (the slider hops). With the
+// dissipation (10) taken at v^{n+1} (run.damping = "implicit") the energy budget closes to 1e-4
+// at the fixed step of C = 0.7 (2.5e-5 over 100 um) and to better than the step's square at half
+// of it (3.7e-6): the impacts need no smaller step. (The default "lagged" damping closes to
+// 1.5e-4 and 6.4e-5 here, first order; without damping 3.4e-5 and 4.6e-6; docs/geometry.md.)
+TEST(ContactRun, ImpactsOfTwoShapedFacesAt100MsCloseTheEnergyBudget) {
+    TempDir tmp;
+    double errors[2] = {0.0, 0.0};
+    for (int k = 0; k < 2; ++k) {
+        const fs::path out = tmp.work / ("impacts" + std::to_string(k));
+        const Result r = run_tribosph(
+            "run " + quote(kContact) + " --out " + quote(out) +
+                " --quiet --set run.steps=0 --set run.sliding_um=100 --set run.output_every=50"
+                " --set drive.velocity_m_s=100 --set 'drive.slider_initial_velocity=\"drive\"'"
+                " --set 'drive.spring_axes=\"x\"' --set slider.lattice_angle_deg=0.0"
+                " --set 'run.damping=\"implicit\"' --set 'substrate.shape=\"sinusoid\"'"
+                " --set substrate.shape_amplitude_um=0.6 --set substrate.shape_wavelength_x_um=5.13"
+                " --set run.courant=" +
+                std::string(k == 0 ? "0.7" : "0.35"),
+            tmp.io, "impacts");
+        ASSERT_EQ(r.status, 0) << r.err;
+        const auto t = io::read_csv_table(out / "timeseries.csv");
+        const auto& contacts = t.column("contact_particles");
+        const auto [fewest, most] = std::minmax_element(contacts.begin(), contacts.end());
+        EXPECT_LT(*fewest + 5.0, *most);  // the crests meet and part
+        const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+        errors[k] = std::abs(summary.at("energy_balance_error").get<double>());
+        std::printf("[ impacts ] C = %s: contact particles %g..%g, energy balance error %.3g\n",
+                    k == 0 ? "0.7" : "0.35", *fewest, *most, errors[k]);
+    }
+    EXPECT_LT(errors[0], 1e-4);
+    EXPECT_LT(errors[1], errors[0] / 4.0);  // at least second order in the step
 }
 
 #ifdef TRIBOSPH_MPIEXEC
