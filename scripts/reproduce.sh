@@ -4,7 +4,8 @@
 #   SWEEPS="fig2 fig3"   run only these sweeps (default: the paper's, 16k first; the
 #                        stick-slip map, about 2.6 h (2.0 h with SWEEP_JOBS=2), only when
 #                        named: SWEEPS=stick-slip-map; the friction law, about 4 h with
-#                        SWEEP_JOBS=2, likewise: SWEEPS=friction-law)
+#                        SWEEP_JOBS=2, likewise: SWEEPS=friction-law; the lubricity and
+#                        contact studies, about 2.3 h and 1 h: SWEEPS=lubricity, SWEEPS=contact)
 #   RESULTS=dir          where the sweeps go (default results/reproduce)
 #   SWEEP_JOBS=N         cases run at once by each sweep (default 1; they share the cores)
 set -euo pipefail
@@ -28,5 +29,11 @@ done
 /usr/bin/python3 scripts/plot_figures.py "$RESULTS" --out figures
 if [ -f "$RESULTS/friction-law/sweep.csv" ]; then
   /usr/bin/python3 scripts/plot_friction_law.py "$RESULTS/friction-law" --out figures/friction_law.png
+fi
+if [ -f "$RESULTS/lubricity/sweep.csv" ]; then
+  /usr/bin/python3 scripts/plot_lubricity.py "$RESULTS/lubricity" --out figures/lubricity.png
+fi
+if [ -f "$RESULTS/contact/sweep.csv" ]; then
+  /usr/bin/python3 scripts/plot_contact.py "$RESULTS/contact" --out figures/contact_area.png
 fi
 echo "reproduce: done in $(( $(date +%s) - start )) s" >&2
