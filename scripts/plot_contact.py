@@ -27,7 +27,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
-from sweep_figure import completed_runs, text  # noqa: E402
+from sweep_figure import completed_runs, save, text  # noqa: E402
 
 
 def face(slider):
@@ -126,10 +126,7 @@ def main():
         ax.set_ylabel(label)
         ax.legend(fontsize=7)
     fig.suptitle("Contact and load: 16k, k_x = 200 K, V = 1 m/s, γ = 1e6/s, drive.spring_axes = x")
-    fig.tight_layout()
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(args.out, dpi=130)
-    print(f"wrote {args.out}")
+    save(fig, args.out)
     return 0
 
 

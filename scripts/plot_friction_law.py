@@ -28,7 +28,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
 import stick_slip_estimates as sse  # noqa: E402
-from sweep_figure import completed_runs, text  # noqa: E402
+from sweep_figure import completed_runs, save, text  # noqa: E402
 
 PAPER_COF = 0.3
 PAPER_POINTS = ((0.1, 0.565), (0.2, 0.3), (1.0, 0.058))  # (k_x / K, mean CoF) at 100 m/s, Fig. 3
@@ -112,10 +112,7 @@ def main():
     ax2.set_ylabel("<F_fri>/<F_nor>, eqs. (13)-(14), 95 %")
     ax2.set_xlabel("sliding velocity V (m/s)")
     ax1.legend(fontsize=7)
-    fig.tight_layout()
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(args.out, dpi=130)
-    print(f"wrote {args.out}")
+    save(fig, args.out)
     return 0
 
 

@@ -28,7 +28,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
 import stick_slip_estimates as sse  # noqa: E402
-from sweep_figure import completed_runs, text  # noqa: E402
+from sweep_figure import completed_runs, save, text  # noqa: E402
 
 REDUCED_PASSAGES = 200
 REDUCED_LINE_ANGLES = (0.5, 0.75, 1.25, 1.75, 2.5, 4.0, 7.0, 15.0, 30.0, 45.0)
@@ -117,10 +117,7 @@ def main():
             ax.set_xlabel(label)
             ax.legend(fontsize=7)
     fig.suptitle("Structural lubricity: k_x = 200 K, V = 1 m/s, γ = 1e6/s, periodic track")
-    fig.tight_layout()
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(args.out, dpi=130)
-    print(f"wrote {args.out}")
+    save(fig, args.out)
     return 0
 
 

@@ -26,6 +26,14 @@ def completed_runs(prog, description, default_png):
     return args, runs
 
 
+def save(fig, out):
+    """Lays the figure out and writes it to `out` (its folder made), saying so."""
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=130)
+    print(f"wrote {out}")
+
+
 def text(v, spec):
     """A table cell: "null" for a missing or NaN value."""
     return "null" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, spec)

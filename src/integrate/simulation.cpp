@@ -27,7 +27,8 @@ Simulation::Simulation(const config::Config& config, parallel::Communicator comm
       sph_(sph::SphModel::from(config, cg_)),
       forces_(forces::ForceModel::from(config.drive, config.interface, config.load, cg_.a_cg_m,
                                        0.5 * (cg_.substrate.a_cg_m + cg_.slider.a_cg_m))),
-      integrator_(config.run.integrator == "kdk" ? Integrator::kdk : Integrator::staggered) {
+      integrator_(config.run.integrator == "kdk" ? Integrator::kdk : Integrator::staggered),
+      implicit_damping_(config.run.damping == "implicit") {
     skin_ = config.neighbors.skin_h * cg_.h0_max_m;
     configure_periodic_box();
     decomposition_ = parallel::Decomposition(

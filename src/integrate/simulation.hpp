@@ -138,6 +138,7 @@ class Simulation {
     sph::SphModel sph_;
     forces::ForceModel forces_;
     Integrator integrator_;
+    bool implicit_damping_;  ///< run.damping = "implicit" (the staggered step's closing kick)
     /// half_: the half-step values of the kicked fields during a kdk step (empty otherwise).
     particles::ParticleState state_, half_, last_good_;
     /// The last step's du during a staggered step (its predictor of u for the second pass).

@@ -69,7 +69,7 @@ void Simulation::step_staggered() {
     add_forces();
     // the artificial viscosity's heat completed to that with v^{n+1}; u^{n+1} = u^n + dt du^n =
     // u* + dt (du^n − du^{n−1}); v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
-    const DampingClose damping{config_.run.damping == "implicit", forces_.gamma_dis,
+    const DampingClose damping{implicit_damping_, forces_.gamma_dis,
                                forces_.drive_velocity(state_.time)};
     close_staggered_step(state_, rates_, tags_, derived_, dt_, evolve_fixed, previous_du_, damping);
     start_bracket_known_ = true;
