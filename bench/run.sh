@@ -6,6 +6,7 @@
 # step time against the floor P (150 / F_peak + t_exp). See bench/README.md.
 #
 # Environment: BUILD_DIR (build), STEPS_16K (200), STEPS_432K (10), THREADS ("1 2"),
+# PRECISIONS ("double mixed": run.precision of each case, each case run in each),
 # RUN_500=1 adds N_l = 500 (3 456 000 particles) with STEPS_500 (200) steps at THREADS_500 (2).
 set -euo pipefail
 
@@ -14,6 +15,7 @@ BUILD_DIR=${BUILD_DIR:-build}
 STEPS_16K=${STEPS_16K:-200}
 STEPS_432K=${STEPS_432K:-10}
 THREADS=${THREADS:-"1 2"}
+PRECISIONS=${PRECISIONS:-"double mixed"}
 RUN_500=${RUN_500:-0}
 STEPS_500=${STEPS_500:-200}
 THREADS_500=${THREADS_500:-2}
@@ -37,7 +39,7 @@ cases=$work/cases.tsv
 run_case() {
     local label=$1 config=$2 steps=$3 threads=$4
     shift 4
-    local out=$work/$label-t$threads
+    local out=$work/$label-t$threads-$(echo "$*" | md5sum | cut -c1-8)
     echo "running $label, $threads thread(s), $steps steps" >&2
     "$tribosph" model "$config" "$@" --json >"$out.model.json"
     "$TIME" -v -o "$out.time" "$tribosph" run "$config" --out "$out" --quiet --force \
@@ -48,15 +50,23 @@ run_case() {
         "$rss_kib" >>"$cases"
 }
 
-for threads in $THREADS; do
-    run_case 16k configs/paper/reference-16k.toml "$STEPS_16K" "$threads"
+for precision in $PRECISIONS; do
+    for threads in $THREADS; do
+        run_case 16k configs/paper/reference-16k.toml "$STEPS_16K" "$threads" \
+            --set "run.precision=\"$precision\""
+    done
 done
-for threads in $THREADS; do
-    run_case 432k configs/paper/reference-432k.toml "$STEPS_432K" "$threads"
+for precision in $PRECISIONS; do
+    for threads in $THREADS; do
+        run_case 432k configs/paper/reference-432k.toml "$STEPS_432K" "$threads" \
+            --set "run.precision=\"$precision\""
+    done
 done
 if [[ $RUN_500 == 1 ]]; then
-    run_case 3456k configs/paper/reference-432k.toml "$STEPS_500" "$THREADS_500" \
-        --set model.n_l=500
+    for precision in $PRECISIONS; do
+        run_case 3456k configs/paper/reference-432k.toml "$STEPS_500" "$THREADS_500" \
+            --set model.n_l=500 --set "run.precision=\"$precision\""
+    done
 fi
 
 echo "running tribosph_peak" >&2

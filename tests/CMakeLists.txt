@@ -22,6 +22,7 @@ if(TRIBOSPH_ENABLE_MPI)
   file(GLOB TRIBOSPH_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
   add_executable(tribosph_mpi_tests ${TRIBOSPH_MPI_TEST_SOURCES})
   target_link_libraries(tribosph_mpi_tests PRIVATE tribosph_core GTest::gtest)
+  target_compile_options(tribosph_mpi_tests PRIVATE -Wno-psabi)  # sph/lanes.hpp, as above
   foreach(ranks 1 2 3 4)
     add_test(NAME mpi.decomposition.np${ranks}
              COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}

@@ -2,7 +2,8 @@
 // wave), on the free elastic block of integrate::free_block_config, and what it means for a
 // run: the steps in which a round-off perturbation grows by 10 in amplitude.
 //
-//   build/bench/tribosph_growth [STEPS]      (default 4000 steps per point; one thread)
+//   build/bench/tribosph_growth [STEPS [PRECISION]]   (default 4000 steps per point; one
+//   thread; PRECISION: run.precision, "double" (default) or "mixed")
 #include <omp.h>
 
 #include <cmath>
@@ -15,10 +16,11 @@
 int main(int argc, char** argv) {
     namespace integrate = tribosph::integrate;
     const long steps = argc > 1 ? std::atol(argv[1]) : 4000;
+    const std::string precision = argc > 2 ? argv[2] : "double";
     omp_set_num_threads(1);
     std::printf(
-        "| integrator | C (longitudinal) | steps run | g - 1 per step | max E/E0 | "
-        "steps for x10 in amplitude |\n|---|---:|---:|---:|---:|---:|\n");
+        "| integrator | precision | C (longitudinal) | steps run | g - 1 per step | max E/E0 | "
+        "steps for x10 in amplitude |\n|---|---|---:|---:|---:|---:|---:|\n");
     struct Point {
         const char* integrator;
         double courant;
@@ -30,14 +32,16 @@ int main(int argc, char** argv) {
         {"staggered", 0.9}, {"staggered", 1.0}, {"staggered", 1.1}, {"staggered", 1.2},
         {"staggered", 1.3}, {"staggered", 1.4}, {"staggered", 1.6}};
     for (const Point& p : points) {
-        const auto g =
-            integrate::measure_growth(integrate::free_block_config(p.integrator, p.courant), steps);
+        auto config = integrate::free_block_config(p.integrator, p.courant);
+        config.run.precision = precision;
+        const auto g = integrate::measure_growth(config, steps);
         const double excess = g.per_step - 1.0;
         const std::string tenfold =
             excess > 0 ? std::to_string(static_cast<long>(std::log(10.0) / std::log(g.per_step)))
                        : std::string("none");
-        std::printf("| %s | %.3g | %ld%s | %.3e | %.4g | %s |\n", p.integrator, p.courant, g.steps,
-                    g.blew_up ? " (blew up)" : "", excess, g.max_energy_ratio, tenfold.c_str());
+        std::printf("| %s | %s | %.3g | %ld%s | %.3e | %.4g | %s |\n", p.integrator,
+                    precision.c_str(), p.courant, g.steps, g.blew_up ? " (blew up)" : "", excess,
+                    g.max_energy_ratio, tenfold.c_str());
         std::fflush(stdout);
     }
 }

@@ -11,7 +11,8 @@ namespace tribosph::app {
 /// restart continues with: the run length, the output cadences, the thread count, the
 /// warning and instability bounds, the memory check, how the model is cut over the ranks and
 /// how the series is analysed.
-/// None of them changes the computed trajectory.
+/// None of them changes the computed trajectory but run.precision, which changes the pair
+/// passes' arithmetic only (a double checkpoint continues in mixed precision and back).
 inline const char* const kRestartMayChange[] = {"run.steps",
                                                 "run.sliding_um",
                                                 "run.output_every",
@@ -23,6 +24,7 @@ inline const char* const kRestartMayChange[] = {"run.steps",
                                                 "run.max_displacement_a_cg",
                                                 "run.max_density_ratio",
                                                 "run.max_flight_a_cg",
+                                                "run.precision",
                                                 "run.max_energy_error",
                                                 "parallel.decomposition",
                                                 "run.skip_memory_check",

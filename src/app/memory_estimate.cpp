@@ -55,6 +55,12 @@ constexpr double kSnapshotBuffers = 4.0 * MiB;
 constexpr double kSerialRestartPerParticle = 340.0;
 constexpr double kParallelRestartPerOwned = 710.0;
 
+// run.precision = "mixed" keeps single-precision copies of the fields its pair passes read
+// (sph::MixedFields: 20 floats per particle and a cluster origin of 9 doubles per 8): 432k, one
+// rank, 363.1 → 400.2 MiB peak (2026-12-25, the command above with --set run.steps=2), 90 B
+// per particle, owned or ghost.
+constexpr double kMixedPerParticle = 90.0;
+
 /// The most particles, owned and ghosts, of one rank: its block of each body in the grid that
 /// the run chooses (parallel::choose_grid, as Simulation does), the two largest blocks added.
 long largest_rank_particles(const model::CgModel& cg, const config::Config& config, int ranks) {
@@ -81,16 +87,18 @@ MemoryEstimate estimate_memory(const model::CgModel& cg, const config::Config& c
     e.particles = cg.n_cg;
     const double n = static_cast<double>(cg.n_cg);
     const double snapshot = config.run.snapshot_every > 0 ? kSnapshotBuffers : 0.0;
+    const double mixed = config.run.precision == "mixed" ? kMixedPerParticle : 0.0;
     if (e.ranks == 1) {
         e.particles_per_rank = cg.n_cg;
-        e.bytes_per_rank = kSerialFixed + kSerialPerParticle * n + snapshot +
+        e.bytes_per_rank = kSerialFixed + (kSerialPerParticle + mixed) * n + snapshot +
                            (restart ? kSerialRestartPerParticle * n : 0.0);
         return e;
     }
     const long owned = (cg.n_cg + e.ranks - 1) / e.ranks;
     e.particles_per_rank = largest_rank_particles(cg, config, e.ranks);
     e.bytes_per_rank = kParallelFixed +
-                       kParallelPerParticle * static_cast<double>(e.particles_per_rank) + snapshot +
+                       (kParallelPerParticle + mixed) * static_cast<double>(e.particles_per_rank) +
+                       snapshot +
                        (restart ? kParallelRestartPerOwned * static_cast<double>(owned) : 0.0);
     return e;
 }

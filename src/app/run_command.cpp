@@ -70,10 +70,10 @@ void print_start(const RunSetup& setup, long threads, const DecompositionSize& s
             sub.px, sub.py, sl.px, sl.py, split.owned_min, split.owned_max, split.ghosts);
     }
     fmt::print(stderr,
-               "dt = {:.6g} ps ({}, {} integrator), Courant number {:.3g} ({}); {} steps for "
-               "{:.6g} um of sliding\n",
-               ts.dt * 1e12, config.run.dt_ps ? "fixed" : "auto", config.run.integrator, ts.courant,
-               ts.limited_by, setup.steps,
+               "dt = {:.6g} ps ({}, {} integrator, {} precision), Courant number {:.3g} ({}); {} "
+               "steps for {:.6g} um of sliding\n",
+               ts.dt * 1e12, config.run.dt_ps ? "fixed" : "auto", config.run.integrator,
+               config.run.precision, ts.courant, ts.limited_by, setup.steps,
                setup.sim->force_model().drive_travel(setup.steps * ts.dt) * 1e6);
     if (setup.restart)
         fmt::print(stderr, "continuing {} from its checkpoint at step {} (t = {:.6g} ns)\n",
@@ -100,6 +100,7 @@ io::RunInfo run_info(const RunSetup& setup, long threads) {
     info.auto_dt_s = setup.sim->auto_dt();
     info.courant = setup.time_step.courant;
     info.integrator = setup.config.run.integrator;
+    info.precision = setup.config.run.precision;
     info.dt_limited_by = setup.time_step.limited_by;
     info.c_max_m_s = setup.time_step.c_max;
     info.a_cg_m = setup.sim->cg().a_cg_m;

@@ -11,6 +11,7 @@ namespace tribosph::integrate {
 struct RunParams {
     std::string integrator = "staggered";  ///< integrate::Simulation::step
     std::string damping = "lagged";        ///< the dissipation (10) in the staggered step
+    std::string precision = "double";      ///< of the SPH pair passes (sph::SphModel)
     config::AutoOrNumber dt_ps;            ///< empty = "auto" (Courant-limited)
     double courant = 0.7;
     double courant_warn = 1.0;
@@ -41,6 +42,13 @@ struct RunParams {
                  "shows where a slider rings on its interface springs with z free) or "
                  "\"implicit\" (taken at v^{n+1} in the closing half-kick: second order; "
                  "docs/geometry.md); kdk takes it at its predicted velocity either way");
+        v.choice("precision", precision, {"double", "mixed"},
+                 "arithmetic of the SPH pair passes (1)-(9): \"double\" or \"mixed\" (single "
+                 "precision, two listed clusters to a vector of 16 floats, positions, "
+                 "velocities and accelerations as offsets from their cluster's origin, the sums "
+                 "taken to double; the integrator, springs, interface, damping, observables, "
+                 "energy ledger and checkpoints stay double either way; h >= 1e-7 m; "
+                 "docs/method.md)");
         v.auto_or_number(
             "dt_ps", dt_ps, "ps",
             "time step: \"auto\" (courant * min h / c_max) or a fixed value, e.g. 285.0");

@@ -16,6 +16,7 @@ nlohmann::json RunInfo::to_json() const {
             {"auto_dt_s", auto_dt_s},
             {"courant", courant},
             {"integrator", integrator},
+            {"precision", precision},
             {"dt_limited_by", dt_limited_by},
             {"c_max_m_s", c_max_m_s},
             {"a_cg_m", a_cg_m},
@@ -45,6 +46,7 @@ RunInfo RunInfo::from_json(const nlohmann::json& j) {
     r.auto_dt_s = j.value("auto_dt_s", 0.0);
     r.courant = j.value("courant", 0.0);
     r.integrator = j.value("integrator", std::string());
+    r.precision = j.value("precision", std::string("double"));
     r.dt_limited_by = j.value("dt_limited_by", std::string());
     r.c_max_m_s = j.value("c_max_m_s", 0.0);
     r.a_cg_m = j.value("a_cg_m", 0.0);

@@ -14,6 +14,7 @@ struct RunInfo {
     long steps = 0;  ///< steps completed
     long steps_planned = 0;
     std::string integrator;  ///< run.integrator
+    std::string precision;   ///< run.precision of the pair passes
     double dt_s = 0, auto_dt_s = 0, courant = 0;
     std::string dt_limited_by;  ///< what the Courant number is measured against
     double c_max_m_s = 0;       ///< the fastest (longitudinal) wave speed

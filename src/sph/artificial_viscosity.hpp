@@ -12,15 +12,18 @@ namespace tribosph::sph {
 struct ArtificialViscosity {
     double A, B, eps;
 
-    /// T = double or Lanes.
+    /// T = double or Lanes, or FloatLanes (A, B, ε rounded to float).
     template <class T>
     [[gnu::always_inline]] T operator()(T vr, T r2, T h, T c_i, T c_j, T rho_i, T rho_j) const {
+        using E = element_of<T>;
+        const E a = static_cast<E>(A), b = static_cast<E>(B), e = static_cast<E>(eps);
         // With D = r² + ε h² and μ = h vr / D: Π = h vr (B h vr − A c̄ D) / (D² ρ̄), one
         // division instead of two.
-        const T d = r2 + eps * h * h;
+        const T d = r2 + e * h * h;
         const T hv = h * vr;
-        const T pi = hv * (B * hv - A * 0.5 * (c_i + c_j) * d) / (d * d * (0.5 * (rho_i + rho_j)));
-        return where(vr < 0.0, pi, splat<T>(0.0));
+        const T pi =
+            hv * (b * hv - a * E(0.5) * (c_i + c_j) * d) / (d * d * (0.5 * (rho_i + rho_j)));
+        return where(vr < E(0), pi, splat<T>(0.0));
     }
 };
 

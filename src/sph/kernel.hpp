@@ -31,12 +31,15 @@ struct SuperGaussianKernel {
 
     /// dW/dr / r, the factor that multiplies r_ij in ∇_i W_ij (finite at r → 0), at q² = r²/h²
     /// ≤ 708 and 1/h (beyond, a meaningless value: the pair loop discards it beyond the cutoff,
-    /// q² ≥ κ²); T = double or Lanes. The factor of the exponential is formed beside it, so
-    /// that in the pair loop one product, not four, waits for the exp.
+    /// q² ≥ κ²); T = double or Lanes, or FloatLanes (in single precision, with its exp). The
+    /// factor of the exponential is formed beside it, so that in the pair loop one product, not
+    /// four, waits for the exp.
     template <class T>
     [[gnu::always_inline]] static T derivative_over_r_at(T q2, T inv_h) {
+        using E = element_of<T>;
+        constexpr E two_norm = static_cast<E>(2.0 * norm), seven_norm = static_cast<E>(7.0 * norm);
         const T inv_h2 = inv_h * inv_h;
-        const T factor = (2.0 * norm * q2 - 7.0 * norm) * (inv_h2 * inv_h2 * inv_h);
+        const T factor = (two_norm * q2 - seven_norm) * (inv_h2 * inv_h2 * inv_h);
         return factor * fast_exp_unclamped(-q2);
     }
 

@@ -37,6 +37,9 @@ struct SphModel {
     double continuity_sign;  ///< +1 standard (v_i − v_j)·∇W, −1 as printed
     double viscosity_sign;  ///< +1: −Π in the bracket of (2)–(3) (standard), −1: +Π as printed
     bool cross_body;
+    /// run.precision = "mixed": the pair passes (1)–(9) in single precision, their sums in
+    /// double (sph::MixedPairs); everything else double either way.
+    bool mixed_precision = false;
     particles::PeriodicBox periodic;  ///< set from the geometry: model.periodic_x, _y
 
     /// Both bodies of one solid: μ and ρ0 as given, [sph]'s equation of state and K.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "particles/parallel_threshold.hpp"
 #include "sph/artificial_viscosity.hpp"
@@ -10,17 +11,12 @@
 #include "sph/equation_of_state.hpp"
 #include "sph/kernel.hpp"
 #include "sph/lanes.hpp"
+#include "sph/mixed_fields.hpp"
+#include "sph/pair_precision.hpp"
 #include "sph/simd_dispatch.hpp"
 
 namespace tribosph::sph {
 namespace {
-
-/// Raw views of the fields the pair loop reads.
-struct PairInputs {
-    const double *x, *y, *z, *vx, *vy, *vz, *rho, *mass;
-    const double *h, *c, *vol, *txx, *tyy, *tzz, *txy, *txz, *tyz;
-    const double *ax, *ay, *az;  ///< the rates' a before the pass (the step's a^n)
-};
 
 /// Where a pass keeps its sums in the workspace: per cluster, `count` blocks of 8 lanes (one
 /// per member), in this order: dρ (1); the velocity gradient G^αβ of (8)–(9), row-major (xx,
@@ -61,17 +57,21 @@ struct PairConstants {
     ArtificialViscosity viscosity;  ///< (5), its A and B times viscosity_sign
 };
 
-/// What the pair loop reads of particle i, the same in every lane. What a pass does not read
-/// stays unset.
+/// What the pair loop reads of particle i, the same in every lane (in mixed precision x …
+/// az offsets from the origin of its cluster). What a pass does not read stays unset.
+template <class E>
 struct Particle {
-    double x, y, z, vx, vy, vz, h, mass, vol, rho, c;
-    double t[6];        ///< σ/ρ² (in the state pass of a first step: of the step's start)
-    double ax, ay, az;  ///< a^n (accelerations pass)
+    E x, y, z, vx, vy, vz, h, mass, vol, rho, c;
+    E t[6];        ///< σ/ρ² (in the state pass of a first step: of the step's start)
+    E ax, ay, az;  ///< a^n (accelerations pass)
+    std::uint32_t cluster;
 };
 
-template <RatePass Pass>
-[[gnu::always_inline]] inline Particle load_particle(const PairInputs& in, std::size_t i) {
-    Particle p;
+template <RatePass Pass, class E>
+[[gnu::always_inline]] inline Particle<E> load_particle(const PairInputs<E>& in, std::size_t i,
+                                                        std::uint32_t cluster) {
+    Particle<E> p;
+    p.cluster = cluster;
     p.x = in.x[i], p.y = in.y[i], p.z = in.z[i];
     p.vx = in.vx[i], p.vy = in.vy[i], p.vz = in.vz[i];
     p.h = in.h[i], p.mass = in.mass[i], p.vol = in.vol[i];
@@ -85,161 +85,164 @@ template <RatePass Pass>
 }
 
 /// Particle i's sums over its list, one partial sum per lane (added up after the list).
+template <class Sum>
 struct LaneSums {
-    Lanes drho, g[9], ax, ay, az, du2, du_visc2;
-    Lanes du_start2;                                   ///< state pass of a first step
-    Lanes ax_visc, ay_visc, az_visc, work, kick_work;  ///< accelerations pass (SumLayout::work)
+    Sum drho, g[9], ax, ay, az, du2, du_visc2;
+    Sum du_start2;                                   ///< state pass of a first step
+    Sum ax_visc, ay_visc, az_visc, work, kick_work;  ///< accelerations pass (SumLayout::work)
 };
 
-/// Eight doubles at any address aligned to a double (the fields of a listed cluster).
-using UnalignedLanes = double __attribute__((vector_size(lane_count * sizeof(double)), aligned(8)));
+/// The lanes in which particle i sums its side of its list: Lanes in double; in mixed
+/// precision WideFloatLanes, each lane over at most a few tens of its pairs, widened to double
+/// once per particle (its j sides, added over the whole pass, go to double at once).
+template <class P>
+using SumOf = std::conditional_t<P::relative, WideFloatLanes, Lanes>;
 
-/// The 8 lanes at `p`, 64-byte aligned (a block of the workspace).
-[[gnu::always_inline]] inline Lanes& block(double* p) {
-    return *reinterpret_cast<Lanes*>(p);
-}
-
-/// A listed cluster of 8: each field read as one vector.
-struct FullCluster {
-    std::uint32_t first;
-    [[gnu::always_inline]] Lanes operator()(const double* field) const {
-        return *reinterpret_cast<const UnalignedLanes*>(field + first);
-    }
-};
-
-/// A listed cluster of fewer than 8: the lanes beyond it repeat its first member (finite
-/// values, masked out).
-struct PartialCluster {
-    std::uint32_t first, count;
-    [[gnu::always_inline]] Lanes operator()(const double* field) const {
-        Lanes v;
-        for (std::uint32_t l = 0; l < lane_count; ++l) v[l] = field[first + (l < count ? l : 0)];
+/// v in the lanes of Sum: itself, or 8 float lanes as the first 8 of 16.
+template <class Sum, class V>
+[[gnu::always_inline]] inline Sum as_sum(V v) {
+    if constexpr (std::is_same_v<Sum, V>)
         return v;
-    }
-};
-
-/// Which lanes of a packed entry take its first cluster (a mask of `PackedPair::first_lanes`).
-using LaneMask = decltype(Lanes{} < Lanes{});
-[[gnu::always_inline]] inline LaneMask first_lanes_mask(std::uint32_t first_lanes) {
-    const LaneBits bit = {1, 2, 4, 8, 16, 32, 64, 128};
-    return ((LaneBits{} + first_lanes) & bit) != 0;
+    else
+        return __builtin_shufflevector(v, V{}, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14,
+                                       15);
 }
 
-/// Two listed full clusters in one vector (neighbors::PackedPair): lane l from the first
-/// where `from_first`, else from the second.
-struct PackedClusters {
-    std::uint32_t first, second;
-    LaneMask from_first;
-    [[gnu::always_inline]] Lanes operator()(const double* field) const {
-        return where(from_first, *reinterpret_cast<const UnalignedLanes*>(field + first),
-                     *reinterpret_cast<const UnalignedLanes*>(field + second));
-    }
-};
-
-/// Where the j side of a pair's terms goes: nowhere (i's side only), the sums of one listed
-/// cluster, or those of the two of a packed entry, each lane to its own cluster's.
-struct NoJSums {
-    static constexpr bool adds = false;
-    void add(std::size_t, Lanes) const {}
-    void subtract(std::size_t, Lanes) const {}
-};
-struct ClusterJSums {
-    static constexpr bool adds = true;
-    double* to;  ///< the listed cluster's sums (SumLayout::at(sums, cluster, 0))
-    [[gnu::always_inline]] void add(std::size_t field, Lanes v) const {
-        block(to + field * lane_count) += v;
-    }
-    [[gnu::always_inline]] void subtract(std::size_t field, Lanes v) const {
-        block(to + field * lane_count) -= v;
-    }
-};
-struct PackedJSums {
-    static constexpr bool adds = true;
-    double *first, *second;
-    LaneMask from_first, from_second;  ///< the second: the complement (each one masked update)
-    [[gnu::always_inline]] void add(std::size_t field, Lanes v) const {
-        Lanes& a = block(first + field * lane_count);
-        Lanes& b = block(second + field * lane_count);
-        a = where(from_first, a + v, a);
-        b = where(from_second, b + v, b);
-    }
-    [[gnu::always_inline]] void subtract(std::size_t field, Lanes v) const {
-        Lanes& a = block(first + field * lane_count);
-        Lanes& b = block(second + field * lane_count);
-        a = where(from_first, a - v, a);
-        b = where(from_second, b - v, b);
-    }
-};
+/// s += v and s −= v.
+template <class Sum, class V>
+[[gnu::always_inline]] inline void accumulate(Sum& s, V v) {
+    s += as_sum<Sum>(v);
+}
+template <class Sum, class V>
+[[gnu::always_inline]] inline void deduct(Sum& s, V v) {
+    s -= as_sum<Sum>(v);
+}
 
 /// T·r_ij for the symmetric bracket T = (xx, yy, zz, xy, xz, yz).
+template <class V>
 struct TimesR {
-    Lanes x, y, z;
+    V x, y, z;
 };
-[[gnu::always_inline]] inline TimesR times_r(Lanes txx, Lanes tyy, Lanes tzz, Lanes txy, Lanes txz,
-                                             Lanes tyz, Lanes dx, Lanes dy, Lanes dz) {
+template <class V>
+[[gnu::always_inline]] inline TimesR<V> times_r(V txx, V tyy, V tzz, V txy, V txz, V tyz, V dx,
+                                                V dy, V dz) {
     return {txx * dx + txy * dy + txz * dz, txy * dx + tyy * dy + tyz * dz,
             txz * dx + tyz * dy + tzz * dz};
 }
 
-/// r_ij, its minimum image along the periodic axes (an axis that is not periodic has L = 1/L = 0:
-/// its separation stays as it is, to the bit).
-struct Separation {
-    Lanes dx, dy, dz;
+/// A difference i − j of a vector field (r, v or a^n).
+template <class V>
+struct Difference {
+    V x, y, z;
 };
-template <bool Periodic, class J>
-[[gnu::always_inline]] inline Separation separation(const PairConstants& k, const PairInputs& in,
-                                                    const Particle& I, const J& j) {
-    Separation d{I.x - j(in.x), I.y - j(in.y), I.z - j(in.z)};
-    if constexpr (Periodic) {
-        d.dx -= k.lx * nearest_integer(d.dx * k.inv_lx);
-        d.dy -= k.ly * nearest_integer(d.dy * k.inv_ly);
+
+/// In mixed precision, component `a` (ClusterOrigin::of) of the difference of the origins of
+/// i's cluster and j's, in double and rounded once to float; a position's along a periodic
+/// axis taken to its minimum image (the members of a cluster lie within a cell of each other,
+/// so the clusters' image is each pair's where the pair is within the cutoff).
+template <bool Periodic, class E, class J>
+[[gnu::always_inline]] inline auto origin_difference(const PairConstants& k,
+                                                     const PairInputs<E>& in, const Particle<E>& I,
+                                                     const J& j, int a) {
+    const double* from = in.origin[I.cluster].of;
+    return j.per_cluster([&](std::uint32_t c) __attribute__((always_inline)) {
+        double d = from[a] - in.origin[c].of[a];
+        if constexpr (Periodic) {
+            if (a == 0) d -= k.lx * nearest_integer(d * k.inv_lx);
+            if (a == 1) d -= k.ly * nearest_integer(d * k.inv_ly);
+        }
+        return d;
+    });
+}
+
+/// The difference i − j of the field (x, y, z) of the members j of a listed cluster: offsets
+/// plus their clusters' origins in mixed precision, the fields' in double.
+template <class P, bool Periodic, class E, class J>
+[[gnu::always_inline]] inline Difference<typename P::V> difference(
+    const PairConstants& k, const PairInputs<E>& in, const Particle<E>& I, const J& j, E ix, E iy,
+    E iz, const E* x, const E* y, const E* z, int origin) {
+    if constexpr (P::relative)
+        return {origin_difference<Periodic>(k, in, I, j, origin) + (ix - j(x)),
+                origin_difference<Periodic>(k, in, I, j, origin + 1) + (iy - j(y)),
+                origin_difference<Periodic>(k, in, I, j, origin + 2) + (iz - j(z))};
+    else
+        return {ix - j(x), iy - j(y), iz - j(z)};
+}
+
+/// r_ij, its minimum image along the periodic axes (in double an axis that is not periodic has
+/// L = 1/L = 0: its separation stays as it is, to the bit).
+template <class P, bool Periodic, class E, class J>
+[[gnu::always_inline]] inline Difference<typename P::V> separation(const PairConstants& k,
+                                                                   const PairInputs<E>& in,
+                                                                   const Particle<E>& I,
+                                                                   const J& j) {
+    Difference<typename P::V> d = difference<P, Periodic>(k, in, I, j, I.x, I.y, I.z, in.x, in.y,
+                                                          in.z, ClusterOrigin::position);
+    if constexpr (Periodic && !P::relative) {
+        d.x -= k.lx * nearest_integer(d.x * k.inv_lx);
+        d.y -= k.ly * nearest_integer(d.y * k.inv_ly);
     }
     return d;
 }
 
+/// v_ij.
+template <class P, bool Periodic, class E, class J>
+[[gnu::always_inline]] inline Difference<typename P::V> velocity_difference(const PairConstants& k,
+                                                                            const PairInputs<E>& in,
+                                                                            const Particle<E>& I,
+                                                                            const J& j) {
+    return difference<P, Periodic>(k, in, I, j, I.vx, I.vy, I.vz, in.vx, in.vy, in.vz,
+                                   ClusterOrigin::velocity);
+}
+
 /// What a pair's terms need of the kernel (and, with stresses, of the viscosity): the first
 /// stage of the pair loop, whose long chain (a division, the exp) the second does not wait on.
+template <class V>
 struct PairKernel {
-    Lanes F;   ///< (dW/dr)/r of eq. (4) at h_ij, truncated at r = κ h: ∇_i W_ij = F r_ij
-    Lanes pi;  ///< Π_ij of eq. (5) times viscosity_sign (stresses only)
+    V F;   ///< (dW/dr)/r of eq. (4) at h_ij, truncated at r = κ h: ∇_i W_ij = F r_ij
+    V pi;  ///< Π_ij of eq. (5) times viscosity_sign (stresses only)
     /// The same F at the step's start, r^n = r − dt v_ij (state pass of a first step, whose h
     /// is h^n): the kernel gradient of a^n, which the step's first half-kick applied
-    Lanes F_start;
+    V F_start;
 };
 
 /// (dW/dr)/r at r² and the pair's h: h_ij, or with `MeanKernel` the mean of the kernels at
 /// h_i and h_j, each truncated at κ times its own h.
-template <bool MeanKernel>
-[[gnu::always_inline]] inline Lanes kernel_factor(const PairConstants& k, Lanes r2, double hi,
-                                                  Lanes hj) {
-    const Lanes zero{};
+template <bool MeanKernel, class V, class E>
+[[gnu::always_inline]] inline V kernel_factor(const PairConstants& k, V r2, E hi, V hj) {
+    const V zero{};
+    const E kappa2 = static_cast<E>(k.kappa2), one = 1;
     // F at 1/h, truncated at q² = r²/h² ≥ κ²
-    auto truncated = [&](Lanes inv_h) {
-        const Lanes q2 = r2 * (inv_h * inv_h);
-        return where(q2 < k.kappa2, SuperGaussianKernel::derivative_over_r_at(q2, inv_h), zero);
+    auto truncated = [&](V inv_h) __attribute__((always_inline)) {
+        const V q2 = r2 * (inv_h * inv_h);
+        return where(q2 < kappa2, SuperGaussianKernel::derivative_over_r_at(q2, inv_h), zero);
     };
     if constexpr (MeanKernel)
-        return 0.5 * (truncated(splat<Lanes>(1.0 / hi)) + truncated(1.0 / hj));
+        return 0.5 * (truncated(splat<V>(one / hi)) + truncated(one / hj));
     else
-        return truncated(1.0 / (0.5 * (hi + hj)));
+        return truncated(one / (0.5 * (hi + hj)));
 }
 
 /// The kernel of particle i with the members j of one listed cluster, one per lane; zero
 /// beyond the cutoff (and, with `Masked`, outside `valid`).
-template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, class Mask>
-[[gnu::always_inline]] inline PairKernel pair_kernel(const PairConstants& k, const PairInputs& in,
-                                                     const Particle& I, const J& j, Mask valid) {
-    const Lanes zero{};
-    const auto [dx, dy, dz] = separation<Periodic>(k, in, I, j);
-    const Lanes r2 = dx * dx + dy * dy + dz * dz;
-    const Lanes hj = j(in.h);
-    const Lanes hij = 0.5 * (I.h + hj);
-    PairKernel K;
+template <class P, RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class E, class J,
+          class Mask>
+[[gnu::always_inline]] inline PairKernel<typename P::V> pair_kernel(const PairConstants& k,
+                                                                    const PairInputs<E>& in,
+                                                                    const Particle<E>& I,
+                                                                    const J& j, Mask valid) {
+    using V = typename P::V;
+    const V zero{};
+    const auto [dx, dy, dz] = separation<P, Periodic>(k, in, I, j);
+    const V r2 = dx * dx + dy * dy + dz * dz;
+    const V hj = j(in.h);
+    const V hij = 0.5 * (I.h + hj);
+    PairKernel<V> K;
     if constexpr (Pass == RatePass::state_and_start_bracket) {
         // and at the positions of the step's start: x^{n+1} = x^n + dt v^{n+1/2}
-        const Lanes dx0 = dx - k.step_dt * (I.vx - j(in.vx));
-        const Lanes dy0 = dy - k.step_dt * (I.vy - j(in.vy));
-        const Lanes dz0 = dz - k.step_dt * (I.vz - j(in.vz));
+        const auto [dvx, dvy, dvz] = velocity_difference<P, Periodic>(k, in, I, j);
+        const E dt = static_cast<E>(k.step_dt);
+        const V dx0 = dx - dt * dvx, dy0 = dy - dt * dvy, dz0 = dz - dt * dvz;
         // (the two share 1/h: the compiler forms it once)
         K.F = kernel_factor<MeanKernel>(k, r2, I.h, hj);
         K.F_start = kernel_factor<MeanKernel>(k, dx0 * dx0 + dy0 * dy0 + dz0 * dz0, I.h, hj);
@@ -250,8 +253,9 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
     if constexpr (Masked) K.F = where(valid, K.F, zero);
     if constexpr (SumLayout<Pass>::stresses) {
         // (5) artificial viscosity, entering (2)-(3) like a pressure
-        const Lanes vr = (I.vx - j(in.vx)) * dx + (I.vy - j(in.vy)) * dy + (I.vz - j(in.vz)) * dz;
-        K.pi = k.viscosity(vr, r2, hij, splat<Lanes>(I.c), j(in.c), splat<Lanes>(I.rho), j(in.rho));
+        const auto [dvx, dvy, dvz] = velocity_difference<P, Periodic>(k, in, I, j);
+        const V vr = dvx * dx + dvy * dy + dvz * dz;
+        K.pi = k.viscosity(vr, r2, hij, splat<V>(I.c), j(in.c), splat<V>(I.rho), j(in.rho));
     }
     return K;
 }
@@ -263,46 +267,50 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
 /// - state: (1) and the velocity gradient — no stress, no viscosity;
 /// - accelerations: (2) with (5) at the present σ/ρ², and (3) with the bracket of both
 ///   half-kicks: ½ (σ/ρ²|ⁿ ∇Wⁿ + σ/ρ²|ⁿ⁺¹ ∇Wⁿ⁺¹), each with its own pair geometry, and Π ∇Wⁿ⁺¹.
-template <RatePass Pass, bool Periodic, class J, class JSums>
-[[gnu::always_inline]] inline void pair_terms(const PairConstants& k, const PairInputs& in,
-                                              const Particle& I, const J& j, PairKernel K,
-                                              LaneSums& S, const JSums& js) {
+template <class P, RatePass Pass, bool Periodic, class E, class J, class Sum, class JSums>
+[[gnu::always_inline]] inline void pair_terms(const PairConstants& k, const PairInputs<E>& in,
+                                              const Particle<E>& I, const J& j,
+                                              PairKernel<typename P::V> K, LaneSums<Sum>& S,
+                                              const JSums& js) {
     using L = SumLayout<Pass>;
-    const auto [dx, dy, dz] = separation<Periodic>(k, in, I, j);
-    const Lanes F = K.F;
-    const Lanes dvx = I.vx - j(in.vx), dvy = I.vy - j(in.vy), dvz = I.vz - j(in.vz);
+    using V = typename P::V;
+    const auto [dx, dy, dz] = separation<P, Periodic>(k, in, I, j);
+    const V F = K.F;
+    const auto [dvx, dvy, dvz] = velocity_difference<P, Periodic>(k, in, I, j);
     // What does not need the kernel is formed from r_ij: v_ij·∇W = F (v_ij·r_ij),
     // T·∇W = F (T·r_ij).
-    const Lanes vr = dvx * dx + dvy * dy + dvz * dz;
-    const Lanes mFj = j(in.mass) * F;
-    [[maybe_unused]] const Lanes mFi = I.mass * F;
+    const V vr = dvx * dx + dvy * dy + dvz * dz;
+    const V mFj = j(in.mass) * F;
+    [[maybe_unused]] const V mFi = I.mass * F;
     if constexpr (L::stresses) {
-        const Lanes pi_ij = K.pi;
+        const V pi_ij = K.pi;
         // (3) energy: du_i += ½ m_j T^αβ (v_j − v_i)^α ∇_i^β W (the same for j with m_i), and
         // its viscous part ½ m_j Π v_ij·∇W. The staggered scheme's step kicks the velocities
         // with aⁿ and aⁿ⁺¹, so the energy the bodies gain is that of both brackets, each with
         // the kernel gradient it was applied with: Tⁿ at rⁿ, hⁿ (in the state pass, below) and
         // Tⁿ⁺¹ at rⁿ⁺¹, hⁿ⁺¹ (here), times v_ij^{n+1/2} (one pair geometry for both halves would
         // leave an error of first order in dt, proportional to the strain made in the step).
-        const Lanes viscous = pi_ij * vr;  // Π_ij v_ij·r_ij
+        const V viscous = pi_ij * vr;  // Π_ij v_ij·r_ij
         if constexpr (Pass == RatePass::accelerations) {
             // (2) momentum in its two parts, a = a^σ + a^Π: the bracket σ_i/ρ_i² + σ_j/ρ_j²
             // applied to r_ij, a_i^σα += m_j T^αβ ∇_i^β W, a_j^σα −= m_i T^αβ ∇_i^β W, and
             // the viscosity's −Π_ij δ^αβ (the sum of the two after the loop)
-            const TimesR now =
+            const TimesR<V> now =
                 times_r(I.t[0] + j(in.txx), I.t[1] + j(in.tyy), I.t[2] + j(in.tzz),
                         I.t[3] + j(in.txy), I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx, dy, dz);
-            S.ax += mFj * now.x, S.ay += mFj * now.y, S.az += mFj * now.z;
+            accumulate(S.ax, mFj * now.x), accumulate(S.ay, mFj * now.y),
+                accumulate(S.az, mFj * now.z);
             // Π's force, at (x^{n+1}, v^{n+1/2}), acts in the half-kicks on either side of
             // t^{n+1}, i.e. with v^{n+1}: its heat here with v_ij^{n+1/2}, the rest
             // (dt/2 a^{n+1}) after the step's forces are known, from its part of a
-            const Lanes pull = mFj * pi_ij;
-            S.ax_visc -= pull * dx, S.ay_visc -= pull * dy, S.az_visc -= pull * dz;
+            const V pull = mFj * pi_ij;
+            deduct(S.ax_visc, pull * dx), deduct(S.ay_visc, pull * dy),
+                deduct(S.az_visc, pull * dz);
             if constexpr (JSums::adds) {
                 js.subtract(L::ax, mFi * now.x);
                 js.subtract(L::ay, mFi * now.y);
                 js.subtract(L::az, mFi * now.z);
-                const Lanes push = mFi * pi_ij;
+                const V push = mFi * pi_ij;
                 js.add(L::ax_visc, push * dx);
                 js.add(L::ay_visc, push * dy);
                 js.add(L::az_visc, push * dz);
@@ -312,21 +320,22 @@ template <RatePass Pass, bool Periodic, class J, class JSums>
             // kernel gradient (those of a^{n+1}) times v_ij^{n+3/2} = v_ij^{n+1/2} + dt
             // a_ij^{n+1}, here with a^n for a^{n+1}, which this pass is making: rate_pass books
             // the difference per particle (its sum over the particles exactly)
-            const Lanes now_v = now.x * dvx + now.y * dvy + now.z * dvz;
-            const Lanes now_a =
-                now.x * (I.ax - j(in.ax)) + now.y * (I.ay - j(in.ay)) + now.z * (I.az - j(in.az));
-            S.work += mFj * now_v, S.kick_work += mFj * now_a;
+            const V now_v = now.x * dvx + now.y * dvy + now.z * dvz;
+            const auto [dax, day, daz] = difference<P, Periodic>(
+                k, in, I, j, I.ax, I.ay, I.az, in.ax, in.ay, in.az, ClusterOrigin::acceleration);
+            const V now_a = now.x * dax + now.y * day + now.z * daz;
+            accumulate(S.work, mFj * now_v), accumulate(S.kick_work, mFj * now_a);
             if constexpr (JSums::adds)
                 js.add(L::work, mFi * now_v), js.add(L::kick_work, mFi * now_a);
         } else {
             // (2) momentum with the bracket of (2)-(3), σ_i/ρ_i² + σ_j/ρ_j² − Π δ, applied to
             // r_ij: a_i^α += m_j T^αβ ∇_i^β W, a_j^α −= m_i T^αβ ∇_i^β W
-            const TimesR t = times_r(I.t[0] + j(in.txx) - pi_ij, I.t[1] + j(in.tyy) - pi_ij,
-                                     I.t[2] + j(in.tzz) - pi_ij, I.t[3] + j(in.txy),
-                                     I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx, dy, dz);
-            S.ax += mFj * t.x, S.ay += mFj * t.y, S.az += mFj * t.z;
-            const Lanes work = t.x * dvx + t.y * dvy + t.z * dvz;
-            S.du2 -= mFj * work;
+            const TimesR<V> t = times_r(I.t[0] + j(in.txx) - pi_ij, I.t[1] + j(in.tyy) - pi_ij,
+                                        I.t[2] + j(in.tzz) - pi_ij, I.t[3] + j(in.txy),
+                                        I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx, dy, dz);
+            accumulate(S.ax, mFj * t.x), accumulate(S.ay, mFj * t.y), accumulate(S.az, mFj * t.z);
+            const V work = t.x * dvx + t.y * dvy + t.z * dvz;
+            deduct(S.du2, mFj * work);
             if constexpr (JSums::adds) {
                 js.subtract(L::ax, mFi * t.x);
                 js.subtract(L::ay, mFi * t.y);
@@ -334,37 +343,37 @@ template <RatePass Pass, bool Periodic, class J, class JSums>
                 js.subtract(L::du2, mFi * work);
             }
         }
-        S.du_visc2 += mFj * viscous;
+        accumulate(S.du_visc2, mFj * viscous);
         if constexpr (JSums::adds) js.add(L::du_visc2, mFi * viscous);
     }
     if constexpr (L::start_bracket) {
         // (3)'s bracket of the step's first half-kick: σ/ρ²|ⁿ (this pass's, of the step's
         // start) with the kernel gradient at rⁿ = r − dt v_ij^{n+1/2}, hⁿ (this pass's h)
-        const Lanes dx0 = dx - k.step_dt * dvx, dy0 = dy - k.step_dt * dvy,
-                    dz0 = dz - k.step_dt * dvz;
-        const TimesR start =
+        const E dt = static_cast<E>(k.step_dt);
+        const V dx0 = dx - dt * dvx, dy0 = dy - dt * dvy, dz0 = dz - dt * dvz;
+        const TimesR<V> start =
             times_r(I.t[0] + j(in.txx), I.t[1] + j(in.tyy), I.t[2] + j(in.tzz), I.t[3] + j(in.txy),
                     I.t[4] + j(in.txz), I.t[5] + j(in.tyz), dx0, dy0, dz0);
-        const Lanes work_F0 = K.F_start * (start.x * dvx + start.y * dvy + start.z * dvz);
-        S.du_start2 -= j(in.mass) * work_F0;
+        const V work_F0 = K.F_start * (start.x * dvx + start.y * dvy + start.z * dvz);
+        deduct(S.du_start2, j(in.mass) * work_F0);
         if constexpr (JSums::adds) js.subtract(L::du_start2, I.mass * work_F0);
     }
     if constexpr (L::state_rates) {
         // (1) continuity: dρ_i/dt += m_j v_ij·∇_i W (the sign applied after the loop)
-        S.drho += mFj * vr;
+        accumulate(S.drho, mFj * vr);
         // (8)-(9): G_i^αβ += V_j (v_j − v_i)^α ∇_i^β W, G_j^αβ += V_i (v_i − v_j)^α ∇_j^β W:
         // the same product with V_i
-        const Lanes d[3] = {dx, dy, dz}, dv[3] = {dvx, dvy, dvz};
-        const Lanes fv = j(in.vol) * F;
+        const V d[3] = {dx, dy, dz}, dv[3] = {dvx, dvy, dvz};
+        const V fv = j(in.vol) * F;
         for (int b = 0; b < 3; ++b) {
-            const Lanes g = fv * d[b];
-            for (int a = 0; a < 3; ++a) S.g[3 * a + b] -= dv[a] * g;
+            const V g = fv * d[b];
+            for (int a = 0; a < 3; ++a) deduct(S.g[3 * a + b], dv[a] * g);
         }
         if constexpr (JSums::adds) {
             js.add(L::drho, mFi * vr);
-            const Lanes fvi = I.vol * F;
+            const V fvi = I.vol * F;
             for (int b = 0; b < 3; ++b) {
-                const Lanes g = fvi * d[b];
+                const V g = fvi * d[b];
                 for (int a = 0; a < 3; ++a) js.subtract(L::g + 3 * a + b, dv[a] * g);
             }
         }
@@ -372,13 +381,13 @@ template <RatePass Pass, bool Periodic, class J, class JSums>
 }
 
 /// Both stages for one listed cluster.
-template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, class Mask,
-          class JSums>
-[[gnu::always_inline]] inline void add_pairs(const PairConstants& k, const PairInputs& in,
-                                             const Particle& I, const J& j, Mask valid, LaneSums& S,
-                                             const JSums& js) {
-    const PairKernel K = pair_kernel<Pass, MeanKernel, Periodic, Masked>(k, in, I, j, valid);
-    pair_terms<Pass, Periodic>(k, in, I, j, K, S, js);
+template <class P, RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class E, class J,
+          class Mask, class Sum, class JSums>
+[[gnu::always_inline]] inline void add_pairs(const PairConstants& k, const PairInputs<E>& in,
+                                             const Particle<E>& I, const J& j, Mask valid,
+                                             LaneSums<Sum>& S, const JSums& js) {
+    const auto K = pair_kernel<P, Pass, MeanKernel, Periodic, Masked>(k, in, I, j, valid);
+    pair_terms<P, Pass, Periodic>(k, in, I, j, K, S, js);
 }
 
 /// The listed full clusters [first, last) of particle i, unmasked: `cluster(e)` the cluster
@@ -388,27 +397,64 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, class J, c
 /// of summation, so the same bits; the 432k state pass 84–86 → 79–83 ms (two threads,
 /// alternating; BENCHMARKS.md). The accelerations pass, whose loop is longer, takes its entries
 /// one at a time: in blocks its terms would load j's fields again and it was 9 % slower.
-template <RatePass Pass, bool MeanKernel, bool Periodic, class Entry, class ClusterOf, class SumsOf>
-[[gnu::always_inline]] inline void add_listed(const PairConstants& k, const PairInputs& in,
-                                              const Particle& I, const Entry* first,
-                                              const Entry* last, LaneSums& S,
+template <class P, RatePass Pass, bool MeanKernel, bool Periodic, class E, class Entry, class Sum,
+          class ClusterOf, class SumsOf>
+[[gnu::always_inline]] inline void add_listed(const PairConstants& k, const PairInputs<E>& in,
+                                              const Particle<E>& I, const Entry* first,
+                                              const Entry* last, LaneSums<Sum>& S,
                                               const ClusterOf& cluster, const SumsOf& sums) {
-    const auto none = Lanes{} < 0.0;  // unmasked
-    if constexpr (Pass == RatePass::state) {
+    using V = typename P::V;
+    const auto none = V{} < E(0);  // unmasked
+    if constexpr (P::relative && std::is_same_v<Entry, std::uint32_t>) {
+        // mixed precision: the full clusters two to a vector of 16 (MixedWidePairs), an odd
+        // last one alone
+        using W = MixedWidePairs;
+        const auto all = typename W::V{} < E(0);
+        const auto pair_of = [&](const Entry* e) __attribute__((always_inline)) {
+            const auto a = cluster(e[0]), b = cluster(e[1]);
+            return TwoClusters{a.first, b.first, a.index, b.index};
+        };
+        const auto sums_of = [&](const Entry* e) __attribute__((always_inline)) {
+            return TwoClusterJSums{sums(e[0]).to, sums(e[1]).to};
+        };
+        const Entry* const even_end = first + (last - first) / 2 * 2;
+        if constexpr (Pass == RatePass::state) {
+            constexpr std::ptrdiff_t block = 8;  // pairs of entries
+            PairKernel<typename W::V> K[block];
+            for (const Entry* e = first; e != even_end;) {
+                const std::ptrdiff_t n = std::min(block, (even_end - e) / 2);
+                for (std::ptrdiff_t b = 0; b < n; ++b)
+                    K[b] = pair_kernel<W, Pass, MeanKernel, Periodic, false>(
+                        k, in, I, pair_of(e + 2 * b), all);
+                for (std::ptrdiff_t b = 0; b < n; ++b)
+                    pair_terms<W, Pass, Periodic>(k, in, I, pair_of(e + 2 * b), K[b], S,
+                                                  sums_of(e + 2 * b));
+                e += 2 * n;
+            }
+        } else {
+            for (const Entry* e = first; e != even_end; e += 2)
+                add_pairs<W, Pass, MeanKernel, Periodic, false>(k, in, I, pair_of(e), all, S,
+                                                                sums_of(e));
+        }
+        if (even_end != last)
+            add_pairs<P, Pass, MeanKernel, Periodic, false>(k, in, I, cluster(*even_end), none, S,
+                                                            sums(*even_end));
+    } else if constexpr (Pass == RatePass::state) {
         constexpr std::ptrdiff_t block = 16;
-        PairKernel K[block];
+        PairKernel<V> K[block];
         for (const Entry* e = first; e != last;) {
             const std::ptrdiff_t n = std::min(block, last - e);
             for (std::ptrdiff_t b = 0; b < n; ++b)
-                K[b] =
-                    pair_kernel<Pass, MeanKernel, Periodic, false>(k, in, I, cluster(e[b]), none);
+                K[b] = pair_kernel<P, Pass, MeanKernel, Periodic, false>(k, in, I, cluster(e[b]),
+                                                                         none);
             for (std::ptrdiff_t b = 0; b < n; ++b)
-                pair_terms<Pass, Periodic>(k, in, I, cluster(e[b]), K[b], S, sums(e[b]));
+                pair_terms<P, Pass, Periodic>(k, in, I, cluster(e[b]), K[b], S, sums(e[b]));
             e += n;
         }
     } else {
         for (const Entry* e = first; e != last; ++e)
-            add_pairs<Pass, MeanKernel, Periodic, false>(k, in, I, cluster(*e), none, S, sums(*e));
+            add_pairs<P, Pass, MeanKernel, Periodic, false>(k, in, I, cluster(*e), none, S,
+                                                            sums(*e));
     }
 }
 
@@ -426,56 +472,62 @@ template <RatePass Pass, bool MeanKernel, bool Periodic, class Entry, class Clus
 /// (its side only), its pair entries (full clusters, both sides; packed ones two to a vector)
 /// and its other entries (partial owned clusters, both sides; ghost clusters, its side only),
 /// then its sums.
-template <RatePass Pass, bool MeanKernel, bool Periodic>
+template <class P, RatePass Pass, bool MeanKernel, bool Periodic, class E>
 [[gnu::always_inline]] inline void cluster_rates(const PairConstants& constants,
-                                                 const PairInputs& inputs,
+                                                 const PairInputs<E>& inputs,
                                                  const neighbors::VerletList& list, std::uint32_t c,
                                                  double* sums) {
     using L = SumLayout<Pass>;
+    using V = typename P::V;
     // Local copies, which no store of a sum can change: kept in registers.
     const PairConstants k = constants;
-    const PairInputs in = inputs;
-    const Lanes lane = {0, 1, 2, 3, 4, 5, 6, 7};
+    const PairInputs<E> in = inputs;
+    const V lane = lane_index<V>();
     const neighbors::Cluster C = list.cluster(c);
     for (std::uint32_t l = 0; l < C.count; ++l) {
         const std::size_t i = C.first + l;
-        const Particle I = load_particle<Pass>(in, i);
-        LaneSums S{};
-        const auto none = lane < 0.0;  // unmasked
+        const Particle<E> I = load_particle<Pass>(in, i, c);
+        LaneSums<SumOf<P>> S{};
+        const auto none = lane < E(0);  // unmasked
         // its own cluster, its side only (the pair with a member is added from both sides)
         if (C.full())
-            add_pairs<Pass, MeanKernel, Periodic, false>(k, in, I, FullCluster{C.first}, none, S,
-                                                         NoJSums{});
+            add_pairs<P, Pass, MeanKernel, Periodic, false>(k, in, I, FullCluster<V>{C.first, c},
+                                                            none, S, NoJSums{});
         else
-            add_pairs<Pass, MeanKernel, Periodic, true>(k, in, I, PartialCluster{C.first, C.count},
-                                                        lane < static_cast<double>(C.count), S,
-                                                        NoJSums{});
-        add_listed<Pass, MeanKernel, Periodic>(
+            add_pairs<P, Pass, MeanKernel, Periodic, true>(
+                k, in, I, PartialCluster<V>{C.first, C.count, c}, lane < static_cast<E>(C.count), S,
+                NoJSums{});
+        add_listed<P, Pass, MeanKernel, Periodic>(
             k, in, I, list.pairs_begin(i), list.pairs_end(i), S,
-            [&](std::uint32_t e) { return FullCluster{list.cluster(e).first}; },
-            [&](std::uint32_t e) { return ClusterJSums{L::at(sums, e, 0)}; });
-        add_listed<Pass, MeanKernel, Periodic>(
-            k, in, I, list.packed_begin(i), list.packed_end(i), S,
-            [&](const neighbors::PackedPair& e) {
-                return PackedClusters{list.cluster(e.first).first, list.cluster(e.second).first,
-                                      first_lanes_mask(e.first_lanes)};
+            [&](std::uint32_t e) __attribute__((always_inline)) {
+                return FullCluster<V>{list.cluster(e).first, e};
             },
-            [&](const neighbors::PackedPair& e) {
-                const LaneMask from_first = first_lanes_mask(e.first_lanes);
+            [&](std::uint32_t e)
+                __attribute__((always_inline)) { return ClusterJSums{L::at(sums, e, 0)}; });
+        add_listed<P, Pass, MeanKernel, Periodic>(
+            k, in, I, list.packed_begin(i), list.packed_end(i), S,
+            [&](const neighbors::PackedPair& e) __attribute__((always_inline)) {
+                return PackedClusters<V>{list.cluster(e.first).first, list.cluster(e.second).first,
+                                         e.first, e.second, first_lanes_mask<V>(e.first_lanes)};
+            },
+            [&](const neighbors::PackedPair& e) __attribute__((always_inline)) {
+                const MaskOf<Lanes> from_first = first_lanes_mask<Lanes>(e.first_lanes);
                 return PackedJSums{L::at(sums, e.first, 0), L::at(sums, e.second, 0), from_first,
                                    ~from_first};
             });
         for (const std::uint32_t* e = list.others_begin(i); e != list.others_end(i); ++e) {
             const neighbors::Cluster D = list.cluster(*e);
-            const auto valid = lane < static_cast<double>(D.count);
-            const PartialCluster J{D.first, D.count};
+            const auto valid = lane < static_cast<E>(D.count);
+            const PartialCluster<V> J{D.first, D.count, *e};
             if (D.owned)
-                add_pairs<Pass, MeanKernel, Periodic, true>(k, in, I, J, valid, S,
-                                                            ClusterJSums{L::at(sums, *e, 0)});
+                add_pairs<P, Pass, MeanKernel, Periodic, true>(k, in, I, J, valid, S,
+                                                               ClusterJSums{L::at(sums, *e, 0)});
             else
-                add_pairs<Pass, MeanKernel, Periodic, true>(k, in, I, J, valid, S, NoJSums{});
+                add_pairs<P, Pass, MeanKernel, Periodic, true>(k, in, I, J, valid, S, NoJSums{});
         }
-        auto add = [&](std::size_t field, Lanes v) { L::at(sums, c, field)[l] += lane_sum(v); };
+        auto add = [&](std::size_t field, SumOf<P> v) __attribute__((always_inline)) {
+            L::at(sums, c, field)[l] += lane_sum(widen(v));
+        };
         if constexpr (L::stresses) {
             add(L::ax, S.ax), add(L::ay, S.ay), add(L::az, S.az), add(L::du_visc2, S.du_visc2);
             if constexpr (L::next_bracket)
@@ -493,32 +545,36 @@ template <RatePass Pass, bool MeanKernel, bool Periodic>
     }
 }
 
-/// One owned cluster's rates, compiled for each instruction set, per pass and model option.
-using ClusterRates = void (*)(const PairConstants&, const PairInputs&, const neighbors::VerletList&,
-                              std::uint32_t, double*);
+/// One owned cluster's rates, compiled for each instruction set, per precision, pass and model
+/// option.
+template <class P>
+using ClusterRates = void (*)(const PairConstants&, const PairInputs<typename P::E>&,
+                              const neighbors::VerletList&, std::uint32_t, double*);
 
-template <RatePass Pass, bool MeanKernel, bool Periodic>
-TRIBOSPH_TARGET_CLONES void cluster_rates_of(const PairConstants& k, const PairInputs& in,
+template <class P, RatePass Pass, bool MeanKernel, bool Periodic>
+TRIBOSPH_TARGET_CLONES void cluster_rates_of(const PairConstants& k,
+                                             const PairInputs<typename P::E>& in,
                                              const neighbors::VerletList& list, std::uint32_t c,
                                              double* sums) {
-    cluster_rates<Pass, MeanKernel, Periodic>(k, in, list, c, sums);
+    cluster_rates<P, Pass, MeanKernel, Periodic>(k, in, list, c, sums);
 }
 
-template <RatePass Pass>
-ClusterRates select_for_pass(const SphModel& m) {
+template <class P, RatePass Pass>
+ClusterRates<P> select_for_pass(const SphModel& m) {
     const bool mean_kernel = m.smoothing == PairSmoothing::mean_kernel;
     if (m.periodic.any())
-        return mean_kernel ? cluster_rates_of<Pass, true, true>
-                           : cluster_rates_of<Pass, false, true>;
-    return mean_kernel ? cluster_rates_of<Pass, true, false> : cluster_rates_of<Pass, false, false>;
+        return mean_kernel ? cluster_rates_of<P, Pass, true, true>
+                           : cluster_rates_of<P, Pass, false, true>;
+    return mean_kernel ? cluster_rates_of<P, Pass, true, false>
+                       : cluster_rates_of<P, Pass, false, false>;
 }
 
 /// The pass over the pairs: the sums zeroed, the slabs of owned clusters computed (even ones,
 /// then odd ones: a slab adds to itself and the next one only; within a parity the largest
 /// first), and the rates written from the sums (zero for ghosts).
-template <RatePass Pass>
+template <class P, RatePass Pass>
 void rate_pass(const SphModel& m, const particles::ParticleState& s,
-               const particles::ParticleTags& tags, const PairInputs& in,
+               const particles::ParticleTags& tags, const PairInputs<typename P::E>& in,
                const neighbors::VerletList& list, particles::Rates& r, double* sums, double step_dt,
                particles::DerivedFields& d) {
     using L = SumLayout<Pass>;
@@ -534,7 +590,7 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
                           period(1),
                           inverse(1),
                           {m.viscosity_sign * m.av_A, m.viscosity_sign * m.av_B, m.av_eps}};
-    const ClusterRates rates_of = select_for_pass<Pass>(m);
+    const ClusterRates<P> rates_of = select_for_pass<P, Pass>(m);
 #pragma omp parallel if (n >= particles::parallel_threshold)
     {
 #pragma omp for schedule(static)
@@ -653,28 +709,47 @@ void RateWorkspace::resize(std::size_t clusters) {
     sums_ = storage_.data() + (align - at % align) % align;
 }
 
+namespace {
+
+/// The pass `pass` in precision P.
+template <class P>
+void run_pass(const SphModel& m, const particles::ParticleState& s,
+              const particles::ParticleTags& tags, const PairInputs<typename P::E>& in,
+              const neighbors::VerletList& list, particles::Rates& r, RatePass pass, double* sums,
+              double step_dt, particles::DerivedFields& d) {
+    switch (pass) {
+        case RatePass::state:
+            return rate_pass<P, RatePass::state>(m, s, tags, in, list, r, sums, step_dt, d);
+        case RatePass::state_and_start_bracket:
+            return rate_pass<P, RatePass::state_and_start_bracket>(m, s, tags, in, list, r, sums,
+                                                                   step_dt, d);
+        case RatePass::accelerations:
+            return rate_pass<P, RatePass::accelerations>(m, s, tags, in, list, r, sums, step_dt, d);
+        default:
+            return rate_pass<P, RatePass::all>(m, s, tags, in, list, r, sums, step_dt, d);
+    }
+}
+
+}  // namespace
+
 void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,
                        const particles::ParticleTags& tags, particles::DerivedFields& d,
                        const neighbors::VerletList& list, particles::Rates& r, RatePass pass,
                        RateWorkspace& ws, double step_dt) {
     static_assert(neighbors::Cluster::capacity == lane_count);
     ws.resize(list.cluster_count());
-    const PairInputs in{s.x.data(),   s.y.data(),   s.z.data(),       s.vx.data(),  s.vy.data(),
-                        s.vz.data(),  s.rho.data(), tags.mass.data(), d.h.data(),   d.c.data(),
-                        d.vol.data(), d.txx.data(), d.tyy.data(),     d.tzz.data(), d.txy.data(),
-                        d.txz.data(), d.tyz.data(), r.ax.data(),      r.ay.data(),  r.az.data()};
-    switch (pass) {
-        case RatePass::state:
-            return rate_pass<RatePass::state>(m, s, tags, in, list, r, ws.sums(), step_dt, d);
-        case RatePass::state_and_start_bracket:
-            return rate_pass<RatePass::state_and_start_bracket>(m, s, tags, in, list, r, ws.sums(),
-                                                                step_dt, d);
-        case RatePass::accelerations:
-            return rate_pass<RatePass::accelerations>(m, s, tags, in, list, r, ws.sums(), step_dt,
-                                                      d);
-        default:
-            return rate_pass<RatePass::all>(m, s, tags, in, list, r, ws.sums(), step_dt, d);
+    if (m.mixed_precision) {
+        const bool stresses = pass == RatePass::all || pass == RatePass::accelerations;
+        const PairInputs<float> in =
+            ws.mixed().fill(s, tags, d, r, list, stresses, pass == RatePass::accelerations);
+        return run_pass<MixedPairs>(m, s, tags, in, list, r, pass, ws.sums(), step_dt, d);
     }
+    const PairInputs<double> in{
+        s.x.data(),   s.y.data(),       s.z.data(),   s.vx.data(),  s.vy.data(),  s.vz.data(),
+        s.rho.data(), tags.mass.data(), d.h.data(),   d.c.data(),   d.vol.data(), d.txx.data(),
+        d.tyy.data(), d.tzz.data(),     d.txy.data(), d.txz.data(), d.tyz.data(), r.ax.data(),
+        r.ay.data(),  r.az.data(),      nullptr};
+    run_pass<DoublePairs>(m, s, tags, in, list, r, pass, ws.sums(), step_dt, d);
 }
 
 void compute_sph_rates(const SphModel& m, const particles::ParticleState& s,

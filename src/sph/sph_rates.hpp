@@ -4,6 +4,7 @@
 
 #include "neighbors/verlet_list.hpp"
 #include "particles/particle_state.hpp"
+#include "sph/mixed_fields.hpp"
 #include "sph/sph_model.hpp"
 
 namespace tribosph::sph {
@@ -39,10 +40,13 @@ class RateWorkspace {
     /// Room for the sums of `clusters` clusters.
     void resize(std::size_t clusters);
     double* sums() { return sums_; }
+    /// The single-precision copies of run.precision = "mixed".
+    MixedFields& mixed() { return mixed_; }
 
   private:
     std::vector<double> storage_;
     double* sums_ = nullptr;
+    MixedFields mixed_;
 };
 
 /// Evaluates the SPH rates of every owned particle over the half list: continuity (1),

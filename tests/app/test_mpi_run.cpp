@@ -7,7 +7,8 @@
 // output failure in each part of a checkpoint or a snapshot ends every rank with exit status 4
 // and the checkpoint kept continues on another rank count; an unstable run keeps the one-rank
 // run's last good state; a rank killed with SIGKILL leaves the last periodic checkpoint, which
-// continues on 2 and on 3 ranks. Skipped when tribosph is built without MPI.
+// continues on 2 and on 3 ranks; run.precision = "mixed" on 2 ranks gives its one-rank series to
+// 1e-7 of each column's scale. Skipped when tribosph is built without MPI.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -83,6 +84,20 @@ TEST(MpiRun, TwoAndThreeRanksReproduceTheOneRankSeries) {
         EXPECT_TRUE(Contains(summary, "\"state\": \"completed\""));
         EXPECT_TRUE(fs::exists(dir / "checkpoint.h5"));
     }
+}
+
+TEST(MpiRun, MixedPrecisionOnTwoRanksGivesTheOneRankSeriesToSinglePrecision) {
+    // run.precision = "mixed": a ghost cluster's origin is its first member on this rank, so a
+    // boundary pair's float rounding differs from the one-rank run's; measured 6.6e-9 of the
+    // scale (the viscous heat, E_int_J), 3.5e-9 for F_fri_spring_N, below for the rest.
+    TempDir tmp;
+    const std::string mixed = " --set 'run.precision=\"mixed\"'";
+    const fs::path one = tmp.root / "np1", two = tmp.root / "np2";
+    ASSERT_EQ(run_tribosph(run_args(one, 200) + mixed, tmp.root / "io", "np1").status, 0);
+    const Result r = run_on_ranks(2, run_args(two, 200) + mixed, tmp.root / "io", "np2");
+    ASSERT_EQ(r.status, 0) << r.err;
+    expect_same_series(one / "timeseries.csv", two / "timeseries.csv", 1e-7);
+    EXPECT_TRUE(Contains(read_text(two / "summary.json"), "\"precision\": \"mixed\""));
 }
 
 TEST(MpiRun, APeriodicTrackOnTwoAndThreeRanksGivesTheOneRankSeries) {

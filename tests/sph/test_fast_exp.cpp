@@ -46,3 +46,38 @@ TEST(FastExp, LanesGiveTheScalarResultInEveryLane) {
 }
 
 }  // namespace
+
+// The single-precision exp of run.precision = "mixed", both vector widths.
+template <class V>
+static double worst_float_exp_error(double lowest) {
+    double worst = 0;
+    constexpr int n = 400'000;
+    for (int k = 0; k <= n; k += tribosph::sph::lane_count * 2) {
+        V x;
+        for (std::size_t l = 0; l < sizeof(V) / sizeof(float); ++l)
+            x[l] = static_cast<float>(lowest * std::min(k + static_cast<int>(l), n) / n);
+        const V e = tribosph::sph::fast_exp_unclamped(x);
+        for (std::size_t l = 0; l < sizeof(V) / sizeof(float); ++l) {
+            const double exact = std::exp(static_cast<double>(x[l]));
+            worst = std::max(worst, std::abs(e[l] - exact) / exact);
+        }
+    }
+    return worst;
+}
+
+TEST(FastExp, SinglePrecisionWithinThreeUnitsInTheSeventhDigitDownToMinus80) {
+    using tribosph::sph::FloatLanes;
+    using tribosph::sph::WideFloatLanes;
+    for (const double lowest : {-9.0, -80.0}) {
+        const double narrow = worst_float_exp_error<FloatLanes>(lowest);
+        const double wide = worst_float_exp_error<WideFloatLanes>(lowest);
+        std::printf("[ exp ] float over [%g, 0]: worst relative error %.3e (8 lanes), %.3e (16)\n",
+                    lowest, narrow, wide);
+        EXPECT_LT(narrow, 3e-7);
+        EXPECT_LT(wide, 3e-7);
+    }
+    // below −80 the argument is clamped (finite, positive)
+    const FloatLanes e = tribosph::sph::fast_exp_unclamped(FloatLanes{} - 1e30f);
+    EXPECT_GT(e[0], 0.0f);
+    EXPECT_TRUE(std::isfinite(e[0]));
+}

@@ -894,3 +894,77 @@ TEST(SphRates, ModelDensityBelowLatticeDensityInflatesGradients) {
         EXPECT_NEAR(sys.r.dsyy[i] / (2 * kMu), c * A[4], 1e-9 * A[0]);
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// run.precision = "mixed": the pair passes in single precision, offsets from each cluster's
+// origin, sums in double (sph::MixedPairs)
+
+/// The rates of every pass at sys's state: the full pass, then the state and accelerations
+/// passes of the staggered step (into `staggered`).
+static void evaluate_all_passes(System& sys, particles::Rates& staggered) {
+    sys.evaluate();
+    staggered = sys.r;
+    sph::RateWorkspace ws;
+    sph::compute_sph_rates(sys.m, sys.s, sys.t, sys.d, sys.list, staggered, sph::RatePass::state,
+                           ws, 1e-10);
+    sph::compute_sph_rates(sys.m, sys.s, sys.t, sys.d, sys.list, staggered,
+                           sph::RatePass::accelerations, ws, 1e-10);
+}
+
+/// The worst field_difference of the rates of mixed and double precision at one state.
+static double mixed_against_double(System sys) {
+    particles::Rates staggered_double, staggered_mixed;
+    evaluate_all_passes(sys, staggered_double);
+    const particles::Rates full_double = sys.r;
+    sys.m.mixed_precision = true;
+    evaluate_all_passes(sys, staggered_mixed);
+    return std::max(worst_relative_difference(sys.r, full_double),
+                    worst_relative_difference(staggered_mixed, staggered_double));
+}
+
+TEST(SphRatesMixed, AgreeWithDoubleToSinglePrecisionInEveryPassAndForm) {
+    std::vector<std::pair<const char*, sph::SphParams>> variants(4);
+    variants[0].first = "standard";
+    variants[1].first = "mean_kernel";
+    variants[1].second.pair_smoothing = "mean_kernel";
+    variants[2].first = "as_printed";
+    variants[2].second.continuity_form = variants[2].second.viscosity_form = "as_printed";
+    variants[3].first = "linear_eos";
+    variants[3].second.eos = "linear";
+    for (const auto& [name, params] : variants) {
+        System sys = perturbed_block(21, sph::SphModel::from(params, kMu * 1e-9, kRho0 * 1e-3));
+        const double worst = mixed_against_double(sys);
+        std::printf("[ rates ] %s: mixed against double, worst relative difference %.3e\n", name,
+                    worst);
+        EXPECT_LT(worst, 2e-6) << name;
+        EXPECT_GT(worst, 1e-12) << name << ": the mixed pass did not compute in single precision";
+    }
+}
+
+TEST(SphRatesMixed, ConserveMomentumToSinglePrecision) {
+    System sys = perturbed_block(11, default_model());
+    sys.m.mixed_precision = true;
+    sys.evaluate();
+    const Budget b = budget(sys);
+    const double p = std::hypot(b.momentum[0], b.momentum[1], b.momentum[2]);
+    std::printf("[ rates ] mixed: |sum m a| / sum m|a| = %.3e\n", p / b.momentum_scale);
+    EXPECT_LT(p, 1e-7 * b.momentum_scale);
+}
+
+TEST(SphRatesMixed, ResolveSeparationsAndVelocitiesFarAlongAFastTrack) {
+    // The block 10 mm (11 700 a_CG) along x and y and sliding at 100 m/s: in float its positions
+    // resolve only 1e-9 m (1e-3 a_CG) and its velocities 8e-6 m/s; offsets from each
+    // cluster's origin give the rates at the origin to single precision.
+    System near = perturbed_block(41, default_model());
+    near.m.mixed_precision = true;
+    System far = near;
+    for (std::size_t i = 0; i < far.size(); ++i) {
+        far.s.x[i] += 0.01, far.s.y[i] += 0.01;
+        far.s.vx[i] += 100.0;
+    }
+    near.evaluate();
+    far.evaluate();
+    const double worst = worst_relative_difference(far.r, near.r);
+    std::printf("[ rates ] mixed, 10 mm along at 100 m/s against at the origin: %.3e\n", worst);
+    EXPECT_LT(worst, 1e-8);
+}
