@@ -22,7 +22,7 @@ else()
   message(WARNING "Google Benchmark (Debian: libbenchmark-dev) not found: no tribosph_bench")
 endif()
 
-# The integrators' growth factor per step against the Courant number (BENCHMARKS.md, stability).
+# The integrators' growth factor per step against the Courant number (BENCHMARKS.md, "Stability of the step").
 add_executable(tribosph_growth stability/growth_map.cpp)
 target_link_libraries(tribosph_growth PRIVATE tribosph_core OpenMP::OpenMP_CXX)
 target_compile_options(tribosph_growth PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Projection of memory and communication per rank for the x-y grid (BENCHMARKS.md: MPI).
+"""Projection of memory and communication per rank for the x-y grid (docs/performance-history.md: MPI).
 
 For each rank count P it asks `tribosph model CONFIG --set model.n_l=N --ranks P --json` for
 the estimated peak memory of the largest rank and its particles (owned and ghosts: the largest

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Instruction count of the pair loop as compiled (BENCHMARKS.md, roofline note).
+"""Instruction count of the pair loop as compiled (docs/performance-history.md, roofline note).
 
 Disassembles one clone of the cluster pair loop in the tribosph binary (objdump), takes its
 innermost loops (a body between a backward branch and its target that holds no other loop)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Strong and weak scaling of `tribosph run` over MPI ranks x OpenMP threads (docs/mpi.md;
-# BENCHMARKS.md: MPI). Prints a Markdown table: layout, particles, ghost copies, time
+# BENCHMARKS.md: Scaling over ranks). Prints a Markdown table: layout, particles, ghost copies, time
 # per step (median of REPEAT runs), particle-steps/s, and the efficiency against the 1 x 1 run
 # of the same problem (strong: T1 / (P T_P); weak: T1 / T_P with P times the particles).
 #

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Peak resident memory (VmHWM) of every rank of `mpirun -np RANKS tribosph ARGS`, before the
-# end-of-run checkpoint and with it (BENCHMARKS.md: MPI, memory per rank). Each rank runs under
+# end-of-run checkpoint and with it (BENCHMARKS.md: Scaling over ranks; docs/performance-history.md: Memory per rank). Each rank runs under
 # gdb in batch mode, which reads the rank's /proc/PID/status when the run enters
 # RunOutputs::write_checkpoint (the writers' gather to rank 0 comes next; with
 # run.checkpoint_every > 0 the first checkpoint counts) and when MpiSession ends (after the

@@ -30,6 +30,21 @@ def test_first_50_rows_equal_the_cli_bit_for_bit(tmp_path):
     assert sim.steps == 50
 
 
+def test_mixed_precision_gives_the_cli_rows_bit_for_bit(tmp_path):
+    cli("run", REFERENCE, "--out", tmp_path / "cli", "--quiet", "--set", "run.steps=20",
+        "--set", "run.threads=1", "--set", 'run.precision="mixed"')
+    rows = tribosph.load_run(tmp_path / "cli").timeseries
+    sim = tribosph.Simulation(REFERENCE, {"run.steps": 20, "run.threads": 1,
+                                          "run.precision": "mixed"})
+    sim.step(20)
+    o = sim.observables()
+    for c in COLUMNS:
+        assert o[c] == rows[c][20], f"{c}: {o[c]!r} vs {rows[c][20]!r}"
+    double = tribosph.Simulation(REFERENCE, {"run.steps": 20, "run.threads": 1})
+    double.step(20)
+    assert double.observables()["F_fri_spring_N"] != o["F_fri_spring_N"]  # it ran in single
+
+
 def test_bad_input_raises_config_error_with_the_cli_message(tmp_path):
     r = cli("run", REFERENCE, "--out", tmp_path / "x", "--set", "sph.etaa=1.3", check=False)
     assert r.returncode == 2
