@@ -395,8 +395,9 @@ template <class P, RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, c
 /// computes them in blocks of 16, the kernels of a block first (their chains, a division and
 /// the exp, independent of each other), then its terms — the same operations in the same order
 /// of summation, so the same bits; the 432k state pass 84–86 → 79–83 ms (two threads,
-/// alternating; docs/performance-history.md). The accelerations pass, whose loop is longer, takes its entries
-/// one at a time: in blocks its terms would load j's fields again and it was 9 % slower.
+/// alternating; docs/performance-history.md). The accelerations pass, whose loop is longer,
+/// takes its entries one at a time: in blocks its terms would load j's fields again and it was
+/// 9 % slower. In mixed precision the full clusters go two to a vector of 16 (TwoClusters).
 template <class P, RatePass Pass, bool MeanKernel, bool Periodic, class E, class Entry, class Sum,
           class ClusterOf, class SumsOf>
 [[gnu::always_inline]] inline void add_listed(const PairConstants& k, const PairInputs<E>& in,

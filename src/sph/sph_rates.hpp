@@ -61,7 +61,9 @@ class RateWorkspace {
 /// particle, a member per SIMD lane; the slabs of the list are computed even ones first, then
 /// odd ones, each by one thread in its order, so the result is the same bits for any number of
 /// threads (not of ranks: a rank boundary changes the order of a sum; it may also differ in the
-/// last bits between instruction sets, where the compiler fuses multiply-adds).
+/// last bits between instruction sets, where the compiler fuses multiply-adds). With
+/// `model.mixed_precision` the pair terms are computed in single precision from the copies of
+/// `workspace.mixed()` (sph::MixedPairs; the sums in double), under the same ordering rules.
 void compute_sph_rates(const SphModel& model, const particles::ParticleState& state,
                        const particles::ParticleTags& tags, particles::DerivedFields& derived,
                        const neighbors::VerletList& list, particles::Rates& rates, RatePass pass,

@@ -968,3 +968,20 @@ TEST(SphRatesMixed, ResolveSeparationsAndVelocitiesFarAlongAFastTrack) {
     std::printf("[ rates ] mixed, 10 mm along at 100 m/s against at the origin: %.3e\n", worst);
     EXPECT_LT(worst, 1e-8);
 }
+
+TEST(SphRatesMixed, AgreeWithDoubleAcrossBodiesSlidingAt100Ms) {
+    // cross_body: pairs of a slider sliding at 100 m/s over the substrate, whose clusters'
+    // origins differ by the sliding velocity
+    std::mt19937_64 rng(31);
+    System sys;
+    sys.m = default_model();
+    sys.m.cross_body = true;
+    sys.add_block(8, 8, 4, {0, 0, 0}, particles::Body::substrate, 0.1, 0.05, rng);
+    sys.add_block(6, 6, 4, {1.0 * kA, 1.0 * kA, 4.0 * kA}, particles::Body::slider, 0.1, 0.05, rng);
+    randomise_fields(sys, 20.0, 2e8, 1e5, rng);
+    for (std::size_t i = 0; i < sys.size(); ++i)
+        if (sys.t.body[i] == particles::Body::slider) sys.s.vx[i] += 100.0;
+    const double worst = mixed_against_double(sys);
+    std::printf("[ rates ] two bodies at 100 m/s: mixed against double %.3e\n", worst);
+    EXPECT_LT(worst, 2e-6);
+}
