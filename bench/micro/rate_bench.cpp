@@ -38,12 +38,23 @@ void sph_rates(benchmark::State& state, ReferenceCase& rc) {
     state.counters["lanes_used"] = n * n_bar / 2 / lane_pairs;
 }
 
+/// The same pass with run.precision = "mixed" (sph::MixedPairs; the copies to float included).
+template <sph::RatePass Pass>
+void sph_rates_mixed(benchmark::State& state, ReferenceCase& rc) {
+    rc.sph.mixed_precision = true;
+    sph_rates<Pass>(state, rc);
+    rc.sph.mixed_precision = false;
+}
+
 // SphRates: every rate (the kdk scheme's one pass); SphRatesState and SphRatesAccelerations:
-// the staggered scheme's two passes (RatePass).
+// the staggered scheme's two passes (RatePass); …Mixed: in mixed precision.
 [[maybe_unused]] const bool registered =
     (register_case_benchmark("SphRates", sph_rates<sph::RatePass::all>),
      register_case_benchmark("SphRatesState", sph_rates<sph::RatePass::state>),
      register_case_benchmark("SphRatesAccelerations", sph_rates<sph::RatePass::accelerations>),
+     register_case_benchmark("SphRatesStateMixed", sph_rates_mixed<sph::RatePass::state>),
+     register_case_benchmark("SphRatesAccelerationsMixed",
+                             sph_rates_mixed<sph::RatePass::accelerations>),
      true);
 
 }  // namespace

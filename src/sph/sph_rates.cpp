@@ -9,6 +9,7 @@
 #include "sph/artificial_viscosity.hpp"
 #include "sph/deviatoric_stress.hpp"
 #include "sph/equation_of_state.hpp"
+#include "sph/flush_denormals.hpp"
 #include "sph/kernel.hpp"
 #include "sph/lanes.hpp"
 #include "sph/mixed_fields.hpp"
@@ -597,13 +598,16 @@ void rate_pass(const SphModel& m, const particles::ParticleState& s,
 #pragma omp for schedule(static)
         for (std::size_t c = 0; c < clusters; ++c)
             for (std::size_t f = 0; f < L::count * lane_count; ++f) L::at(sums, c, 0)[f] = 0.0;
-        for (std::size_t parity = 0; parity < 2; ++parity) {
-            const std::vector<std::uint32_t>& order = list.slabs_by_work(parity);
+        {
+            const FlushDenormals flush(P::relative);
+            for (std::size_t parity = 0; parity < 2; ++parity) {
+                const std::vector<std::uint32_t>& order = list.slabs_by_work(parity);
 #pragma omp for schedule(dynamic, 1)
-            for (std::size_t q = 0; q < order.size(); ++q)
-                for (const std::uint32_t* c = list.slab_begin(order[q]);
-                     c != list.slab_end(order[q]); ++c)
-                    rates_of(k, in, list, *c, sums);
+                for (std::size_t q = 0; q < order.size(); ++q)
+                    for (const std::uint32_t* c = list.slab_begin(order[q]);
+                         c != list.slab_end(order[q]); ++c)
+                        rates_of(k, in, list, *c, sums);
+            }
         }
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {

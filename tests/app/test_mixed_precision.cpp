@@ -33,7 +33,7 @@ void run_ok(const fs::path& config, const fs::path& dir, const std::string& sett
 TEST(MixedPrecision, TheReferenceCaseGivesTheMeasuresOfDoubleToOneInAMillion) {
     // Measured (2026-12-25): mean |CoF|, CoF amplitude, period and <F_nor> within 4e-11; every
     // column of the series within 9e-7 of its scale (E_int_J, a rounding floor of 2e-19 J);
-    // energy balance 1.15e-6 (double) and 1.17e-6 (mixed).
+    // energy balance 1.15e-6 (double) and 3.5e-7 (mixed).
     TempDir tmp;
     const fs::path d = tmp.root / "double", m = tmp.root / "mixed";
     run_ok(kReference16k, d, "", tmp.io);
