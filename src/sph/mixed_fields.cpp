@@ -1,5 +1,7 @@
 #include "sph/mixed_fields.hpp"
 
+#include <utility>
+
 #include "particles/parallel_threshold.hpp"
 
 namespace tribosph::sph {
@@ -15,8 +17,10 @@ PairInputs<float> MixedFields::fill(const particles::ParticleState& s,
     const particles::Field* vectors[9] = {&s.x,  &s.y,  &s.z,  &s.vx, &s.vy,
                                           &s.vz, &r.ax, &r.ay, &r.az};
     const int vector_count = accelerations ? 9 : 6;
-    const particles::Field* scalars[] = {&s.rho, &tags.mass, &d.h,   &d.c,   &d.vol, &d.txx,
-                                         &d.tyy, &d.tzz,     &d.txy, &d.txz, &d.tyz};
+    const std::pair<Field, const particles::Field*> always[] = {
+        {mass, &tags.mass}, {h, &d.h},     {vol, &d.vol}, {txx, &d.txx}, {tyy, &d.tyy},
+        {tzz, &d.tzz},      {txy, &d.txy}, {txz, &d.txz}, {tyz, &d.tyz}};
+    const std::pair<Field, const particles::Field*> of_stresses[] = {{rho, &s.rho}, {c, &d.c}};
 #pragma omp parallel if (n >= particles::parallel_threshold)
     {
 #pragma omp for schedule(static)
@@ -30,10 +34,10 @@ PairInputs<float> MixedFields::fill(const particles::ParticleState& s,
             const ClusterOrigin& o = origins_[list.cluster_of(i)];
             for (int a = 0; a < vector_count; ++a)
                 fields_[x + a][i] = static_cast<float>((*vectors[a])[i] - o.of[a]);
-            for (std::size_t f = 0; f < std::size(scalars); ++f) {
-                const bool read = stresses || (rho + f != rho && rho + f != c);  // ρ, c: stresses
-                if (read) fields_[rho + f][i] = static_cast<float>((*scalars[f])[i]);
-            }
+            for (const auto& [to, from] : always) fields_[to][i] = static_cast<float>((*from)[i]);
+            if (stresses)
+                for (const auto& [to, from] : of_stresses)
+                    fields_[to][i] = static_cast<float>((*from)[i]);
         }
     }
     auto at = [&](Field f) { return fields_[f].data(); };

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "config/config.hpp"
 #include "config/config_error.hpp"
 #include "model/cg_model.hpp"
@@ -56,10 +58,10 @@ SphModel SphModel::from(const config::Config& config, const model::CgModel& cg) 
     // In single precision the kernel gradient (∝ h⁻⁵) and the viscosity's denominator (∝ h⁴)
     // stay well inside float's range (1e±38) for h ≥ 1e-7 m
     constexpr double smallest_mixed_h_m = 1e-7;
-    const double h0 = m.eta * cg.a_cg_m;
+    const double h0 = std::min(cg.substrate.h0_m, cg.slider.h0_m);
     if (m.mixed_precision && h0 < smallest_mixed_h_m)
         throw config::ConfigError(fmt::format(
-            "run.precision = \"mixed\": the smoothing length h = eta a_CG = {:.3g} m is below "
+            "run.precision = \"mixed\": the smoothing length h0 = {:.3g} m is below "
             "{:g} m, where single precision's kernel gradients and viscosity terms leave its "
             "range; allowed: \"double\" at this scale (or a larger model.n_l)",
             h0, smallest_mixed_h_m));

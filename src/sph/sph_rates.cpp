@@ -391,72 +391,76 @@ template <class P, RatePass Pass, bool MeanKernel, bool Periodic, bool Masked, c
     pair_terms<P, Pass, Periodic>(k, in, I, j, K, S, js);
 }
 
-/// The listed full clusters [first, last) of particle i, unmasked: `cluster(e)` the cluster
-/// of entry e (FullCluster or PackedClusters), `sums(e)` where its j side goes. The state pass
-/// computes them in blocks of 16, the kernels of a block first (their chains, a division and
-/// the exp, independent of each other), then its terms — the same operations in the same order
-/// of summation, so the same bits; the 432k state pass 84–86 → 79–83 ms (two threads,
-/// alternating; docs/performance-history.md). The accelerations pass, whose loop is longer,
-/// takes its entries one at a time: in blocks its terms would load j's fields again and it was
-/// 9 % slower. In mixed precision the full clusters go two to a vector of 16 (TwoClusters).
+/// `count` vectors of listed clusters against particle i, unmasked, in precision Q: vector v's
+/// clusters `cluster_of(v)` (FullCluster, PackedClusters or TwoClusters), `sums_of(v)` where its
+/// j side goes. The state pass computes them in blocks of `Block`, the kernels of a block first
+/// (their chains, a division and the exp, independent of each other), then its terms — the same
+/// operations in the same order of summation, so the same bits; the 432k state pass 84–86 →
+/// 79–83 ms (two threads, alternating; docs/performance-history.md). The accelerations pass,
+/// whose loop is longer, takes its vectors one at a time: in blocks its terms would load j's
+/// fields again and it was 9 % slower.
+template <class Q, RatePass Pass, bool MeanKernel, bool Periodic, std::ptrdiff_t Block, class E,
+          class Sum, class ClusterOf, class SumsOf>
+[[gnu::always_inline]] inline void add_vectors(const PairConstants& k, const PairInputs<E>& in,
+                                               const Particle<E>& I, std::ptrdiff_t count,
+                                               LaneSums<Sum>& S, const ClusterOf& cluster_of,
+                                               const SumsOf& sums_of) {
+    const auto none = typename Q::V{} < E(0);  // unmasked
+    if constexpr (Pass == RatePass::state) {
+        PairKernel<typename Q::V> K[Block];
+        for (std::ptrdiff_t v = 0; v < count;) {
+            const std::ptrdiff_t n = std::min(Block, count - v);
+            for (std::ptrdiff_t b = 0; b < n; ++b)
+                K[b] = pair_kernel<Q, Pass, MeanKernel, Periodic, false>(k, in, I,
+                                                                         cluster_of(v + b), none);
+            for (std::ptrdiff_t b = 0; b < n; ++b)
+                pair_terms<Q, Pass, Periodic>(k, in, I, cluster_of(v + b), K[b], S, sums_of(v + b));
+            v += n;
+        }
+    } else {
+        for (std::ptrdiff_t v = 0; v < count; ++v)
+            add_pairs<Q, Pass, MeanKernel, Periodic, false>(k, in, I, cluster_of(v), none, S,
+                                                            sums_of(v));
+    }
+}
+
+/// The listed full clusters [first, last) of particle i: `cluster(e)` the cluster of entry e
+/// (FullCluster or PackedClusters), `sums(e)` where its j side goes; one vector each, in blocks
+/// of 16 in the state pass (add_vectors). In mixed precision the full clusters go two to a
+/// vector of 16 floats (TwoClusters, MixedWidePairs; blocks of 8), an odd last one alone.
 template <class P, RatePass Pass, bool MeanKernel, bool Periodic, class E, class Entry, class Sum,
           class ClusterOf, class SumsOf>
 [[gnu::always_inline]] inline void add_listed(const PairConstants& k, const PairInputs<E>& in,
                                               const Particle<E>& I, const Entry* first,
                                               const Entry* last, LaneSums<Sum>& S,
                                               const ClusterOf& cluster, const SumsOf& sums) {
-    using V = typename P::V;
-    const auto none = V{} < E(0);  // unmasked
+    const auto one = [&](const Entry* e) __attribute__((always_inline)) {
+        return [&, e ](std::ptrdiff_t v) __attribute__((always_inline)) {
+            return cluster(e[v]);
+        };
+    };
+    const auto one_sums = [&](const Entry* e) __attribute__((always_inline)) {
+        return [&, e ](std::ptrdiff_t v) __attribute__((always_inline)) {
+            return sums(e[v]);
+        };
+    };
     if constexpr (P::relative && std::is_same_v<Entry, std::uint32_t>) {
-        // mixed precision: the full clusters two to a vector of 16 (MixedWidePairs), an odd
-        // last one alone
-        using W = MixedWidePairs;
-        const auto all = typename W::V{} < E(0);
-        const auto pair_of = [&](const Entry* e) __attribute__((always_inline)) {
-            const auto a = cluster(e[0]), b = cluster(e[1]);
-            return TwoClusters{a.first, b.first, a.index, b.index};
-        };
-        const auto sums_of = [&](const Entry* e) __attribute__((always_inline)) {
-            return TwoClusterJSums{sums(e[0]).to, sums(e[1]).to};
-        };
-        const Entry* const even_end = first + (last - first) / 2 * 2;
-        if constexpr (Pass == RatePass::state) {
-            constexpr std::ptrdiff_t block = 8;  // pairs of entries
-            PairKernel<typename W::V> K[block];
-            for (const Entry* e = first; e != even_end;) {
-                const std::ptrdiff_t n = std::min(block, (even_end - e) / 2);
-                for (std::ptrdiff_t b = 0; b < n; ++b)
-                    K[b] = pair_kernel<W, Pass, MeanKernel, Periodic, false>(
-                        k, in, I, pair_of(e + 2 * b), all);
-                for (std::ptrdiff_t b = 0; b < n; ++b)
-                    pair_terms<W, Pass, Periodic>(k, in, I, pair_of(e + 2 * b), K[b], S,
-                                                  sums_of(e + 2 * b));
-                e += 2 * n;
-            }
-        } else {
-            for (const Entry* e = first; e != even_end; e += 2)
-                add_pairs<W, Pass, MeanKernel, Periodic, false>(k, in, I, pair_of(e), all, S,
-                                                                sums_of(e));
-        }
-        if (even_end != last)
-            add_pairs<P, Pass, MeanKernel, Periodic, false>(k, in, I, cluster(*even_end), none, S,
-                                                            sums(*even_end));
-    } else if constexpr (Pass == RatePass::state) {
-        constexpr std::ptrdiff_t block = 16;
-        PairKernel<V> K[block];
-        for (const Entry* e = first; e != last;) {
-            const std::ptrdiff_t n = std::min(block, last - e);
-            for (std::ptrdiff_t b = 0; b < n; ++b)
-                K[b] = pair_kernel<P, Pass, MeanKernel, Periodic, false>(k, in, I, cluster(e[b]),
-                                                                         none);
-            for (std::ptrdiff_t b = 0; b < n; ++b)
-                pair_terms<P, Pass, Periodic>(k, in, I, cluster(e[b]), K[b], S, sums(e[b]));
-            e += n;
-        }
+        const std::ptrdiff_t pairs = (last - first) / 2;
+        add_vectors<MixedWidePairs, Pass, MeanKernel, Periodic, 8>(
+            k, in, I, pairs, S,
+            [&](std::ptrdiff_t v) __attribute__((always_inline)) {
+                const auto a = cluster(first[2 * v]), b = cluster(first[2 * v + 1]);
+                return TwoClusters{a.first, b.first, a.index, b.index};
+            },
+            [&](std::ptrdiff_t v) __attribute__((always_inline)) {
+                return TwoClusterJSums{sums(first[2 * v]).to, sums(first[2 * v + 1]).to};
+            });
+        const Entry* const odd = first + 2 * pairs;
+        add_vectors<P, Pass, MeanKernel, Periodic, 16>(k, in, I, last - odd, S, one(odd),
+                                                       one_sums(odd));
     } else {
-        for (const Entry* e = first; e != last; ++e)
-            add_pairs<P, Pass, MeanKernel, Periodic, false>(k, in, I, cluster(*e), none, S,
-                                                            sums(*e));
+        add_vectors<P, Pass, MeanKernel, Periodic, 16>(k, in, I, last - first, S, one(first),
+                                                       one_sums(first));
     }
 }
 

@@ -100,12 +100,12 @@ TEST(MixedPrecision, TheModelCommandNamesItAndRefusesAScaleSinglePrecisionCannot
     Result r = run_tribosph("model " + quote(kReference16k) + kMixed, tmp.io, "model");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(Contains(r.out, "precision              mixed")) << r.out;
-    // N_l = 100: h = 3.4e-8 m, where float's kernel gradients (h^-5) leave its range
+    // N_l = 100: h0 = 3.44e-8 m, where float's kernel gradients (h^-5) leave its range
     r = run_tribosph("model " + quote(kReference16k) + kMixed + " --set model.n_l=100", tmp.io,
                      "small");
     EXPECT_EQ(r.status, 2);
     EXPECT_TRUE(Contains(r.err, "run.precision = \"mixed\"")) << r.err;
-    EXPECT_TRUE(Contains(r.err, "3.42e-08 m")) << r.err;
+    EXPECT_TRUE(Contains(r.err, "3.44e-08 m")) << r.err;
     r = run_tribosph("model " + quote(kReference16k) + " --set 'run.precision=\"single\"'", tmp.io,
                      "bad");
     EXPECT_EQ(r.status, 2);
